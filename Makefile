@@ -1,0 +1,145 @@
+# granseis — top-level build.
+#
+#   make            optimised build of every tool into bin/
+#   make test       build and run the GoogleTest suite (the README's and CI's test command)
+#   make asan       the same suite under AddressSanitizer + UBSan (build/asan)
+#   make test-MOD   only the tests of one library module (core io cli dem seismic)
+#   make deps       install the Debian packages the build needs (idempotent)
+#   make demo       the README's main job: the demo case end to end
+#   make bench      benchmarks (reports ratios, never gates)
+#
+# Layout: lib/<module>/*.cpp -> build/<mode>/lib/<module>/*.o, one static library
+# build/<mode>/libgranseis.a; tools/gs-<stage>.cpp -> bin/gs-<stage>;
+# tests/<module>/*.cpp -> build/<mode>/tests/test_<module>.
+
+SHELL := bash
+.SHELLFLAGS := -eu -o pipefail -c
+.DELETE_ON_ERROR:
+.SUFFIXES:
+MAKEFLAGS += --no-builtin-rules
+
+MODE ?= release
+BUILD := build/$(MODE)
+BIN := bin
+
+CXX ?= g++
+ifeq ($(origin CXX),default)
+CXX := g++
+endif
+
+HDF5_CFLAGS := -I/usr/include/hdf5/serial
+HDF5_LIBS := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lhdf5
+WARN := -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter
+CPPFLAGS := -Ilib -isystem /usr/include/eigen3 -isystem /usr/include/hdf5/serial \
+            -DGRANSEIS_VERSION='"$(shell git describe --always --dirty --tags 2>/dev/null || echo unknown)"'
+CXXSTD := -std=c++17
+OPENMP := -fopenmp
+
+ifeq ($(MODE),release)
+OPT := -O3 -march=x86-64-v2 -fno-math-errno -DNDEBUG
+else ifeq ($(MODE),debug)
+OPT := -O0 -g
+else ifeq ($(MODE),asan)
+OPT := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined
+SAN_LDFLAGS := -fsanitize=address,undefined
+endif
+
+# Floating-point results must not depend on the optimiser: no -ffast-math, no FMA contraction
+# differences between the library and the tests.
+FPFLAGS := -ffp-contract=off
+CXXFLAGS := $(CXXSTD) $(OPT) $(FPFLAGS) $(WARN) $(OPENMP) -MMD -MP
+LDFLAGS := $(SAN_LDFLAGS) $(OPENMP)
+LDLIBS := $(HDF5_LIBS) -lfftw3 -lm
+
+MODULES := core io cli dem seismic
+LIB_SRCS := $(foreach m,$(MODULES),$(wildcard lib/$(m)/*.cpp))
+LIB_OBJS := $(LIB_SRCS:%.cpp=$(BUILD)/%.o)
+LIBA := $(BUILD)/libgranseis.a
+
+TOOL_SRCS := $(wildcard tools/gs-*.cpp)
+TOOLS := $(TOOL_SRCS:tools/%.cpp=$(BIN)/%)
+# Tools of a non-release build go beside that build, so `make asan` never replaces bin/.
+ifneq ($(MODE),release)
+TOOLS := $(TOOL_SRCS:tools/%.cpp=$(BUILD)/bin/%)
+endif
+
+TEST_MODULES := $(filter $(MODULES) tools,$(notdir $(wildcard tests/*)))
+TEST_BINS := $(foreach m,$(TEST_MODULES),$(BUILD)/tests/test_$(m))
+
+DEPS_STAMP := build/.deps-ok
+
+.PHONY: all tools test asan deps clean bench demo check-deps $(addprefix test-,$(TEST_MODULES))
+all: tools
+tools: $(TOOLS)
+
+# --- dependencies --------------------------------------------------------------------------
+# A cheap header/binary check; scripts/deps.sh installs what is missing via apt-get.
+$(DEPS_STAMP): scripts/deps.sh
+	@scripts/deps.sh
+	@mkdir -p $(@D) && touch $@
+deps:
+	@scripts/deps.sh --force
+	@mkdir -p build && touch $(DEPS_STAMP)
+
+# --- library --------------------------------------------------------------------------------
+$(BUILD)/%.o: %.cpp | $(DEPS_STAMP)
+	@mkdir -p $(@D)
+	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c $< -o $@
+
+$(LIBA): $(LIB_OBJS)
+	@mkdir -p $(@D)
+	rm -f $@ && ar rcs $@ $^
+
+# --- tools ----------------------------------------------------------------------------------
+$(BIN)/gs-%: $(BUILD)/tools/gs-%.o $(LIBA)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) $< $(LIBA) $(LDLIBS) -o $@
+$(BUILD)/bin/gs-%: $(BUILD)/tools/gs-%.o $(LIBA)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) $< $(LIBA) $(LDLIBS) -o $@
+
+# --- tests ----------------------------------------------------------------------------------
+# Each module's tests link only the library objects they need (their module and those below
+# it), so one module's work in progress cannot break another module's test build.
+deps_core :=
+deps_io := core
+deps_cli := core io
+deps_dem := core io
+deps_seismic := core io
+deps_tools := core io cli dem seismic
+module_objs = $(filter $(foreach d,$(1) $(deps_$(1)),$(BUILD)/lib/$(d)/%),$(LIB_OBJS))
+
+define TEST_RULE
+$(BUILD)/tests/test_$(1): $$(patsubst %.cpp,$(BUILD)/%.o,$$(wildcard tests/$(1)/*.cpp)) $$(call module_objs,$(1))
+	@mkdir -p $$(@D)
+	$$(CXX) $$(LDFLAGS) $$^ -lgtest_main -lgtest -pthread $$(LDLIBS) -o $$@
+test-$(1): $(BUILD)/tests/test_$(1) $(if $(filter tools,$(1)),$(TOOLS))
+	GRANSEIS_BIN=$(if $(filter release,$(MODE)),$(BIN),$(BUILD)/bin) $(BUILD)/tests/test_$(1) --gtest_brief=1
+endef
+$(foreach m,$(TEST_MODULES),$(eval $(call TEST_RULE,$(m))))
+
+# `make test` runs every module's suite even when one fails, then fails if any did.
+test: $(TEST_BINS) $(TOOLS)
+	@fail=0; total_pass=0; total_fail=0; \
+	for t in $(TEST_BINS); do \
+	  echo "== $$t"; \
+	  if GRANSEIS_BIN=$(if $(filter release,$(MODE)),$(BIN),$(BUILD)/bin) $$t --gtest_brief=1 > $$t.log 2>&1; then :; else fail=1; fi; \
+	  tail -n 40 $$t.log | grep -E '^\[  (FAILED|PASSED)|FAILED TEST|^\[==========\]' || true; \
+	  p=$$(grep -oE '^\[  PASSED  \] [0-9]+' $$t.log | grep -oE '[0-9]+$$' || echo 0); \
+	  f=$$(grep -oE '^\[  FAILED  \] [0-9]+ test' $$t.log | grep -oE '^\[  FAILED  \] [0-9]+' | grep -oE '[0-9]+$$' || echo 0); \
+	  total_pass=$$((total_pass + p)); total_fail=$$((total_fail + f)); \
+	  if [ -n "$$(grep -E 'FAILED|ERROR|Sanitizer' $$t.log | head -1)" ]; then grep -E '^\[  FAILED  \]|ERROR|Sanitizer|Failure' $$t.log | head -40; fi; \
+	done; \
+	echo "$$total_pass passed, $$total_fail failed"; \
+	exit $$fail
+
+asan:
+	$(MAKE) MODE=asan test
+
+# --- pipelines, demo, bench -------------------------------------------------------------------
+-include $(wildcard pipelines/*.mk)
+
+clean:
+	rm -rf build bin
+
+-include $(LIB_OBJS:.o=.d) $(patsubst %.cpp,$(BUILD)/%.d,$(TOOL_SRCS) $(wildcard tests/*/*.cpp))
