@@ -3,7 +3,7 @@
 #   make            optimised build of every tool into bin/
 #   make test       build and run the GoogleTest suite (the README's and CI's test command)
 #   make asan       the same suite under AddressSanitizer + UBSan (build/asan)
-#   make test-MOD   only the tests of one library module (core io cli dem seismic)
+#   make test-MOD   only the tests of one library module (core io cli dem scene seismic tools)
 #   make deps       install the Debian packages the build needs (idempotent)
 #   make demo       the README's main job: the demo case end to end
 #   make bench      benchmarks (reports ratios, never gates)
@@ -51,7 +51,7 @@ CXXFLAGS := $(CXXSTD) $(OPT) $(FPFLAGS) $(WARN) $(OPENMP) -MMD -MP
 LDFLAGS := $(SAN_LDFLAGS) $(OPENMP)
 LDLIBS := $(HDF5_LIBS) -lfftw3 -lm
 
-MODULES := core io cli dem seismic
+MODULES := core io cli dem scene seismic
 LIB_SRCS := $(foreach m,$(MODULES),$(wildcard lib/$(m)/*.cpp))
 LIB_OBJS := $(LIB_SRCS:%.cpp=$(BUILD)/%.o)
 LIBA := $(BUILD)/libgranseis.a
@@ -105,8 +105,9 @@ deps_core :=
 deps_io := core
 deps_cli := core io
 deps_dem := core io
+deps_scene := core io dem
 deps_seismic := core io
-deps_tools := core io cli dem seismic
+deps_tools := core io cli dem scene seismic
 module_objs = $(filter $(foreach d,$(1) $(deps_$(1)),$(BUILD)/lib/$(d)/%),$(LIB_OBJS))
 
 define TEST_RULE
