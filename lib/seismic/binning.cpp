@@ -1,0 +1,111 @@
+// Logarithmic bins, histograms and bin means; definitions in binning.hpp.
+#include "seismic/binning.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace gs::seismic {
+
+LogBins::LogBins(double lo, double hi, std::size_t n) {
+  if (!(lo > 0) || !(hi > lo) || !std::isfinite(hi) || n == 0)
+    throw InputError("LogBins: need 0 < lo < hi and n >= 1, got lo=" + std::to_string(lo) +
+                     " hi=" + std::to_string(hi) + " n=" + std::to_string(n));
+  log_lo_ = std::log(lo);
+  log_step_ = (std::log(hi) - log_lo_) / static_cast<double>(n);
+  edges_.resize(n + 1);
+  for (std::size_t k = 0; k <= n; ++k) edges_[k] = std::exp(log_lo_ + log_step_ * k);
+  edges_.front() = lo;  // exact end points
+  edges_.back() = hi;
+}
+
+LogBins LogBins::per_decade(double lo, double hi, std::size_t per_decade) {
+  if (!(lo > 0) || !(hi > lo) || !std::isfinite(hi) || per_decade == 0)
+    throw InputError("LogBins::per_decade: need 0 < lo < hi and per_decade >= 1, got lo=" +
+                     std::to_string(lo) + " hi=" + std::to_string(hi));
+  const double decades = std::log10(hi / lo);
+  // The small tolerance keeps an exact number of decades from gaining an extra bin.
+  auto n = static_cast<std::size_t>(std::ceil(decades * per_decade - 1e-9));
+  if (n == 0) n = 1;
+  return LogBins(lo, lo * std::pow(10.0, static_cast<double>(n) / per_decade), n);
+}
+
+double LogBins::center(std::size_t k) const { return std::sqrt(edges_[k] * edges_[k + 1]); }
+
+std::size_t LogBins::index(double v) const {
+  if (!(v >= edges_.front()) || !(v <= edges_.back())) return npos;  // also NaN
+  const std::size_t n = size();
+  if (v == edges_.back()) return n - 1;
+  auto k = static_cast<std::size_t>((std::log(v) - log_lo_) / log_step_);
+  if (k >= n) k = n - 1;
+  // Rounding in log() can put v one bin off near an edge; the edges decide.
+  while (k > 0 && v < edges_[k]) --k;
+  while (k + 1 < n && v >= edges_[k + 1]) ++k;
+  return k;
+}
+
+Histogram log_histogram(const LogBins& bins, const std::vector<double>& v, double total) {
+  if (!(total > 0)) throw InputError("log_histogram: normalising total must be positive");
+  const std::size_t n = bins.size();
+  Histogram h;
+  h.center.resize(n);
+  h.count.assign(n, 0);
+  h.density.resize(n);
+  h.error.resize(n);
+  for (double x : v) {
+    const std::size_t k = bins.index(x);
+    if (k != LogBins::npos) ++h.count[k];
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    h.center[k] = bins.center(k);
+    const double norm = total * bins.width(k);
+    h.density[k] = static_cast<double>(h.count[k]) / norm;
+    h.error[k] = std::sqrt(static_cast<double>(h.count[k])) / norm;
+  }
+  return h;
+}
+
+std::vector<std::size_t> BinnedMeans::nonempty(std::size_t min_count) const {
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < count.size(); ++k)
+    if (count[k] >= min_count && count[k] > 0) out.push_back(k);
+  return out;
+}
+
+BinnedMeans bin_means(const LogBins& bins, const std::vector<double>& x,
+                      const std::vector<double>& y) {
+  if (x.size() != y.size())
+    throw InputError("bin_means: x has " + std::to_string(x.size()) + " points, y has " +
+                     std::to_string(y.size()));
+  const std::size_t n = bins.size();
+  const double nan = std::nan("");
+  BinnedMeans b;
+  b.center.resize(n);
+  b.count.assign(n, 0);
+  b.x_mean.assign(n, 0.0);
+  b.y_mean.assign(n, 0.0);
+  b.y_sem.assign(n, 0.0);
+  std::vector<double> m2(n, 0.0);  // Welford: running sum of squared deviations of y
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const std::size_t k = bins.index(x[i]);
+    if (k == LogBins::npos || !std::isfinite(y[i])) continue;
+    const double c = static_cast<double>(++b.count[k]);
+    b.x_mean[k] += (x[i] - b.x_mean[k]) / c;
+    const double d = y[i] - b.y_mean[k];
+    b.y_mean[k] += d / c;
+    m2[k] += d * (y[i] - b.y_mean[k]);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    b.center[k] = bins.center(k);
+    const std::size_t c = b.count[k];
+    if (c == 0) {
+      b.x_mean[k] = b.y_mean[k] = nan;
+    }
+    b.y_sem[k] = c >= 2 ? std::sqrt(m2[k] / static_cast<double>(c - 1) / static_cast<double>(c))
+                        : nan;
+  }
+  return b;
+}
+
+}  // namespace gs::seismic

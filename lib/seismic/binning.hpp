@@ -1,0 +1,76 @@
+// Logarithmic binning. SHARED HELPER: spectrum (PSD binning), stats (P(S), T vs S, P(tau),
+// productivity, Omori rates) all use these; do not duplicate them elsewhere.
+//
+// LogBins: edges e_k = lo·r^k, k = 0..n, r = (hi/lo)^(1/n); bin k is [e_k, e_{k+1}) except
+// the last, which is closed [e_{n−1}, e_n] so that hi itself is counted. Bin centre is the
+// geometric mean sqrt(e_k e_{k+1}). Values outside [lo, hi] (and non-positive or NaN values)
+// fall in no bin: index() returns npos.
+//
+// log_histogram(bins, v, total): counts per bin and the normalised density
+//   p_k = c_k / (total · (e_{k+1} − e_k)),   error  sqrt(c_k) / (total · width_k)
+// (Poisson error on the count). `total` is the normalising count, normally v.size() (then
+// Σ p_k width_k = fraction of values inside [lo, hi]); pass another total to normalise by
+// a larger population.
+//
+// bin_means(bins, x, y): for each bin of x, the count, the mean of x, the mean of y and the
+// standard error of that mean, sd(y)/sqrt(c) with the n−1 sample sd (NaN when c < 2).
+// Empty bins are kept (count 0, means NaN) so indices line up with the bins; use
+// nonempty() or check count before plotting/fitting.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace gs::seismic {
+
+class LogBins {
+ public:
+  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
+
+  // n bins between lo and hi (0 < lo < hi, n ≥ 1); throws gs::InputError otherwise.
+  LogBins(double lo, double hi, std::size_t n);
+  // Bins per decade, covering [lo, hi] with a whole number of bins of exactly
+  // 1/per_decade decades starting at lo (the last edge is ≥ hi).
+  static LogBins per_decade(double lo, double hi, std::size_t per_decade);
+
+  std::size_t size() const { return edges_.size() - 1; }
+  const std::vector<double>& edges() const { return edges_; }
+  double lower(std::size_t k) const { return edges_[k]; }
+  double upper(std::size_t k) const { return edges_[k + 1]; }
+  double width(std::size_t k) const { return edges_[k + 1] - edges_[k]; }
+  double center(std::size_t k) const;  // geometric mean of the edges
+  std::size_t index(double v) const;   // bin of v, or npos
+
+ private:
+  std::vector<double> edges_;
+  double log_lo_ = 0, log_step_ = 0;
+};
+
+struct Histogram {
+  std::vector<double> center;   // geometric bin centre
+  std::vector<std::size_t> count;
+  std::vector<double> density;  // c / (total · width)
+  std::vector<double> error;    // sqrt(c) / (total · width)
+};
+
+Histogram log_histogram(const LogBins& bins, const std::vector<double>& v, double total);
+inline Histogram log_histogram(const LogBins& bins, const std::vector<double>& v) {
+  return log_histogram(bins, v, static_cast<double>(v.size()));
+}
+
+struct BinnedMeans {
+  std::vector<double> center;  // geometric bin centre
+  std::vector<std::size_t> count;
+  std::vector<double> x_mean;  // mean of x in the bin
+  std::vector<double> y_mean;
+  std::vector<double> y_sem;   // standard error of y_mean
+
+  // Indices of bins with at least min_count entries (sem finite needs min_count ≥ 2).
+  std::vector<std::size_t> nonempty(std::size_t min_count = 1) const;
+};
+
+BinnedMeans bin_means(const LogBins& bins, const std::vector<double>& x,
+                      const std::vector<double>& y);
+
+}  // namespace gs::seismic
