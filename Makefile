@@ -49,7 +49,7 @@ endif
 FPFLAGS := -ffp-contract=off
 CXXFLAGS := $(CXXSTD) $(OPT) $(FPFLAGS) $(WARN) $(OPENMP) -MMD -MP
 LDFLAGS := $(SAN_LDFLAGS) $(OPENMP)
-LDLIBS := $(HDF5_LIBS) -lfftw3 -lm
+LDLIBS := $(HDF5_LIBS) -lfftw3 -lcrypto -lm
 
 MODULES := core io cli dem scene seismic
 LIB_SRCS := $(foreach m,$(MODULES),$(wildcard lib/$(m)/*.cpp))

@@ -14,6 +14,7 @@ need=(
   "libfftw3-dev:/usr/include/fftw3.h"
   "libcli11-dev:/usr/include/CLI/CLI.hpp"
   "libgtest-dev:/usr/lib/x86_64-linux-gnu/libgtest.a"
+  "libssl-dev:/usr/include/openssl/evp.h"
   "gnuplot-nox:/usr/bin/gnuplot"
 )
 [ "${GRANSEIS_WITH_LAMMPS:-0}" = 1 ] && need+=("lammps:/usr/bin/lmp" "openmpi-bin:/usr/bin/mpirun")
