@@ -106,6 +106,29 @@ bool File::exists(const std::string& object) const {
   }
 }
 
+bool File::is_dataset(const std::string& object) const {
+  if (!exists(object)) return false;
+  H5O_info_t info;
+  if (H5Oget_info_by_name(file_.get(), object.c_str(), &info, H5P_DEFAULT) < 0) return false;
+  return info.type == H5O_TYPE_DATASET;
+}
+
+std::vector<std::string> File::attrs(const std::string& object) const {
+  Handle o = open_object(object);
+  H5O_info_t info;
+  if (H5Oget_info(o.get(), &info) < 0) fail(object, "cannot list attributes");
+  std::vector<std::string> names;
+  for (hsize_t i = 0; i < info.num_attrs; ++i) {
+    Handle a(H5Aopen_by_idx(o.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, H5P_DEFAULT, H5P_DEFAULT));
+    const ssize_t n = H5Aget_name(a.get(), 0, nullptr);
+    std::string s(static_cast<std::size_t>(n), '\0');
+    H5Aget_name(a.get(), s.size() + 1, s.data());
+    names.push_back(s);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 void File::create_group(const std::string& group) {
   if (exists(group)) return;
   ensure_parent(group);

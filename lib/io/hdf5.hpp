@@ -58,6 +58,9 @@ class File {
 
   bool exists(const std::string& object) const;  // group or dataset, any depth
   void create_group(const std::string& group);   // creates parents as needed
+  bool is_dataset(const std::string& object) const;
+  // Names of the attributes of an object, sorted.
+  std::vector<std::string> attrs(const std::string& object) const;
 
   // Datasets. Shapes are row-major; 1-D vectors have shape {n}.
   void write(const std::string& name, const std::vector<double>& v, const std::string& unit);

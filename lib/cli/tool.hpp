@@ -1,0 +1,58 @@
+// The frame every gs-<stage> tool runs in: shared flags, config files, provenance, errors.
+//
+// A tool's main() is:
+//   gs::cli::Tool tool("gs-events", "Extracts avalanches from a power series.");
+//   tool.app().add_option("--threshold", threshold, "...")->check(gs::cli::finite_range(0, 1e3));
+//   return tool.run(argc, argv, [&] { ... library call ... });
+//
+// Shared flags, defined here once: --config FILE (TOML; unknown keys are an error),
+// --quiet, --version, -h/--help; optionally --in/--out/--seed/--threads via add_*().
+// Every exception becomes one line "gs-<tool>: error: <message>" on stderr and the exit code
+// of lib/core/error.hpp; --help lists those codes.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "io/provenance.hpp"
+
+namespace gs::cli {
+
+// A range check that also refuses NaN and infinities (CLI::Range lets NaN through).
+CLI::Validator finite_range(double lo, double hi);
+CLI::Validator positive();  // finite and > 0
+
+class Tool {
+ public:
+  Tool(std::string name, std::string description);
+  CLI::App& app() { return app_; }
+  const std::string& name() const { return name_; }
+
+  // Shared flags; each tool adds those it needs.
+  CLI::Option* add_input(std::string& path, const std::string& what);
+  CLI::Option* add_output(std::string& path, const std::string& what);
+  CLI::Option* add_seed(std::uint64_t& seed);
+  CLI::Option* add_threads(int& threads);
+  bool quiet() const { return quiet_; }
+
+  // Parses argv (and --config), then calls body; maps exceptions to exit codes.
+  int run(int argc, const char* const* argv, const std::function<void()>& body);
+
+  // The effective configuration (defaults included) as TOML, for provenance.
+  std::string effective_config() const;
+  // Provenance prefilled with tool, version, command line and effective config.
+  io::Provenance& provenance() { return provenance_; }
+
+  // Progress and notes go to stderr unless --quiet.
+  void note(const std::string& line) const;
+
+ private:
+  std::string name_;
+  CLI::App app_;
+  bool quiet_ = false;
+  io::Provenance provenance_;
+};
+
+}  // namespace gs::cli
