@@ -1,0 +1,203 @@
+// Avalanche detection on hand-built series with known answers, and chunking invariance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "seismic/events.hpp"
+#include "seismic/random.hpp"
+
+namespace gs::seismic {
+namespace {
+
+std::vector<double> times(std::size_t n, double h) {
+  std::vector<double> t(n);
+  for (std::size_t k = 0; k < n; ++k) t[k] = static_cast<double>(k) * h;
+  return t;
+}
+
+std::vector<Event> detect(const std::vector<double>& u, double c, double h = 1.0) {
+  EventOptions o;
+  o.threshold = c;
+  return detect_events(times(u.size(), h), u, o);
+}
+
+TEST(Events, TriangularPulseExactSizeWithInterpolatedCrossings) {
+  // Triangle from t = 1 to 3, apex H = 5 at t = 2, sampled every h = 1/8 (kinks on samples,
+  // so the interpolant is the triangle itself). Threshold c = 1.3 crosses at t = 1 + c/5 =
+  // 1.26 and 2.74, between samples. Above c lies a similar triangle:
+  // S = ½ · W (H−c)/H · (H−c) = ½ · 2 · 3.7² / 5.
+  const double h = 0.125, H = 5.0, c = 1.3;
+  const auto t = times(33, h);
+  std::vector<double> u(t.size());
+  for (std::size_t k = 0; k < t.size(); ++k)
+    u[k] = t[k] <= 1 || t[k] >= 3 ? 0.0 : H * (1.0 - std::abs(t[k] - 2.0));
+  const auto ev = detect(u, c, h);
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_NEAR(ev[0].onset, 1.26, 1e-14);
+  EXPECT_NEAR(ev[0].duration, 1.48, 1e-14);
+  EXPECT_NEAR(ev[0].size, 0.5 * 2.0 * 3.7 * 3.7 / 5.0, 1e-13);
+  EXPECT_EQ(ev[0].peak, 5.0);
+  EXPECT_EQ(ev[0].first_sample, 11u);  // t = 1.375
+  EXPECT_EQ(ev[0].last_sample, 21u);   // t = 2.625
+  EXPECT_FALSE(ev[0].censored());
+}
+
+TEST(Events, OneSampleEvent) {
+  const auto ev = detect({0, 2, 0}, 1.0);  // crossings at 0.5 and 1.5
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_DOUBLE_EQ(ev[0].onset, 0.5);
+  EXPECT_DOUBLE_EQ(ev[0].duration, 1.0);
+  EXPECT_DOUBLE_EQ(ev[0].size, 0.5);
+  EXPECT_EQ(ev[0].first_sample, 1u);
+  EXPECT_EQ(ev[0].last_sample, 1u);
+}
+
+TEST(Events, SamplesAtThresholdAreOutsideButBoundTheEvent) {
+  const auto ev = detect({1, 2, 1, 1, 1}, 1.0);
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_DOUBLE_EQ(ev[0].onset, 0.0);
+  EXPECT_DOUBLE_EQ(ev[0].duration, 2.0);
+  EXPECT_DOUBLE_EQ(ev[0].size, 1.0);
+  EXPECT_FALSE(ev[0].censored());
+}
+
+TEST(Events, SeriesStartingInsideAnEventIsLeftCensored) {
+  const auto ev = detect({3, 3, 0, 0, 2, 0}, 1.0);
+  ASSERT_EQ(ev.size(), 2u);
+  EXPECT_TRUE(ev[0].left_censored);
+  EXPECT_FALSE(ev[0].right_censored);
+  EXPECT_DOUBLE_EQ(ev[0].onset, 0.0);
+  EXPECT_NEAR(ev[0].duration, 1.0 + 2.0 / 3.0, 1e-15);
+  EXPECT_NEAR(ev[0].size, 2.0 + 0.5 * 2.0 * (2.0 / 3.0), 1e-15);
+  const Catalog cat = to_catalog(ev);  // drops the censored one
+  ASSERT_EQ(cat.count(), 1u);
+  EXPECT_DOUBLE_EQ(cat.onset[0], 3.5);
+  EXPECT_EQ(to_catalog(ev, 0, true).count(), 2u);
+}
+
+TEST(Events, SeriesEndingInsideAnEventIsRightCensored) {
+  const auto ev = detect({0, 0, 3, 3}, 1.0);
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_TRUE(ev[0].right_censored);
+  EXPECT_NEAR(ev[0].onset, 1.0 + 1.0 / 3.0, 1e-15);
+  EXPECT_NEAR(ev[0].duration, 3.0 - (1.0 + 1.0 / 3.0), 1e-15);
+  EXPECT_NEAR(ev[0].size, 0.5 * 2.0 * (2.0 / 3.0) + 2.0, 1e-15);
+  EXPECT_EQ(to_catalog(ev).count(), 0u);
+}
+
+TEST(Events, ThresholdNeverCrossed) {
+  std::vector<Event> got;
+  EventDetector d({2.0, 0.0}, [&got](const Event& e) { got.push_back(e); });
+  d.feed({0, 1, 2, 3}, {0.5, 1.5, 2.0, 1.0});  // 2.0 equals the threshold: not above it
+  d.finish();
+  EXPECT_TRUE(got.empty());
+  EXPECT_EQ(d.samples(), 4u);
+  EXPECT_EQ(d.events(), 0u);
+  EXPECT_EQ(d.max_power(), 2.0);  // so a tool can say "threshold above every sample"
+}
+
+TEST(Events, NonUniformGridIsExact) {
+  // Pulse 0 → 4 → 0 with the kinks on samples, unequal steps; c = 2 crosses at t = 1.5 and 3.
+  const std::vector<double> t{0, 1, 2, 2.5, 3.5}, u{0, 0, 4, 2, 0};
+  const auto ev = detect_events(t, u, {2.0, 0.0});
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_DOUBLE_EQ(ev[0].onset, 1.5);
+  EXPECT_DOUBLE_EQ(ev[0].duration, 1.0);  // ends at t = 2.5 where u = 2 exactly
+  EXPECT_DOUBLE_EQ(ev[0].size, 0.5 * 0.5 * 2.0 + 0.5 * 0.5 * 2.0);
+  EXPECT_THROW(detect_events(t, u, {2.0, 1e-9}), InputError);  // uniform required
+}
+
+void expect_input_error_naming(const std::vector<double>& t, const std::vector<double>& u,
+                               const std::string& needle) {
+  try {
+    detect_events(t, u);
+    ADD_FAILURE() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+TEST(Events, BadInputNamesTheSample) {
+  expect_input_error_naming({0, 1, 2, 3}, {0, 0, NAN, 0}, "sample 2");
+  expect_input_error_naming({0, 1, 1, 3}, {0, 0, 0, 0}, "sample 2");
+  expect_input_error_naming({0, 1, 0.5, 3}, {0, 0, 0, 0}, "sample 2");
+  expect_input_error_naming({0, INFINITY}, {0, 0}, "sample 1");
+  // ... and counts across chunk seams.
+  EventDetector d({}, nullptr);
+  d.feed({0, 1}, {0, 0});
+  try {
+    d.feed({1.5, 2.5}, {0, NAN});
+    ADD_FAILURE() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sample 3"), std::string::npos) << e.what();
+  }
+  EventDetector d2({}, nullptr);
+  d2.feed({0, 1}, {0, 0});
+  EXPECT_THROW(d2.feed({1, 2}, {0, 0}), InputError);  // seam repeats t = 1
+}
+
+// Noisy series with many events, of all shapes, incl. one-sample ones and a censored end.
+void noisy_series(std::size_t n, std::vector<double>& t, std::vector<double>& u) {
+  Rng rng(7);
+  t.resize(n);
+  u.resize(n);
+  double x = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    t[k] = 1e-3 * static_cast<double>(k) + 1e-4 * rng.uniform();  // jittered grid
+    x = 0.95 * x + rng.normal();
+    u[k] = x * x * 1e-6;
+  }
+}
+
+TEST(Events, ChunkingDoesNotChangeAnyBit) {
+  std::vector<double> t, u;
+  noisy_series(100000, t, u);
+  const EventOptions opt{4e-6, 0.0};
+  const auto whole = detect_events(t, u, opt);
+  ASSERT_GT(whole.size(), 1000u);
+  Rng rng(11);
+  for (int trial = 0; trial < 5; ++trial) {
+    std::vector<Event> got;
+    EventDetector d(opt, [&got](const Event& e) { got.push_back(e); });
+    for (std::size_t k = 0; k < t.size();) {
+      const std::size_t len = std::min<std::size_t>(t.size() - k, rng.below(trial == 0 ? 3 : 5000));
+      d.feed(t.data() + k, u.data() + k, len);
+      k += len;
+    }
+    d.finish();
+    ASSERT_EQ(got.size(), whole.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      ASSERT_EQ(std::memcmp(&got[i].onset, &whole[i].onset, sizeof(double)), 0);
+      ASSERT_EQ(std::memcmp(&got[i].duration, &whole[i].duration, sizeof(double)), 0);
+      ASSERT_EQ(std::memcmp(&got[i].size, &whole[i].size, sizeof(double)), 0);
+      ASSERT_EQ(got[i].peak, whole[i].peak);
+      ASSERT_EQ(got[i].first_sample, whole[i].first_sample);
+      ASSERT_EQ(got[i].right_censored, whole[i].right_censored);
+    }
+  }
+}
+
+TEST(Events, SizesAreConsistentWithTotalExcessEnergy) {
+  // Σ S_i = ∫ max(Udot − c, 0) dt over the whole series, which is computable independently
+  // segment by segment.
+  std::vector<double> t, u;
+  noisy_series(20000, t, u);
+  const double c = 4e-6;
+  double total = 0;
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    const double a = u[k - 1] - c, b = u[k] - c, dt = t[k] - t[k - 1];
+    if (a > 0 && b > 0) total += 0.5 * (a + b) * dt;
+    else if (a > 0) total += 0.5 * a * a / (a - b) * dt;
+    else if (b > 0) total += 0.5 * b * b / (b - a) * dt;
+  }
+  double sum = 0;
+  for (const Event& e : detect_events(t, u, {c, 0.0})) sum += e.size;
+  EXPECT_NEAR(sum, total, 1e-12 * total);
+}
+
+}  // namespace
+}  // namespace gs::seismic

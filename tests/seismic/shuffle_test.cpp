@@ -1,0 +1,123 @@
+// The null-model shuffle keeps the multisets it must keep, and is reproducible.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <utility>
+#include <vector>
+
+#include "seismic/random.hpp"
+#include "seismic/shuffle.hpp"
+
+namespace gs::seismic {
+namespace {
+
+Catalog sample_catalog() {
+  Catalog c;
+  Rng rng(3);
+  for (int r = 0; r < 3; ++r) {
+    double t = 100.0 * r;
+    for (int i = 0; i < 50 + 20 * r; ++i) {
+      const double T = 0.1 * rng.uniform_pos();
+      c.push_back(t, T, std::pow(rng.uniform_pos(), -2.0), rng.uniform(), r);
+      t += T + rng.uniform();
+    }
+  }
+  return c;
+}
+
+std::vector<double> sorted(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+// (T_{i−1}, tau_w,i) pairs and tau within each replica.
+void pairs_of(const Catalog& c, std::int32_t rep, std::vector<std::pair<double, double>>& pairs,
+              std::vector<double>& tau) {
+  const auto tw = c.rest_time(), ta = c.inter_occurrence();
+  pairs.clear();
+  tau.clear();
+  for (std::size_t i = 1; i < c.count(); ++i)
+    if (c.replica[i] == rep && c.replica[i - 1] == rep) {
+      pairs.emplace_back(c.duration[i - 1], tw[i]);
+      tau.push_back(ta[i]);
+    }
+  std::sort(pairs.begin(), pairs.end());
+  std::sort(tau.begin(), tau.end());
+}
+
+TEST(Shuffle, KeepsMultisetsWithinEachReplica) {
+  const Catalog c = sample_catalog();
+  const Catalog s = shuffle_catalog(c, 42);
+  ASSERT_EQ(s.count(), c.count());
+  EXPECT_EQ(s.replica, c.replica);
+  EXPECT_NE(s.size, c.size);  // it did shuffle
+  for (const auto& [b, e] : c.replica_ranges()) {
+    auto sub = [](const std::vector<double>& v, std::size_t lo, std::size_t hi) {
+      return sorted(std::vector<double>(v.begin() + lo, v.begin() + hi));
+    };
+    EXPECT_EQ(sub(s.size, b, e), sub(c.size, b, e));  // sizes: exactly
+    EXPECT_EQ(sub(s.duration, b, e), sub(c.duration, b, e));
+    EXPECT_EQ(s.onset[b], c.onset[b]);
+    EXPECT_NEAR(s.onset[e - 1], c.onset[e - 1], 1e-12 * c.onset[e - 1] + 1e-12);
+    // peak travels with its size
+    for (std::size_t i = b; i < e; ++i) {
+      const auto it = std::find(c.size.begin() + b, c.size.begin() + e, s.size[i]);
+      EXPECT_EQ(c.peak[it - c.size.begin()], s.peak[i]);
+    }
+    std::vector<std::pair<double, double>> p0, p1;
+    std::vector<double> t0, t1;
+    pairs_of(c, c.replica[b], p0, t0);
+    pairs_of(s, c.replica[b], p1, t1);
+    ASSERT_EQ(p0.size(), p1.size());
+    for (std::size_t j = 0; j < p0.size(); ++j) {  // onsets are re-summed: rounding only
+      EXPECT_EQ(p0[j].first, p1[j].first);
+      EXPECT_NEAR(p0[j].second, p1[j].second, 1e-12);
+      EXPECT_NEAR(t0[j], t1[j], 1e-12);
+    }
+  }
+  EXPECT_NO_THROW(s.validate());
+}
+
+TEST(Shuffle, SameSeedSameBitsOtherSeedOtherOrder) {
+  const Catalog c = sample_catalog();
+  const Catalog a = shuffle_catalog(c, 9), b = shuffle_catalog(c, 9), d = shuffle_catalog(c, 10);
+  ASSERT_EQ(std::memcmp(a.onset.data(), b.onset.data(), a.count() * sizeof(double)), 0);
+  EXPECT_EQ(a.size, b.size);
+  EXPECT_EQ(a.duration, b.duration);
+  EXPECT_NE(a.size, d.size);
+}
+
+TEST(Shuffle, EnsembleUsesDerivedSeeds) {
+  const Catalog c = sample_catalog();
+  const auto ens = shuffle_ensemble(c, 5, 4);
+  ASSERT_EQ(ens.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(ens[k].size, shuffle_catalog(c, derive_seed(5, k)).size);
+  EXPECT_NE(ens[0].size, ens[1].size);
+}
+
+TEST(Shuffle, TinyAndEmptyCatalogs) {
+  Catalog c;
+  EXPECT_EQ(shuffle_catalog(c, 1).count(), 0u);
+  c.push_back(1.0, 0.5, 2.0, 3.0, 0);
+  const Catalog s = shuffle_catalog(c, 1);
+  EXPECT_EQ(s.onset, c.onset);
+  EXPECT_EQ(s.size, c.size);
+}
+
+TEST(Rng, KnownStreamsAndUnbiasedBelow) {
+  std::uint64_t sm = 0;  // SplitMix64 reference value for state 0
+  EXPECT_EQ(splitmix64(sm), 0xE220A8397B1DCDAFULL);
+  Rng r(123);
+  std::vector<int> hist(3, 0);
+  for (int i = 0; i < 30000; ++i) ++hist[r.below(3)];
+  for (int h : hist) EXPECT_NEAR(h, 10000, 400);
+  for (int i = 0; i < 1000; ++i) {
+    const double u = r.uniform();
+    EXPECT_TRUE(u >= 0 && u < 1);
+  }
+}
+
+}  // namespace
+}  // namespace gs::seismic
