@@ -1,0 +1,92 @@
+#include "seismic/catalog_file.hpp"
+
+#include "core/error.hpp"
+#include "io/schemas.hpp"
+
+namespace gs::seismic {
+
+void write_catalog(io::File& file, const std::string& group, const Catalog& c) {
+  file.write(group + "/onset", c.onset, "s");
+  file.write(group + "/duration", c.duration, "s");
+  file.write(group + "/size", c.size, "J");
+  file.write(group + "/peak", c.peak, "W");
+  file.write(group + "/replica", c.replica, "1");
+  file.set_attr(group, "count", static_cast<std::int64_t>(c.count()), "1");
+}
+
+Catalog read_catalog(const io::File& file, const std::string& group) {
+  Catalog c;
+  c.onset = file.read_doubles(group + "/onset");
+  const auto n = static_cast<long long>(c.onset.size());
+  c.duration = file.read_doubles(group + "/duration", n);
+  c.size = file.read_doubles(group + "/size", n);
+  c.peak = file.read_doubles(group + "/peak", n);
+  c.replica = file.read_int32(group + "/replica", n);
+  for (const char* col : {"onset", "duration"})
+    if (file.unit(group + "/" + col) != "s") throw InputError(file.path() + ": " + group + "/" + col + ": unit is not s");
+  if (file.unit(group + "/size") != "J") throw InputError(file.path() + ": " + group + "/size: unit is not J");
+  try {
+    c.validate();
+  } catch (const InputError& e) {
+    throw InputError(file.path() + ": " + group + ": " + e.what());
+  }
+  return c;
+}
+
+Catalog load_catalog(const std::string& path) {
+  const auto f = io::File::open(path, io::Mode::read);
+  io::require_schema(f, io::kCatalogSchema);
+  return read_catalog(f);
+}
+
+void write_shuffles(io::File& file, const std::vector<Catalog>& shuffles) {
+  if (shuffles.empty()) throw UsageError("no shuffles to write");
+  const std::size_t K = shuffles.size(), n = shuffles.front().count();
+  std::vector<double> onset, duration, size, peak;
+  for (const auto& s : shuffles) {
+    onset.insert(onset.end(), s.onset.begin(), s.onset.end());
+    duration.insert(duration.end(), s.duration.begin(), s.duration.end());
+    size.insert(size.end(), s.size.begin(), s.size.end());
+    peak.insert(peak.end(), s.peak.begin(), s.peak.end());
+  }
+  file.write_matrix("/shuffles/onset", onset, K, n, "s");
+  file.write_matrix("/shuffles/duration", duration, K, n, "s");
+  file.write_matrix("/shuffles/size", size, K, n, "J");
+  file.write_matrix("/shuffles/peak", peak, K, n, "W");
+  file.write("/shuffles/replica", shuffles.front().replica, "1");
+  file.set_attr("/shuffles", "count", static_cast<std::int64_t>(K), "1");
+}
+
+std::vector<Catalog> load_shuffles(const std::string& path) {
+  const auto f = io::File::open(path, io::Mode::read);
+  io::require_schema(f, io::kShufflesSchema);
+  std::size_t K = 0, rows = 0;
+  const auto replica = f.read_int32("/shuffles/replica");
+  const auto n = static_cast<long long>(replica.size());
+  const auto onset = f.read_matrix("/shuffles/onset", n, &K);
+  auto read_k = [&](const char* name) {
+    auto m = f.read_matrix(name, n, &rows);
+    if (rows != K) throw InputError(path + ": " + name + ": has " + std::to_string(rows) +
+                                    " shuffles, /shuffles/onset has " + std::to_string(K));
+    return m;
+  };
+  const auto duration = read_k("/shuffles/duration");
+  const auto size = read_k("/shuffles/size");
+  const auto peak = read_k("/shuffles/peak");
+  std::vector<Catalog> out(K);
+  for (std::size_t k = 0; k < K; ++k) {
+    auto row = [&](const std::vector<double>& m) {
+      return std::vector<double>(m.begin() + static_cast<long>(k * replica.size()),
+                                 m.begin() + static_cast<long>((k + 1) * replica.size()));
+    };
+    out[k].onset = row(onset);
+    out[k].duration = row(duration);
+    out[k].size = row(size);
+    out[k].peak = row(peak);
+    out[k].replica = replica;
+    out[k].validate();
+  }
+  return out;
+}
+
+}  // namespace gs::seismic
