@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   std::string out;
   gs::seismic::EventOptions options;
   std::size_t chunk = 1 << 20;
-  tool.app().add_option("-i,--in", inputs, "granseis.series files (one per replica)")->required()->check(CLI::ExistingFile);
+  tool.app().add_option("-i,--in", inputs, "granseis.series files (one per replica)")->required();
   tool.add_output(out, "granseis.catalog file to write");
   tool.app().add_option("--threshold", options.threshold, "Udot_c [W]")
       ->check(gs::cli::positive())->capture_default_str();

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   std::string in, out;
   std::uint64_t seed = 1;
   std::size_t count = 100;
-  tool.add_input(in, "granseis.catalog file")->check(CLI::ExistingFile);
+  tool.add_input(in, "granseis.catalog file");
   tool.add_output(out, "granseis.shuffles file to write");
   tool.add_seed(seed);
   tool.app().add_option("-k,--count", count, "number of shuffles K")->check(CLI::Range(1ul, 100000ul))->capture_default_str();

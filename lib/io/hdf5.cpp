@@ -1,5 +1,7 @@
 #include "io/hdf5.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -63,6 +65,7 @@ Handle::~Handle() {
 
 File File::open(const std::string& path, Mode mode) {
   if (mode == Mode::read) {
+    if (::access(path.c_str(), F_OK) != 0) throw InputError(path + ": no such file");
     if (H5Fis_hdf5(path.c_str()) <= 0) {
       throw InputError(path + ": not an HDF5 file (missing, unreadable or truncated)");
     }

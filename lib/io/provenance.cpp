@@ -50,6 +50,7 @@ Provenance Provenance::begin(const std::string& tool, int argc, const char* cons
 void Provenance::add_input(const std::string& path) { inputs.push_back({path, sha256_file(path)}); }
 
 std::string sha256_file(const std::string& path) {
+  if (::access(path.c_str(), F_OK) != 0) throw InputError(path + ": no such file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open for reading");
   EVP_MD_CTX* ctx = EVP_MD_CTX_new();

@@ -1,0 +1,123 @@
+// The analysis tools run as a user runs them: real files in, exit codes and files out.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "io/hdf5.hpp"
+#include "io/output.hpp"
+#include "io/schemas.hpp"
+#include "run_tool.hpp"
+#include "seismic/catalog_file.hpp"
+
+namespace {
+
+// A granseis.series whose power is a train of `events` triangular pulses of height 2 W on a
+// 0 W floor, each 10 samples wide, spaced 50 samples apart: with Udot_c = 1 W every pulse is
+// one event of duration 5 dt·... computed below.
+void write_pulse_series(const std::string& path, int events, double dt, double nan_at = -1) {
+  gs::io::Provenance prov = gs::io::Provenance::begin("test", 0, nullptr);
+  gs::io::write_output(path, gs::io::kSeriesSchema, prov, [&](gs::io::File& f) {
+    std::vector<gs::io::AppendableTable::Column> cols;
+    for (const auto& c : gs::io::kSeriesColumns) cols.push_back({c.name, c.unit});
+    gs::io::AppendableTable table(f, "/series", cols, 64);
+    const int n = 50 * events + 20;
+    for (int k = 0; k < n; ++k) {
+      const int phase = k % 50;
+      // Pulse: 0 at phase 10, rising 0.4 per sample to 2 at phase 15, back to 0 at phase 20.
+      double p = 0;
+      if (phase > 10 && phase < 20 && k < 50 * events) p = 2.0 - 0.4 * std::abs(phase - 15);
+      if (k == nan_at) p = std::nan("");
+      std::vector<double> row(cols.size(), 0.0);
+      row[0] = k * dt;
+      row[8] = p;
+      table.append(row.data());
+    }
+    table.flush();
+  });
+}
+
+class AnalysisCli : public ScratchDir {};
+
+TEST_F(AnalysisCli, EventsFindsEveryPulseWithItsAnalyticSize) {
+  const double dt = 0.01;
+  write_pulse_series(path("s.h5"), 7, dt);
+  const auto r = run_tool("gs-events", "-q -i " + path("s.h5") + " -o " + path("c.h5") +
+                                           " --threshold 1 --chunk 7", path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto c = gs::seismic::load_catalog(path("c.h5"));
+  ASSERT_EQ(c.count(), 7u);
+  // Above Udot_c = 1 the pulse is a triangle of half-width 2.5 samples and height 1:
+  // T = 5 dt, S = ½·T·1 = 2.5 dt, onset at phase 12.5.
+  for (std::size_t i = 0; i < c.count(); ++i) {
+    EXPECT_NEAR(c.duration[i], 5 * dt, 1e-12);
+    EXPECT_NEAR(c.size[i], 2.5 * dt, 1e-12);
+    EXPECT_NEAR(c.onset[i], (50.0 * i + 12.5) * dt, 1e-9);
+    EXPECT_DOUBLE_EQ(c.peak[i], 2.0);
+  }
+}
+
+TEST_F(AnalysisCli, ShuffleKeepsTheSizesAndIsSeeded) {
+  write_pulse_series(path("s.h5"), 5, 0.01);
+  ASSERT_EQ(run_tool("gs-events", "-q -i " + path("s.h5") + " -o " + path("c.h5") + " --threshold 0.5", path("")).exit_code, 0);
+  for (const char* name : {"a.h5", "b.h5"}) {
+    const auto r = run_tool("gs-shuffle", "-q -i " + path("c.h5") + " -o " + path(name) + " -k 3 --seed 9", path(""));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const auto a = gs::seismic::load_shuffles(path("a.h5"));
+  const auto b = gs::seismic::load_shuffles(path("b.h5"));
+  ASSERT_EQ(a.size(), 3u);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].size, b[k].size);
+    EXPECT_EQ(a[k].onset, b[k].onset);
+  }
+}
+
+// Bad input: one line naming the problem, the documented exit code, and no output file.
+struct BadInput {
+  const char* name;
+  const char* tool;
+  const char* args;  // {d} is the scratch directory
+  int exit_code;
+  const char* message;
+};
+
+class BadInputs : public ScratchDir, public ::testing::WithParamInterface<BadInput> {};
+
+std::string expand(std::string s, const std::string& dir) {
+  for (auto p = s.find("{d}"); p != std::string::npos; p = s.find("{d}")) s.replace(p, 3, dir);
+  return s;
+}
+
+TEST_P(BadInputs, FailLoudlyAndLeaveNoOutput) {
+  const auto& c = GetParam();
+  write_pulse_series(path("s.h5"), 3, 0.01);
+  write_pulse_series(path("nan.h5"), 3, 0.01, 60);
+  std::ofstream(path("text.h5")) << "plain text\n";
+  std::ofstream(path("unknown.toml")) << "threshold = 1\nthreshhold = 2\n";
+  std::ofstream(path("badtype.toml")) << "threshold = \"high\"\n";
+  const auto r = run_tool(c.tool, expand(c.args, path("")), path(""));
+  EXPECT_EQ(r.exit_code, c.exit_code) << r.err;
+  EXPECT_TRUE(is_one_line_error(r, c.tool)) << r.err;
+  EXPECT_NE(r.err.find(expand(c.message, path(""))), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(path("out.h5")));
+  EXPECT_FALSE(std::filesystem::exists(path("out.h5.partial")));
+}
+
+const BadInput kBadInputs[] = {
+    {"missing_input", "gs-events", "-i {d}/none.h5 -o {d}/out.h5", 2, "none.h5: no such file"},
+    {"not_hdf5", "gs-events", "-i {d}/text.h5 -o {d}/out.h5", 2, "not an HDF5 file"},
+    {"wrong_schema", "gs-shuffle", "-i {d}/s.h5 -o {d}/out.h5", 2, "is a granseis.series file, expected granseis.catalog"},
+    {"nan_in_series", "gs-events", "-i {d}/nan.h5 -o {d}/out.h5", 2, "sample 60"},
+    {"negative_threshold", "gs-events", "-i {d}/s.h5 -o {d}/out.h5 --threshold -1", 1, "--threshold"},
+    {"nan_threshold", "gs-events", "-i {d}/s.h5 -o {d}/out.h5 --threshold nan", 1, "must be finite"},
+    {"unknown_config_key", "gs-events", "-i {d}/s.h5 -o {d}/out.h5 --config {d}/unknown.toml", 1, "unknown config key 'threshhold'"},
+    {"wrong_type_in_config", "gs-events", "-i {d}/s.h5 -o {d}/out.h5 --config {d}/badtype.toml", 1, "threshold"},
+    {"unknown_flag", "gs-shuffle", "-i {d}/s.h5 -o {d}/out.h5 --frobnicate", 1, "frobnicate"},
+    {"zero_shuffles", "gs-shuffle", "-i {d}/s.h5 -o {d}/out.h5 -k 0", 1, "--count"},
+    {"info_missing", "gs-info", "{d}/none.h5", 2, "no such file"},
+};
+INSTANTIATE_TEST_SUITE_P(Tools, BadInputs, ::testing::ValuesIn(kBadInputs),
+                         [](const auto& p) { return std::string(p.param.name); });
+
+}  // namespace
