@@ -1,0 +1,224 @@
+// The contact law: LAMMPS `pair_style granular` with
+//   hertz k_n eta_n0  damping viscoelastic  tangential linear_history k_t x_gammat mu_t
+//   rolling sds k_r gamma_r mu_r
+// restricted to 2D (all vectors in the x-y plane, rotations about +z, counter-clockwise > 0).
+// Paper: "Mechanics of DE", Eqs. (EqForceNormal), (EqDamping) and the F_t, F_r equations.
+// One pure function, called by the pair loop and by disk-wall contacts alike.
+//
+// Geometry (input). i is a disk, j a disk or a wall. n is the unit normal from j to i,
+// delta = R_i + R_j - |x_i - x_j| > 0 the overlap (wall: delta = R_i - distance to the wall),
+// R_eff = R_i R_j/(R_i + R_j) (wall: R_i), m_eff = m_i m_j/(m_i + m_j) (wall: m_i).
+// Kinematics: v = v_i - v_j (wall: v_i - velocity of the wall at the contact point),
+// W = R_i w_i + R_j w_j (wall: R_i w_i), dw = w_i - w_j (wall: w_i - body rotation rate).
+//
+// Normal (signed scalar along +n on i; > 0 repulsive):
+//   a      = sqrt(R_eff delta)
+//   F_ne   = k_n · delta · a                          [= k_n R_eff^1/2 delta^3/2]
+//   eta_n  = eta_n0 · a · m_eff
+//   v_n    = v · n
+//   F_n    = F_ne - eta_n v_n                          (may be < 0 just before separation:
+//                                                       no limit_damping, as in the paper)
+// Tangential (linear_history; xi = history of tangential displacement):
+//   v_t    = v - v_n n - W (e_z x n),      e_z x n = (-n_y, n_x)
+//   F_crit = mu_t |F_n|                                (elastic + damping normal force)
+//   if history is updated this step (every step except the set-up force evaluation):
+//     if |xi·n| k_t > 1e-10 F_crit: xi <- |xi| · P(xi)/|P(xi)|, P(xi) = xi - (xi·n) n
+//                                   (or 0 if |P(xi)| = 0) — rotate onto the current tangent
+//     xi <- xi + v_t dt                                (v_t at the half-step velocities)
+//   eta_t  = x_gammat · eta_n
+//   F_t    = -k_t xi - eta_t v_t
+//   if |F_t| > F_crit:
+//     if |xi| != 0: xi <- -(F_crit F_t/|F_t| + eta_t v_t)/k_t ;  F_t <- F_crit F_t/|F_t|
+//     else:         F_t <- 0
+// Rolling (sds; xi_r = rolling history):
+//   v_r    = R_eff dw (e_z x n)
+//   xi_r: same projection/rescale test (with k_r, F_rcrit) and xi_r <- xi_r + v_r dt
+//   F_r    = -k_r xi_r - gamma_r v_r,  capped at F_rcrit = mu_r |F_n| with the same reset
+// Forces and torques (z components):
+//   F on i = F_n n + F_t,   F on j = -(F on i)
+//   T_i    = -(R_i - delta/2) (n x F_t)_z + R_eff (n x F_r)_z
+//   T_j    = -(R_j - delta/2) (n x F_t)_z - R_eff (n x F_r)_z
+// The tangential lever arm R - delta/2 reaches the midpoint of the overlap, the same point
+// seen from i and from j, so angular momentum is conserved although T_i != -T_j.
+// History convention: the pair is ordered, xi belongs to "i" (the System orders every pair
+// by ascending particle index, so no sign flip is ever needed); when the disks separate
+// (delta <= 0) the caller zeroes the history.
+//
+// DampingMode::stable replaces eta_n, eta_t, gamma_r by min(eta, 1/(safety · dt · w)) with
+// the inverse effective mass w of the damped relative motion (see ContactKinematics);
+// docs/contact-law.md derives and tests it.
+//
+// Units: SI throughout (m, s, kg, N, N m).
+#pragma once
+
+#include <cmath>
+
+#include "dem/material.hpp"
+
+namespace gs::dem {
+
+struct ContactGeometry {
+  double nx = 0, ny = 0;  // unit normal from j (or the wall) to i
+  double delta = 0;       // overlap [m], > 0
+  double r_i = 0;         // radius of i [m]
+  double r_j = 0;         // radius of j [m] (walls: only the lever arm of torque_slide_j)
+  double r_eff = 0;       // effective radius [m]
+};
+
+struct ContactKinematics {
+  double vx = 0, vy = 0;  // relative translational velocity v_i - v_j [m/s]
+  double wsum = 0;        // R_i w_i + R_j w_j [m/s]
+  double wrel = 0;        // w_i - w_j [1/s]
+  double m_eff = 0;       // effective mass [kg]
+  // Inverse effective masses of the damped modes, used only by DampingMode::stable:
+  //   normal      w_n = 1/m_i + 1/m_j
+  //   tangential  w_t = w_n + R_i (R_i - delta/2)/I_i + R_j (R_j - delta/2)/I_j
+  //   rolling     w_r = R_eff^2 (1/I_i + 1/I_j)        (rolling velocity per rolling force)
+  // (walls: the j terms are those of the wall's rigid body, or 0 for a static wall).
+  double inv_mass_n = 0, inv_mass_t = 0, inv_mass_r = 0;
+};
+
+struct ContactHistory {
+  double xt = 0, yt = 0;  // tangential displacement xi [m]
+  double xr = 0, yr = 0;  // rolling displacement xi_r [m]
+};
+
+struct ContactStep {
+  double dt = 0;               // time step [s]
+  bool update_history = true;  // false only for the set-up force evaluation (LAMMPS setupflag)
+  DampingMode damping_mode = DampingMode::exact;
+  double stable_safety = 4.0;
+};
+
+struct ContactForce {
+  double fx = 0, fy = 0;        // force on i [N]; j receives -(fx, fy)
+  double torque_slide_i = 0;    // -(R_i - delta/2) (n x F_t)_z [N m]
+  double torque_slide_j = 0;    // -(R_j - delta/2) (n x F_t)_z [N m]
+  double torque_roll = 0;       // R_eff (n x F_r)_z: + on i, - on j [N m]
+  double fn = 0;                // F_n, signed (> 0 repulsive) [N]
+  double ft_x = 0, ft_y = 0;    // F_t on i [N]
+  double fr_x = 0, fr_y = 0;    // rolling pseudo-force F_r [N]
+  ContactHistory history;       // the updated history
+  bool sliding = false;         // Coulomb cap on F_t was active
+  bool roll_capped = false;     // cap on F_r was active
+
+  double torque_i() const { return torque_slide_i + torque_roll; }
+  double torque_j() const { return torque_slide_j - torque_roll; }
+};
+
+namespace detail {
+// LAMMPS pair_granular.cpp EPSILON: threshold of the "history has a normal component" test.
+constexpr double kFrameEpsilon = 1e-10;
+
+// Rotates the history onto the current tangent and rescales it to its previous length.
+inline void project_history(double& hx, double& hy, double nx, double ny, double k,
+                            double crit) {
+  const double hn = hx * nx + hy * ny;
+  if (std::fabs(hn) * k > kFrameEpsilon * crit) {
+    const double mag = std::sqrt(hx * hx + hy * hy);
+    hx -= hn * nx;
+    hy -= hn * ny;
+    const double prj = std::sqrt(hx * hx + hy * hy);
+    const double scale = prj > 0 ? mag / prj : 0.0;
+    hx *= scale;
+    hy *= scale;
+  }
+}
+
+inline double stable_eta(double eta, double inv_mass, const ContactStep& s) {
+  if (s.damping_mode != DampingMode::stable || inv_mass <= 0) return eta;
+  const double cap = 1.0 / (s.stable_safety * s.dt * inv_mass);
+  return eta < cap ? eta : cap;
+}
+}  // namespace detail
+
+// Evaluates one contact (delta > 0 assumed; the caller tests contact and zeroes history).
+inline ContactForce evaluate_contact(const ContactGeometry& g, const ContactKinematics& k,
+                                     const PairMaterial& p, const ContactHistory& h,
+                                     const ContactStep& s) {
+  ContactForce out;
+  ContactHistory hist = h;
+  const double nx = g.nx, ny = g.ny;
+
+  // Normal.
+  const double vnn = k.vx * nx + k.vy * ny;
+  const double a = std::sqrt(g.delta * g.r_eff);
+  const double fne = p.k_n * g.delta * a;
+  const double eta_n_exact = p.eta_n0 * (a * k.m_eff);
+  const double eta_n = detail::stable_eta(eta_n_exact, k.inv_mass_n, s);
+  const double fntot = fne + (-eta_n * vnn);
+  const double fncrit = std::fabs(fntot);
+
+  // Tangential.
+  const double vtx = k.vx - nx * vnn;
+  const double vty = k.vy - ny * vnn;
+  const double vtrx = vtx + ny * k.wsum;  // v_t - W (e_z x n)
+  const double vtry = vty - nx * k.wsum;
+  const double fscrit = p.mu_t * fncrit;
+  const double eta_t = detail::stable_eta(p.x_gammat * eta_n_exact, k.inv_mass_t, s);
+  if (s.update_history) {
+    detail::project_history(hist.xt, hist.yt, nx, ny, p.k_t, fscrit);
+    hist.xt += vtrx * s.dt;
+    hist.yt += vtry * s.dt;
+  }
+  double fsx = -p.k_t * hist.xt - eta_t * vtrx;
+  double fsy = -p.k_t * hist.yt - eta_t * vtry;
+  const double fs = std::sqrt(fsx * fsx + fsy * fsy);
+  if (fs > fscrit) {
+    out.sliding = true;
+    const double mag = std::sqrt(hist.xt * hist.xt + hist.yt * hist.yt);
+    if (mag != 0.0) {
+      hist.xt = -1.0 / p.k_t * (fscrit * fsx / fs + eta_t * vtrx);
+      hist.yt = -1.0 / p.k_t * (fscrit * fsy / fs + eta_t * vtry);
+      fsx *= fscrit / fs;
+      fsy *= fscrit / fs;
+    } else {
+      fsx = fsy = 0.0;
+    }
+  }
+
+  // Rolling.
+  double frx = 0, fry = 0;
+  if (p.has_rolling()) {
+    const double vrlx = -g.r_eff * (k.wrel * ny);
+    const double vrly = g.r_eff * (k.wrel * nx);
+    const double frcrit = p.mu_r * fncrit;
+    const double gamma_r = detail::stable_eta(p.gamma_r, k.inv_mass_r, s);
+    if (s.update_history) {
+      detail::project_history(hist.xr, hist.yr, nx, ny, p.k_r, frcrit);
+      hist.xr += vrlx * s.dt;
+      hist.yr += vrly * s.dt;
+    }
+    frx = -p.k_r * hist.xr - gamma_r * vrlx;
+    fry = -p.k_r * hist.yr - gamma_r * vrly;
+    const double fr = std::sqrt(frx * frx + fry * fry);
+    if (fr > frcrit) {
+      out.roll_capped = true;
+      const double mag = std::sqrt(hist.xr * hist.xr + hist.yr * hist.yr);
+      if (mag != 0.0) {
+        hist.xr = -1.0 / p.k_r * (frcrit * frx / fr + gamma_r * vrlx);
+        hist.yr = -1.0 / p.k_r * (frcrit * fry / fr + gamma_r * vrly);
+        frx *= frcrit / fr;
+        fry *= frcrit / fr;
+      } else {
+        frx = fry = 0.0;
+      }
+    }
+  }
+
+  out.fx = nx * fntot + fsx;
+  out.fy = ny * fntot + fsy;
+  const double nxft = nx * fsy - ny * fsx;  // (n x F_t)_z
+  out.torque_slide_i = -((g.r_i - 0.5 * g.delta) * nxft);
+  out.torque_slide_j = -((g.r_j - 0.5 * g.delta) * nxft);
+  out.torque_roll = g.r_eff * (nx * fry - ny * frx);
+  out.fn = fntot;
+  out.ft_x = fsx;
+  out.ft_y = fsy;
+  out.fr_x = frx;
+  out.fr_y = fry;
+  out.history = hist;
+  return out;
+}
+
+}  // namespace gs::dem

@@ -1,0 +1,26 @@
+// Time integration: velocity Verlet exactly as LAMMPS `fix nve/sphere` (+ `fix enforce2d`:
+// the motion is planar, rotation about +z only, counter-clockwise positive).
+//
+//   initial:  v += (dt/2)/m · F;   w += ((dt/2)/c)/(R^2 m) · T;   x += dt · v
+//   (forces at the new x with the half-step v, w)
+//   final:    v += (dt/2)/m · F;   w += ((dt/2)/c)/(R^2 m) · T
+// with c = I/(m R^2) the inertia factor (0.4 sphere, 0.5 disc); the arithmetic is grouped as
+// LAMMPS groups it, so two-body trajectories agree to round-off. Rigid bodies use the same
+// scheme with their own M, I (no R), the angle advancing with the half-step Omega.
+// Kernels: no allocation, no I/O, no throwing; NaN and escapes are detected by the System.
+#pragma once
+
+#include "dem/state.hpp"
+#include "dem/walls.hpp"
+
+namespace gs::dem {
+
+void initial_integrate(Particles& p, double dt, double inertia_factor);
+void final_integrate(Particles& p, double dt, double inertia_factor);
+void initial_integrate(RigidBody& b, double dt);
+void final_integrate(RigidBody& b, double dt);
+
+// Maps every x into [x0, x0 + L) (periodic seam).
+void wrap_periodic_x(Particles& p, double x0, double length);
+
+}  // namespace gs::dem

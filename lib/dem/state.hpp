@@ -1,0 +1,59 @@
+// Particle state of the 2D DEM: structure of arrays, double precision, SI units.
+//
+// Index i of every array is one disk. Indices are stable for the lifetime of a System: the
+// library never reorders, inserts or removes particles behind the caller's back, so
+// `x[i]` after a million steps is the same grain as `x[i]` at set-up. `id` is a separate
+// 64-bit label the IO layer writes (default: the index); contact history is keyed by index.
+//
+// Mass and inertia convention (lammps-granular-notes.md, "Mass and inertia in 2D"):
+// LAMMPS `atom_style sphere` + `dimension 2` + `set density rho` gives every disk the mass of a
+// *sphere*, m = 4/3·pi·R^3·rho, and `fix nve/sphere` integrates it with the inertia of a
+// sphere, I = 0.4·m·R^2 (`InertiaConvention::sphere`, the default); `fix nve/sphere disc`
+// uses I = 0.5·m·R^2 (`InertiaConvention::disc`). The mass is always the sphere mass: with the
+// paper's SI values a disc mass pi·R^2·rho would make a grain (0.49 kg) heavier than the
+// slider (0.085 kg).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gs::dem {
+
+enum class InertiaConvention { sphere, disc };
+
+// "sphere" / "disc": the strings the IO layer writes and reads back.
+const char* to_string(InertiaConvention c);
+InertiaConvention inertia_convention_from_string(const std::string& s);  // throws InputError
+
+// I / (m R^2): 0.4 for a sphere, 0.5 for a disc.
+constexpr double inertia_factor(InertiaConvention c) {
+  return c == InertiaConvention::sphere ? 0.4 : 0.5;
+}
+
+// m = 4/3·pi·R^3·rho [kg] (radius [m], density [kg/m^3]); the LAMMPS `set density` mass.
+double sphere_mass(double radius, double density);
+
+struct Particles {
+  // Kinematics. Positions of periodic particles are kept in [x0, x0 + L) after every step.
+  std::vector<double> x, y;         // centre [m]
+  std::vector<double> vx, vy;       // velocity [m/s]
+  std::vector<double> omega;        // angular velocity about +z [rad/s], > 0 counter-clockwise
+  // Force and torque of the last force evaluation (contacts + gravity) [N], [N m].
+  std::vector<double> fx, fy, torque;
+  // Constants.
+  std::vector<double> radius;       // [m]
+  std::vector<double> mass;         // [kg]
+  std::vector<double> inertia;      // [kg m^2], = inertia_factor · m · R^2
+  std::vector<std::int32_t> type;   // material type, selects the pair material (System)
+  std::vector<std::int64_t> id;     // stable label for files; default = index
+
+  std::size_t size() const { return x.size(); }
+  void reserve(std::size_t n);
+  // Appends one disk at rest; returns its index.
+  std::size_t add(double x, double y, double radius, double mass, double inertia,
+                  std::int32_t type, std::int64_t id);
+};
+
+}  // namespace gs::dem
