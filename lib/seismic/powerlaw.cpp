@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "seismic/stats_rng.hpp"
+#include "seismic/random.hpp"
 #include "seismic/stats_select.hpp"
 
 namespace gs::seismic {
@@ -183,7 +183,7 @@ PowerLawFit fit_power_law_mle(const std::vector<double>& sizes, const PowerLawOp
   f.candidates = candidates.size();
   f.beta_error_asymptotic = (best.beta - 1.0) / std::sqrt(best.n_tail);
 
-  StatsRng rng(o.seed);
+  Rng rng(o.seed);
   std::vector<double> w(u.value.size());
   std::vector<double> log_x;
   const std::uint64_t n = sorted.size();

@@ -18,8 +18,8 @@
 // Uncertainty: a non-parametric bootstrap (CSN §3.3) of `bootstrap` resamples, each redoing
 // the x_min scan over the same candidate values; beta.error is the sample standard deviation
 // of the bootstrap betâ's, log10_x_min_error that of log10 x_min. A resample is drawn as
-// multiplicities of the sorted distinct values (O(n), no re-sort), with StatsRng(seed), so
-// results are identical on every platform. beta_error_asymptotic = (betâ − 1)/sqrt(n_tail)
+// multiplicities of the sorted distinct values (O(n), no re-sort), with Rng(seed) of random.hpp, so
+// resamples are identical on every platform. beta_error_asymptotic = (betâ − 1)/sqrt(n_tail)
 // (CSN eq. 3.2) is returned as well. With options.x_min set, the scan is skipped and the
 // bootstrap keeps x_min fixed (then log10_x_min_error = 0).
 //

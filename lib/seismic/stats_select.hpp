@@ -11,12 +11,10 @@
 // replica has no predecessor: tau and tau_w are NaN there, so nothing is ever paired across a
 // replica seam.
 //
-// validate_catalog() checks what every statistic relies on and throws gs::InputError with the
-// row that fails: equal column lengths (peak may be empty), finite onsets and durations,
-// durations ≥ 0, sizes finite and > 0, onsets non-decreasing within a replica, replicas
-// contiguous (an id never comes back after another one). An empty `replica` column means a
-// single replica. select_events() validates, then throws gs::InputError if the catalog is
-// empty or no event exceeds S_c.
+// select_events() validates the catalog (Catalog::validate: equal column lengths, finite
+// values, onsets non-decreasing within a replica, contiguous replicas), then throws
+// gs::InputError if it is empty, if S_c is NaN, if no event exceeds S_c, or if a selected
+// size is not > 0 (log-scale statistics need S > 0; choose S_c >= 0).
 #pragma once
 
 #include <cstddef>
@@ -37,8 +35,6 @@ struct Selection {
 
   std::size_t count() const { return row.size(); }
 };
-
-void validate_catalog(const Catalog& c);
 
 Selection select_events(const Catalog& c, double s_c);
 
