@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -46,47 +47,64 @@ TEST(Events, TriangularPulseExactSizeWithInterpolatedCrossings) {
   EXPECT_FALSE(ev[0].censored());
 }
 
-TEST(Events, OneSampleEvent) {
-  const auto ev = detect({0, 2, 0}, 1.0);  // crossings at 0.5 and 1.5
-  ASSERT_EQ(ev.size(), 1u);
-  EXPECT_DOUBLE_EQ(ev[0].onset, 0.5);
-  EXPECT_DOUBLE_EQ(ev[0].duration, 1.0);
-  EXPECT_DOUBLE_EQ(ev[0].size, 0.5);
-  EXPECT_EQ(ev[0].first_sample, 1u);
-  EXPECT_EQ(ev[0].last_sample, 1u);
+// Hand-built series on the unit grid t = 0, 1, 2, ... with their exact events.
+struct Expected {
+  double onset, duration, size;
+  bool left, right;
+};
+struct Case {
+  const char* name;
+  std::vector<double> u;
+  double threshold;
+  std::vector<Expected> events;
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+class HandBuilt : public ::testing::TestWithParam<Case> {};
+
+TEST_P(HandBuilt, GivesTheExactEvents) {
+  const Case& c = GetParam();
+  const auto ev = detect(c.u, c.threshold);
+  ASSERT_EQ(ev.size(), c.events.size());
+  for (std::size_t i = 0; i < ev.size(); ++i) {
+    EXPECT_NEAR(ev[i].onset, c.events[i].onset, 1e-15) << "event " << i;
+    EXPECT_NEAR(ev[i].duration, c.events[i].duration, 1e-15) << "event " << i;
+    EXPECT_NEAR(ev[i].size, c.events[i].size, 1e-15) << "event " << i;
+    EXPECT_EQ(ev[i].left_censored, c.events[i].left) << "event " << i;
+    EXPECT_EQ(ev[i].right_censored, c.events[i].right) << "event " << i;
+  }
 }
 
-TEST(Events, SamplesAtThresholdAreOutsideButBoundTheEvent) {
-  const auto ev = detect({1, 2, 1, 1, 1}, 1.0);
-  ASSERT_EQ(ev.size(), 1u);
-  EXPECT_DOUBLE_EQ(ev[0].onset, 0.0);
-  EXPECT_DOUBLE_EQ(ev[0].duration, 2.0);
-  EXPECT_DOUBLE_EQ(ev[0].size, 1.0);
-  EXPECT_FALSE(ev[0].censored());
-}
+INSTANTIATE_TEST_SUITE_P(
+    Events, HandBuilt,
+    ::testing::Values(
+        // One sample above c = 1: crossings at 0.5 and 1.5, a triangle of height 1.
+        Case{"one_sample", {0, 2, 0}, 1.0, {{0.5, 1.0, 0.5, false, false}}},
+        // Samples exactly at the threshold are outside the event but bound it.
+        Case{"at_threshold", {1, 2, 1, 1, 1}, 1.0, {{0.0, 2.0, 1.0, false, false}}},
+        // Starts inside: onset t_0, left-censored; ends at 1 + 2/3.
+        Case{"starts_inside", {3, 3, 0, 0, 2, 0}, 1.0,
+             {{0.0, 5.0 / 3.0, 2.0 + 2.0 / 3.0, true, false}, {3.5, 1.0, 0.5, false, false}}},
+        // Ends inside: onset 4/3, ends at the last sample, right-censored.
+        Case{"ends_inside", {0, 0, 3, 3}, 1.0, {{4.0 / 3.0, 5.0 / 3.0, 2.0 + 2.0 / 3.0, false, true}}},
+        // A single sample, above: one event, censored on both sides, of zero length.
+        Case{"single_sample_above", {5}, 1.0, {{0.0, 0.0, 0.0, true, true}}},
+        // Two events touching at one sample exactly at the threshold (e = −1, 2, 0, 2, −1).
+        Case{"two_events", {0, 3, 1, 3, 0}, 1.0,
+             {{1.0 / 3.0, 5.0 / 3.0, 5.0 / 3.0, false, false},
+              {2.0, 5.0 / 3.0, 5.0 / 3.0, false, false}}},
+        Case{"never_crossed", {0.5, 1.0, 0.9}, 1.0, {}},
+        Case{"empty", {}, 1.0, {}}),
+    [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
 
-TEST(Events, SeriesStartingInsideAnEventIsLeftCensored) {
-  const auto ev = detect({3, 3, 0, 0, 2, 0}, 1.0);
-  ASSERT_EQ(ev.size(), 2u);
-  EXPECT_TRUE(ev[0].left_censored);
-  EXPECT_FALSE(ev[0].right_censored);
-  EXPECT_DOUBLE_EQ(ev[0].onset, 0.0);
-  EXPECT_NEAR(ev[0].duration, 1.0 + 2.0 / 3.0, 1e-15);
-  EXPECT_NEAR(ev[0].size, 2.0 + 0.5 * 2.0 * (2.0 / 3.0), 1e-15);
-  const Catalog cat = to_catalog(ev);  // drops the censored one
+TEST(Events, CensoredEventsAreDroppedFromTheCatalogByDefault) {
+  const auto ev = detect({3, 3, 0, 0, 2, 0, 0, 3}, 1.0);
+  ASSERT_EQ(ev.size(), 3u);
+  const Catalog cat = to_catalog(ev);
   ASSERT_EQ(cat.count(), 1u);
   EXPECT_DOUBLE_EQ(cat.onset[0], 3.5);
-  EXPECT_EQ(to_catalog(ev, 0, true).count(), 2u);
-}
-
-TEST(Events, SeriesEndingInsideAnEventIsRightCensored) {
-  const auto ev = detect({0, 0, 3, 3}, 1.0);
-  ASSERT_EQ(ev.size(), 1u);
-  EXPECT_TRUE(ev[0].right_censored);
-  EXPECT_NEAR(ev[0].onset, 1.0 + 1.0 / 3.0, 1e-15);
-  EXPECT_NEAR(ev[0].duration, 3.0 - (1.0 + 1.0 / 3.0), 1e-15);
-  EXPECT_NEAR(ev[0].size, 0.5 * 2.0 * (2.0 / 3.0) + 2.0, 1e-15);
-  EXPECT_EQ(to_catalog(ev).count(), 0u);
+  EXPECT_EQ(to_catalog(ev, 0, true).count(), 3u);
 }
 
 TEST(Events, ThresholdNeverCrossed) {
