@@ -197,7 +197,7 @@ PowerLawFit fit_power_law_mle(const std::vector<double>& sizes, const PowerLawOp
     log_x.push_back(r.log_x_min / std::log(10.0));
   }
   f.beta.error = sample_sd(f.bootstrap_beta);
-  f.log10_x_min_error = sample_sd(log_x);
+  f.log10_x_min_error = o.x_min ? 0.0 : sample_sd(log_x);
   return f;
 }
 
