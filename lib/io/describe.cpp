@@ -20,12 +20,13 @@ std::string attr_text(const File& f, const std::string& obj, const std::string& 
     s << std::setprecision(10) << f.attr_double(obj, a);
     v = s.str();
   }
-  if (f.has_attr(obj, a + ".unit")) v += " " + f.attr_string(obj, a + ".unit");
+  if (f.has_attr(obj, a + ".unit")) v += " [" + f.attr_string(obj, a + ".unit") + "]";
   if (v.size() > 100) v = v.substr(0, 97) + "...";
   return v;
 }
 
 void walk(const File& f, const std::string& group, std::ostream& out) {
+  if (group == "/provenance") return;  // printed in full above
   for (const auto& a : f.attrs(group)) {
     if (a.size() > 5 && a.compare(a.size() - 5, 5, ".unit") == 0) continue;
     out << "  " << (group == "/" ? "" : group) << " @" << a << " = " << attr_text(f, group, a) << "\n";

@@ -73,6 +73,47 @@ TEST_F(AnalysisCli, ShuffleKeepsTheSizesAndIsSeeded) {
   }
 }
 
+TEST_F(AnalysisCli, SpectrumOfASineForcePeaksAtItsFrequency) {
+  const double dt = 1e-3, f0 = 5.0;  // the paper's fast-driving peak is near 5 Hz
+  gs::io::Provenance prov = gs::io::Provenance::begin("test", 0, nullptr);
+  gs::io::write_output(path("s.h5"), gs::io::kSeriesSchema, prov, [&](gs::io::File& f) {
+    std::vector<gs::io::AppendableTable::Column> cols;
+    for (const auto& c : gs::io::kSeriesColumns) cols.push_back({c.name, c.unit});
+    gs::io::AppendableTable table(f, "/series", cols, 1024);
+    for (int k = 0; k < 40000; ++k) {
+      std::vector<double> row(cols.size(), 0.0);
+      row[0] = k * dt;
+      row[1] = 0.3 + 0.1 * std::sin(2 * M_PI * f0 * k * dt);
+      table.append(row.data());
+    }
+    table.flush();
+  });
+  const auto r = run_tool("gs-spectrum", "-q -i " + path("s.h5") + " -o " + path("p.h5") +
+                                             " --segment 8192 --table " + path("p.txt"), path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto f = gs::io::File::open(path("p.h5"), gs::io::Mode::read);
+  // Frequency resolution 1/(8192 dt) = 0.12 Hz; parabolic refinement does better.
+  EXPECT_NEAR(f.attr_double("/fit", "peak_frequency"), f0, 0.03);
+  EXPECT_EQ(f.unit("/psd/density"), "(N)^2/Hz");
+  EXPECT_TRUE(std::filesystem::exists(path("p.txt")));
+}
+
+TEST_F(AnalysisCli, SynthRecordsTheEtasGenealogy) {
+  const auto r = run_tool("gs-synth", "-q --model etas --t-end 200 --seed 3 -o " + path("e.h5"), path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto f = gs::io::File::open(path("e.h5"), gs::io::Mode::read);
+  const auto n = static_cast<long long>(f.shape("/events/size")[0]);
+  const auto parent = f.read_int64("/truth/parent", n);
+  // Every parent precedes its child; there is background (parent -1) and triggering.
+  std::size_t background = 0;
+  for (long long i = 0; i < n; ++i) {
+    EXPECT_LT(parent[i], i);
+    background += parent[i] < 0;
+  }
+  EXPECT_GT(background, 0u);
+  EXPECT_LT(background, static_cast<std::size_t>(n));
+}
+
 // Bad input: one line naming the problem, the documented exit code, and no output file.
 struct BadInput {
   const char* name;
@@ -116,6 +157,11 @@ const BadInput kBadInputs[] = {
     {"unknown_flag", "gs-shuffle", "-i {d}/s.h5 -o {d}/out.h5 --frobnicate", 1, "frobnicate"},
     {"zero_shuffles", "gs-shuffle", "-i {d}/s.h5 -o {d}/out.h5 -k 0", 1, "--count"},
     {"info_missing", "gs-info", "{d}/none.h5", 2, "no such file"},
+    {"spectrum_nan", "gs-spectrum", "-i {d}/nan.h5 -o {d}/out.h5 --column power", 2, "sample 60 is not finite"},
+    {"spectrum_bad_band", "gs-spectrum", "-i {d}/s.h5 -o {d}/out.h5 --band-lo 10 --band-hi 1", 1, "--band-hi must exceed"},
+    {"spectrum_bad_column", "gs-spectrum", "-i {d}/s.h5 -o {d}/out.h5 --column nope", 2, "/series/nope: missing dataset"},
+    {"synth_bad_beta", "gs-synth", "-o {d}/out.h5 --beta 0.5", 1, "--beta"},
+    {"synth_bad_cutoffs", "gs-synth", "-o {d}/out.h5 --s-min 1 --s-max 0.5", 1, "--s-max must exceed"},
 };
 INSTANTIATE_TEST_SUITE_P(Tools, BadInputs, ::testing::ValuesIn(kBadInputs),
                          [](const auto& p) { return std::string(p.param.name); });

@@ -1,0 +1,49 @@
+#include "io/table.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "io/atomic_output.hpp"
+
+namespace gs::io {
+
+void write_tables(const std::string& path, const std::vector<TableBlock>& blocks) {
+  make_parent_dirs(path);
+  const std::string partial = partial_path(path);
+  {
+    std::ofstream out(partial);
+    if (!out) throw IoError(partial + ": cannot create table file");
+    bool first = true;
+    for (const auto& b : blocks) {
+      if (!first) out << "\n\n";
+      first = false;
+      std::size_t rows = b.columns.empty() ? 0 : b.columns.front().values.size();
+      for (const auto& c : b.columns) {
+        if (c.values.size() != rows) throw IoError(path + ": table '" + b.title + "' has ragged columns");
+      }
+      out << "# " << b.title << "\n# columns:";
+      for (const auto& c : b.columns) out << " " << c.name << " [" << c.unit << "]";
+      out << "\n";
+      char buf[32];
+      for (std::size_t r = 0; r < rows; ++r) {
+        for (std::size_t k = 0; k < b.columns.size(); ++k) {
+          const double v = b.columns[k].values[r];
+          if (std::isnan(v)) std::snprintf(buf, sizeof buf, "nan");
+          else std::snprintf(buf, sizeof buf, "%.10g", v);
+          out << (k ? " " : "") << buf;
+        }
+        out << "\n";
+      }
+    }
+    out.flush();
+    if (!out) {
+      std::remove(partial.c_str());
+      throw IoError(partial + ": write failed (disk full?)");
+    }
+  }
+  durable_rename(partial, path);
+}
+
+}  // namespace gs::io
