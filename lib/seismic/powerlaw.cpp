@@ -183,18 +183,31 @@ PowerLawFit fit_power_law_mle(const std::vector<double>& sizes, const PowerLawOp
   f.candidates = candidates.size();
   f.beta_error_asymptotic = (best.beta - 1.0) / std::sqrt(best.n_tail);
 
-  Rng rng(o.seed);
-  std::vector<double> w(u.value.size());
-  std::vector<double> log_x;
+  // Resample b uses its own Rng(derive_seed(seed, b)), so the result does not depend on the
+  // number of threads or their scheduling.
   const std::uint64_t n = sorted.size();
+  const auto n_boot = static_cast<long>(o.bootstrap);
+  std::vector<double> beta_b(o.bootstrap, kNaN), log_x_b(o.bootstrap, kNaN);
+#pragma omp parallel
+  {
+    std::vector<double> w(u.value.size());
+#pragma omp for schedule(dynamic)
+    for (long b = 0; b < n_boot; ++b) {
+      Rng rng(derive_seed(o.seed, static_cast<std::uint64_t>(b)));
+      std::fill(w.begin(), w.end(), 0.0);
+      for (std::uint64_t i = 0; i < n; ++i) w[u.of_sorted[rng.below(n)]] += 1;
+      const ScanResult r = scan(u, w, candidates, o);
+      if (!r.ok) continue;
+      beta_b[static_cast<std::size_t>(b)] = r.beta;
+      log_x_b[static_cast<std::size_t>(b)] = r.log_x_min;
+    }
+  }
+  std::vector<double> log_x;
   for (std::size_t b = 0; b < o.bootstrap; ++b) {
-    std::fill(w.begin(), w.end(), 0.0);
-    for (std::uint64_t i = 0; i < n; ++i) w[u.of_sorted[rng.below(n)]] += 1;
-    const ScanResult r = scan(u, w, candidates, o);
-    if (!r.ok) continue;
-    f.bootstrap_beta.push_back(r.beta);
-    f.bootstrap_x_min.push_back(std::exp(r.log_x_min));
-    log_x.push_back(r.log_x_min / std::log(10.0));
+    if (std::isnan(beta_b[b])) continue;
+    f.bootstrap_beta.push_back(beta_b[b]);
+    f.bootstrap_x_min.push_back(std::exp(log_x_b[b]));
+    log_x.push_back(log_x_b[b] / std::log(10.0));
   }
   f.beta.error = sample_sd(f.bootstrap_beta);
   f.log10_x_min_error = o.x_min ? 0.0 : sample_sd(log_x);
