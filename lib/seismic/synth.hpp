@@ -48,10 +48,10 @@
 #include <vector>
 
 #include "seismic/catalog.hpp"
+#include "seismic/random.hpp"
 
 namespace gs::seismic {
 
-class Rng;
 
 struct SizeLaw {
   double beta = 1.5;
