@@ -91,11 +91,17 @@ class NeighborList {
   // Build reference.
   std::vector<double> xb_, yb_;
   std::vector<double> body_xb_, body_yb_, body_tb_, body_extent_;
+  // Cell grid of the last build.
+  int ncx_ = 1, ncy_ = 1;
+  double cell_w_ = 1, cell_h_ = 1;
+  int cell_x(double x) const;
+  int cell_y(double y) const;
   // Scratch (capacity reused across builds).
-  std::vector<std::int32_t> cell_head_, cell_next_;
-  struct Carry { std::uint64_t key; ContactHistory h; };
-  std::vector<Carry> carry_;
-  std::vector<std::int32_t> order_;
+  std::vector<std::int32_t> cell_head_, cell_next_, tmp_, count_;
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::int32_t> old_i_, old_j_;
+  std::vector<ContactHistory> old_h_;
+  std::vector<std::uint8_t> old_touch_;
 };
 
 }  // namespace gs::dem

@@ -35,6 +35,7 @@
 
 #include "dem/contact_law.hpp"
 #include "dem/material.hpp"
+#include "dem/neighbor.hpp"
 #include "dem/state.hpp"
 #include "dem/walls.hpp"
 
@@ -68,8 +69,6 @@ struct ContactRecord {
   std::int64_t a = 0, b = 0;
   ContactHistory history;
 };
-
-class NeighborList;  // neighbor.hpp
 
 class System {
  public:
@@ -133,8 +132,10 @@ class System {
 
  private:
   void compute_forces(bool update_history);
+  void update_wall_lab();
   void check_state() const;
   void validate() const;
+  void apply_pending_history();
 
   Box box_;
   SystemConfig cfg_;
@@ -146,6 +147,8 @@ class System {
   std::vector<RigidBody> bodies_;
   std::vector<ContactRecord> pending_history_;
   std::unique_ptr<NeighborList> nl_;
+  std::vector<WallLab> wall_lab_;
+  double max_overlap_ratio_ = 0;
   double time_ = 0;
   std::int64_t step_ = 0;
   bool ready_ = false;

@@ -1,0 +1,641 @@
+#include "dem/system.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "dem/integrator.hpp"
+
+namespace gs::dem {
+
+namespace {
+
+double sq(double v) { return v * v; }
+
+std::string describe_particle(const Particles& p, std::size_t i) {
+  std::ostringstream os;
+  os << "particle " << p.id[i] << " (index " << i << ")";
+  return os.str();
+}
+
+// Contact of a disk (centre px, py in the element's image, radius R) with a wall element.
+// On contact returns true with the unit normal (wall -> disk) and the overlap.
+bool wall_contact(const WallLab& w, double px, double py, double R, double& nx, double& ny,
+                  double& delta) {
+  switch (w.kind) {
+    case WallKind::line: {
+      const double s = (px - w.x0) * w.x1 + (py - w.y0) * w.y1;
+      const double d = std::fabs(s);
+      if (d >= R || d == 0) return false;
+      nx = s > 0 ? w.x1 : -w.x1;
+      ny = s > 0 ? w.y1 : -w.y1;
+      delta = R - d;
+      return true;
+    }
+    case WallKind::segment: {
+      const double ex = w.x1 - w.x0, ey = w.y1 - w.y0;
+      const double t = ((px - w.x0) * ex + (py - w.y0) * ey) / (ex * ex + ey * ey);
+      if (!(t > 0 && t < 1)) return false;
+      const double dxv = px - (w.x0 + t * ex), dyv = py - (w.y0 + t * ey);
+      const double rsq = dxv * dxv + dyv * dyv;
+      if (rsq >= R * R || rsq == 0) return false;
+      const double r = std::sqrt(rsq);
+      nx = dxv / r;
+      ny = dyv / r;
+      delta = R - r;
+      return true;
+    }
+    case WallKind::vertex: {
+      const double dxv = px - w.x0, dyv = py - w.y0;
+      if (dxv * w.x1 + dyv * w.y1 > 0 || dxv * w.x2 + dyv * w.y2 > 0) return false;
+      const double rsq = dxv * dxv + dyv * dyv;
+      if (rsq >= R * R || rsq == 0) return false;
+      const double r = std::sqrt(rsq);
+      nx = dxv / r;
+      ny = dyv / r;
+      delta = R - r;
+      return true;
+    }
+    case WallKind::arc: {
+      const double dxv = px - w.x0, dyv = py - w.y0;
+      const double d = std::sqrt(dxv * dxv + dyv * dyv);
+      if (d == 0 || d > w.r) return false;
+      if (dxv * w.mx + dyv * w.my < w.cos_half * d) return false;  // outside angular range
+      const double del = R + d - w.r;
+      if (del <= 0) return false;
+      nx = -dxv / d;
+      ny = -dyv / d;
+      delta = del;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+System::System(const Box& box, const SystemConfig& cfg)
+    : box_(box), cfg_(cfg), nl_(std::make_unique<NeighborList>()) {}
+System::~System() = default;
+System::System(System&&) noexcept = default;
+System& System::operator=(System&&) noexcept = default;
+
+std::size_t System::add_particle(double x, double y, double radius, double density, int type,
+                                 double vx, double vy, double omega) {
+  return add_particle_with_mass(x, y, radius, sphere_mass(radius, density), type, vx, vy, omega);
+}
+
+std::size_t System::add_particle_with_mass(double x, double y, double radius, double mass,
+                                           int type, double vx, double vy, double omega) {
+  const double inertia = inertia_factor(cfg_.inertia) * mass * radius * radius;
+  const std::size_t i =
+      p_.add(x, y, radius, mass, inertia, type, static_cast<std::int64_t>(p_.size()));
+  p_.vx[i] = vx;
+  p_.vy[i] = vy;
+  p_.omega[i] = omega;
+  ready_ = false;
+  return i;
+}
+
+int System::add_material(const PairMaterial& m) {
+  materials_.push_back(m);
+  ready_ = false;
+  return static_cast<int>(materials_.size() - 1);
+}
+
+void System::set_pair_material(int ti, int tj, int material) {
+  if (ti < 0 || tj < 0) throw UsageError("set_pair_material: negative particle type");
+  const int nt = std::max({ntypes_, ti + 1, tj + 1});
+  if (nt != ntypes_) {
+    std::vector<int> t(static_cast<std::size_t>(nt * nt), -1);
+    for (int a = 0; a < ntypes_; ++a)
+      for (int b = 0; b < ntypes_; ++b)
+        t[static_cast<std::size_t>(a * nt + b)] = type_material_[static_cast<std::size_t>(a * ntypes_ + b)];
+    type_material_.swap(t);
+    ntypes_ = nt;
+  }
+  type_material_[static_cast<std::size_t>(ti * ntypes_ + tj)] = material;
+  type_material_[static_cast<std::size_t>(tj * ntypes_ + ti)] = material;
+  ready_ = false;
+}
+
+int System::pair_material(int ti, int tj) const {
+  if (ti < 0 || tj < 0 || ti >= ntypes_ || tj >= ntypes_) return -1;
+  return type_material_[static_cast<std::size_t>(ti * ntypes_ + tj)];
+}
+
+int System::add_body(const RigidBody& b) {
+  bodies_.push_back(b);
+  ready_ = false;
+  return static_cast<int>(bodies_.size() - 1);
+}
+
+void System::set_dt(double dt) {
+  if (!(std::isfinite(dt) && dt > 0)) throw UsageError("dt must be finite and > 0");
+  cfg_.dt = dt;
+}
+
+void System::validate() const {
+  if (!(std::isfinite(cfg_.dt) && cfg_.dt > 0))
+    throw UsageError("dem: dt = " + std::to_string(cfg_.dt) + " (must be finite and > 0)");
+  if (!(box_.length > 0 && box_.y_hi > box_.y_lo))
+    throw UsageError("dem: box must have length > 0 and y_hi > y_lo");
+  if (!(std::isfinite(cfg_.gravity_x) && std::isfinite(cfg_.gravity_y)))
+    throw UsageError("dem: gravity must be finite");
+  if (!(cfg_.skin >= 0)) throw UsageError("dem: skin must be >= 0");
+  if (!(cfg_.max_overlap_fraction > 0)) throw UsageError("dem: max_overlap_fraction must be > 0");
+  cfg_.law.validate();
+  for (std::size_t m = 0; m < materials_.size(); ++m)
+    materials_[m].validate("dem: material " + std::to_string(m));
+  double rmax = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const std::string who = "dem: " + describe_particle(p_, i);
+    if (!(p_.radius[i] > 0 && std::isfinite(p_.radius[i]))) throw UsageError(who + ": radius must be > 0");
+    if (!(p_.mass[i] > 0 && std::isfinite(p_.mass[i]))) throw UsageError(who + ": mass must be > 0");
+    if (p_.type[i] < 0 || p_.type[i] >= ntypes_)
+      throw UsageError(who + ": type " + std::to_string(p_.type[i]) + " has no pair material");
+    if (!(std::isfinite(p_.x[i]) && std::isfinite(p_.y[i]) && std::isfinite(p_.vx[i]) &&
+          std::isfinite(p_.vy[i]) && std::isfinite(p_.omega[i])))
+      throw InputError(who + ": non-finite position or velocity");
+    if (p_.y[i] < box_.y_lo || p_.y[i] > box_.y_hi ||
+        (!box_.periodic_x && (p_.x[i] < box_.x0 || p_.x[i] > box_.x0 + box_.length)))
+      throw InputError(who + ": outside the box");
+    rmax = std::max(rmax, p_.radius[i]);
+  }
+  // Every type pair that occurs needs a material.
+  std::vector<char> present(static_cast<std::size_t>(std::max(ntypes_, 1)), 0);
+  for (std::int32_t t : p_.type) present[static_cast<std::size_t>(t)] = 1;
+  for (int a = 0; a < ntypes_; ++a)
+    for (int b = 0; b < ntypes_; ++b) {
+      if (!present[static_cast<std::size_t>(a)] || !present[static_cast<std::size_t>(b)]) continue;
+      const int m = pair_material(a, b);
+      if (m < 0 || m >= static_cast<int>(materials_.size()))
+        throw UsageError("dem: no pair material for particle types " + std::to_string(a) +
+                         " and " + std::to_string(b));
+    }
+  const double skin = cfg_.skin > 0 ? cfg_.skin : 0.5 * rmax;
+  if (box_.periodic_x && box_.length < 2 * (2 * rmax + skin))
+    throw UsageError("dem: periodic box length " + std::to_string(box_.length) +
+                     " m is below twice the neighbour cut-off (2 (2 R_max + skin))");
+  for (std::size_t e = 0; e < walls_.size(); ++e) {
+    const WallElement& w = walls_.elements[e];
+    const std::string who = "dem: wall element " + std::to_string(e);
+    if (w.material < 0 || w.material >= static_cast<int>(materials_.size()))
+      throw UsageError(who + ": unknown material " + std::to_string(w.material));
+    if (w.body >= static_cast<int>(bodies_.size()) || w.body < -1)
+      throw UsageError(who + ": unknown body " + std::to_string(w.body));
+    if (w.kind == WallKind::line && !(w.x1 * w.x1 + w.y1 * w.y1 > 0.5))
+      throw UsageError(who + ": line normal must be non-zero");
+    if (w.kind == WallKind::segment) {
+      const double len = std::hypot(w.x1 - w.x0, w.y1 - w.y0);
+      if (!(len > 0)) throw UsageError(who + ": segment of zero length");
+      if (box_.periodic_x && len + 2 * (rmax + skin) > 0.5 * box_.length)
+        throw UsageError(who + ": segment longer than half the periodic box (split it)");
+    }
+    if (w.kind == WallKind::arc) {
+      if (!(w.r >= rmax))
+        throw UsageError(who + ": concave arc radius " + std::to_string(w.r) +
+                         " m is smaller than the largest disk radius");
+      if (!(w.theta_end > w.theta_begin && w.theta_end - w.theta_begin < 2 * M_PI))
+        throw UsageError(who + ": arc needs theta_begin < theta_end < theta_begin + 2 pi");
+    }
+  }
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const RigidBody& rb = bodies_[b];
+    if (!(rb.mass > 0 && std::isfinite(rb.mass)))
+      throw UsageError("dem: body " + std::to_string(b) + ": mass must be > 0");
+    if (!rb.lock_rotation && !(rb.inertia > 0 && std::isfinite(rb.inertia)))
+      throw UsageError("dem: body " + std::to_string(b) + ": inertia must be > 0 (or lock rotation)");
+  }
+}
+
+void System::update_wall_lab() {
+  const std::size_t ne = walls_.size();
+  wall_lab_.resize(ne);
+  for (std::size_t e = 0; e < ne; ++e) {
+    const WallElement& w = walls_.elements[e];
+    double c = 1, s = 0, ox = 0, oy = 0;
+    if (w.body >= 0) {
+      const RigidBody& b = bodies_[static_cast<std::size_t>(w.body)];
+      c = std::cos(b.theta);
+      s = std::sin(b.theta);
+      ox = b.x;
+      oy = b.y;
+    }
+    auto pt = [&](double x, double y, double& X, double& Y) {
+      X = ox + (c * x - s * y);
+      Y = oy + (s * x + c * y);
+    };
+    auto dir = [&](double x, double y, double& X, double& Y) {
+      X = c * x - s * y;
+      Y = s * x + c * y;
+    };
+    WallLab& L = wall_lab_[e];
+    L.kind = w.kind;
+    L.r = w.r;
+    switch (w.kind) {
+      case WallKind::line:
+        pt(w.x0, w.y0, L.x0, L.y0);
+        dir(w.x1, w.y1, L.x1, L.y1);
+        L.refx = L.x0;
+        L.refy = L.y0;
+        L.reach = std::numeric_limits<double>::infinity();
+        break;
+      case WallKind::segment:
+        pt(w.x0, w.y0, L.x0, L.y0);
+        pt(w.x1, w.y1, L.x1, L.y1);
+        L.refx = 0.5 * (L.x0 + L.x1);
+        L.refy = 0.5 * (L.y0 + L.y1);
+        L.reach = 0.5 * std::hypot(L.x1 - L.x0, L.y1 - L.y0);
+        break;
+      case WallKind::vertex:
+        pt(w.x0, w.y0, L.x0, L.y0);
+        dir(w.x1, w.y1, L.x1, L.y1);
+        dir(w.x2, w.y2, L.x2, L.y2);
+        L.refx = L.x0;
+        L.refy = L.y0;
+        L.reach = 0;
+        break;
+      case WallKind::arc: {
+        pt(w.x0, w.y0, L.x0, L.y0);
+        const double mid = 0.5 * (w.theta_begin + w.theta_end);
+        dir(std::cos(mid), std::sin(mid), L.mx, L.my);
+        L.cos_half = std::cos(0.5 * (w.theta_end - w.theta_begin));
+        L.refx = L.x0;
+        L.refy = L.y0;
+        L.reach = w.r;
+        break;
+      }
+    }
+  }
+}
+
+void System::setup(bool compute_forces_now) {
+  validate();
+  double rmax = 0;
+  for (double r : p_.radius) rmax = std::max(rmax, r);
+  const double skin = cfg_.skin > 0 ? cfg_.skin : 0.5 * rmax;
+  nl_->configure(box_.x0, box_.length, box_.periodic_x, box_.y_lo, box_.y_hi, skin);
+  if (box_.periodic_x) wrap_periodic_x(p_, box_.x0, box_.length);
+  update_wall_lab();
+  nl_->build(p_, bodies_, wall_lab_, walls_.elements);
+  apply_pending_history();
+  ready_ = true;
+  if (compute_forces_now) compute_forces(/*update_history=*/false);
+}
+
+void System::apply_pending_history() {
+  PairList& P = nl_->pairs;
+  WallList& W = nl_->walls;
+  for (const ContactRecord& r : pending_history_) {
+    if (r.kind == 0) {
+      const std::int32_t a = static_cast<std::int32_t>(std::min(r.a, r.b));
+      const std::int32_t b = static_cast<std::int32_t>(std::max(r.a, r.b));
+      // Pairs are sorted by (i, j): binary search on the composite key.
+      std::size_t lo = 0, hi = P.size();
+      while (lo < hi) {
+        const std::size_t mid = (lo + hi) / 2;
+        if (P.i[mid] < a || (P.i[mid] == a && P.j[mid] < b)) lo = mid + 1;
+        else hi = mid;
+      }
+      if (lo < P.size() && P.i[lo] == a && P.j[lo] == b) {
+        P.history[lo] = r.history;
+        P.touch[lo] = 1;
+      }
+    } else {
+      for (std::size_t k = static_cast<std::size_t>(W.offset[static_cast<std::size_t>(r.a)]);
+           k < static_cast<std::size_t>(W.offset[static_cast<std::size_t>(r.a) + 1]); ++k)
+        if (W.element[k] == r.b) {
+          W.history[k] = r.history;
+          W.touch[k] = 1;
+        }
+    }
+  }
+  pending_history_.clear();
+}
+
+void System::set_contact_history(const std::vector<ContactRecord>& records) {
+  for (const ContactRecord& r : records) {
+    const auto n = static_cast<std::int64_t>(p_.size());
+    const bool ok = r.kind == 0 ? (r.a >= 0 && r.a < n && r.b >= 0 && r.b < n && r.a != r.b)
+                                : (r.kind == 1 && r.a >= 0 && r.a < n && r.b >= 0 &&
+                                   r.b < static_cast<std::int64_t>(walls_.size()));
+    if (!ok) throw InputError("dem: contact history record refers to unknown particles or walls");
+  }
+  pending_history_ = records;
+  if (ready_) apply_pending_history();
+}
+
+std::vector<ContactRecord> System::contact_history() const {
+  std::vector<ContactRecord> out;
+  const PairList& P = nl_->pairs;
+  for (std::size_t k = 0; k < P.size(); ++k)
+    if (P.touch[k]) out.push_back(ContactRecord{0, P.i[k], P.j[k], P.history[k]});
+  const WallList& W = nl_->walls;
+  for (std::size_t k = 0; k < W.size(); ++k)
+    if (W.touch[k]) out.push_back(ContactRecord{1, W.particle[k], W.element[k], W.history[k]});
+  return out;
+}
+
+void System::compute_forces(bool update_history) {
+  const int nt = cfg_.threads > 0 ? cfg_.threads : omp_get_max_threads();
+  ContactStep cs;
+  cs.dt = cfg_.dt;
+  cs.update_history = update_history;
+  cs.damping_mode = cfg_.law.damping_mode;
+  cs.stable_safety = cfg_.law.stable_safety;
+
+  const double* x = p_.x.data();
+  const double* y = p_.y.data();
+  const double* vx = p_.vx.data();
+  const double* vy = p_.vy.data();
+  const double* w = p_.omega.data();
+  const double* rad = p_.radius.data();
+  const double* m = p_.mass.data();
+  const double* inert = p_.inertia.data();
+  const std::int32_t* type = p_.type.data();
+  const PairMaterial* mats = materials_.data();
+  const int* tm = type_material_.data();
+  const int ntypes = ntypes_;
+  const NeighborList& nl = *nl_;
+
+  // --- pairs: one independent result per pair ---
+  PairList& P = nl_->pairs;
+  const long np = static_cast<long>(P.size());
+  double max_ratio = 0;
+#pragma omp parallel for schedule(static) num_threads(nt) reduction(max : max_ratio)
+  for (long k = 0; k < np; ++k) {
+    const std::size_t i = static_cast<std::size_t>(P.i[static_cast<std::size_t>(k)]);
+    const std::size_t j = static_cast<std::size_t>(P.j[static_cast<std::size_t>(k)]);
+    const std::size_t sk = static_cast<std::size_t>(k);
+    const double delx = nl.dx(x[i], x[j]);
+    const double dely = y[i] - y[j];
+    const double rsq = delx * delx + dely * dely;
+    const double radsum = rad[i] + rad[j];
+    if (!(rsq < radsum * radsum)) {
+      P.touch[sk] = 0;
+      P.history[sk] = ContactHistory{};
+      P.fx[sk] = P.fy[sk] = P.ti[sk] = P.tj[sk] = 0;
+      P.overlap_ratio[sk] = 0;
+      continue;
+    }
+    const double r = std::sqrt(rsq);
+    const double rinv = 1.0 / r;
+    ContactGeometry g;
+    g.nx = delx * rinv;
+    g.ny = dely * rinv;
+    g.delta = radsum - r;
+    g.r_i = rad[i];
+    g.r_j = rad[j];
+    g.r_eff = rad[i] * rad[j] / radsum;
+    ContactKinematics kin;
+    kin.vx = vx[i] - vx[j];
+    kin.vy = vy[i] - vy[j];
+    kin.wsum = rad[i] * w[i] + rad[j] * w[j];
+    kin.wrel = w[i] - w[j];
+    kin.m_eff = m[i] * m[j] / (m[i] + m[j]);
+    kin.inv_mass_n = 1.0 / m[i] + 1.0 / m[j];
+    kin.inv_mass_t = kin.inv_mass_n + rad[i] * (rad[i] - 0.5 * g.delta) / inert[i] +
+                     rad[j] * (rad[j] - 0.5 * g.delta) / inert[j];
+    kin.inv_mass_r = g.r_eff * g.r_eff * (1.0 / inert[i] + 1.0 / inert[j]);
+    const PairMaterial& mat = mats[tm[type[i] * ntypes + type[j]]];
+    const ContactForce f = evaluate_contact(g, kin, mat, P.history[sk], cs);
+    P.history[sk] = f.history;
+    P.touch[sk] = 1;
+    P.fx[sk] = f.fx;
+    P.fy[sk] = f.fy;
+    P.ti[sk] = f.torque_i();
+    P.tj[sk] = f.torque_j();
+    const double ratio = g.delta / std::min(rad[i], rad[j]);
+    P.overlap_ratio[sk] = ratio;
+    if (ratio > max_ratio) max_ratio = ratio;
+  }
+
+  // --- walls ---
+  WallList& W = nl_->walls;
+  const long nw = static_cast<long>(W.size());
+  const WallLab* lab = wall_lab_.data();
+  const WallElement* el = walls_.elements.data();
+  const RigidBody* bod = bodies_.data();
+#pragma omp parallel for schedule(static) num_threads(nt) reduction(max : max_ratio)
+  for (long k = 0; k < nw; ++k) {
+    const std::size_t sk = static_cast<std::size_t>(k);
+    const std::size_t i = static_cast<std::size_t>(W.particle[sk]);
+    const std::size_t e = static_cast<std::size_t>(W.element[sk]);
+    const WallLab& L = lab[e];
+    const double px = L.kind == WallKind::line ? x[i] : L.refx + nl.dx(x[i], L.refx);
+    const double py = y[i];
+    ContactGeometry g;
+    if (!wall_contact(L, px, py, rad[i], g.nx, g.ny, g.delta)) {
+      W.touch[sk] = 0;
+      W.history[sk] = ContactHistory{};
+      W.fx[sk] = W.fy[sk] = W.t[sk] = W.bfx[sk] = W.bfy[sk] = W.bt[sk] = 0;
+      W.overlap_ratio[sk] = 0;
+      continue;
+    }
+    g.r_i = rad[i];
+    g.r_j = 0;
+    g.r_eff = rad[i];
+    const double arm = rad[i] - 0.5 * g.delta;
+    const double pcx = px - arm * g.nx, pcy = py - arm * g.ny;  // contact point
+    double wvx = 0, wvy = 0, wom = 0, inv_mb = 0;
+    const int b = el[e].body;
+    if (b >= 0) {
+      const RigidBody& rb = bod[b];
+      wvx = rb.vx - rb.omega * (pcy - rb.y);
+      wvy = rb.vy + rb.omega * (pcx - rb.x);
+      wom = rb.omega;
+      inv_mb = 1.0 / rb.mass;
+    }
+    ContactKinematics kin;
+    kin.vx = vx[i] - wvx;
+    kin.vy = vy[i] - wvy;
+    kin.wsum = rad[i] * w[i];
+    kin.wrel = w[i] - wom;
+    kin.m_eff = m[i];
+    kin.inv_mass_n = 1.0 / m[i] + inv_mb;
+    kin.inv_mass_t = kin.inv_mass_n + rad[i] * arm / inert[i];
+    kin.inv_mass_r = rad[i] * rad[i] / inert[i];
+    const ContactForce f = evaluate_contact(g, kin, mats[el[e].material], W.history[sk], cs);
+    W.history[sk] = f.history;
+    W.touch[sk] = 1;
+    W.fx[sk] = f.fx;
+    W.fy[sk] = f.fy;
+    W.t[sk] = f.torque_i();
+    W.bfx[sk] = -f.fx;
+    W.bfy[sk] = -f.fy;
+    if (b >= 0) {
+      const RigidBody& rb = bod[b];
+      W.bt[sk] = -((pcx - rb.x) * f.fy - (pcy - rb.y) * f.fx) - f.torque_roll;
+    } else {
+      W.bt[sk] = 0;
+    }
+    const double ratio = g.delta / rad[i];
+    W.overlap_ratio[sk] = ratio;
+    if (ratio > max_ratio) max_ratio = ratio;
+  }
+  max_overlap_ratio_ = max_ratio;
+
+  // --- gather per particle in a fixed order: pairs by partner index, walls, gravity ---
+  double* fx = p_.fx.data();
+  double* fy = p_.fy.data();
+  double* tq = p_.torque.data();
+  const long n = static_cast<long>(p_.size());
+  const double gx = cfg_.gravity_x, gy = cfg_.gravity_y;
+#pragma omp parallel for schedule(static) num_threads(nt)
+  for (long q = 0; q < n; ++q) {
+    const std::size_t sq_ = static_cast<std::size_t>(q);
+    double sfx = 0, sfy = 0, st = 0;
+    for (std::int32_t c = P.inc_offset[sq_]; c < P.inc_offset[sq_ + 1]; ++c) {
+      const std::size_t k = static_cast<std::size_t>(P.inc_pair[static_cast<std::size_t>(c)]);
+      if (!P.touch[k]) continue;
+      if (P.inc_first[static_cast<std::size_t>(c)]) {
+        sfx += P.fx[k];
+        sfy += P.fy[k];
+        st += P.ti[k];
+      } else {
+        sfx -= P.fx[k];
+        sfy -= P.fy[k];
+        st += P.tj[k];
+      }
+    }
+    for (std::int32_t c = W.offset[sq_]; c < W.offset[sq_ + 1]; ++c) {
+      const std::size_t k = static_cast<std::size_t>(c);
+      if (!W.touch[k]) continue;
+      sfx += W.fx[k];
+      sfy += W.fy[k];
+      st += W.t[k];
+    }
+    fx[sq_] = sfx + m[sq_] * gx;
+    fy[sq_] = sfy + m[sq_] * gy;
+    tq[sq_] = st;
+  }
+
+  // --- bodies: reactions in entry order (sorted by particle, element), then gravity and
+  // the external wrench at the current pose ---
+  for (RigidBody& rb : bodies_) rb.contact_fx = rb.contact_fy = rb.contact_torque = 0;
+  for (std::size_t k = 0; k < W.size(); ++k) {
+    if (!W.touch[k]) continue;
+    const int b = el[static_cast<std::size_t>(W.element[k])].body;
+    if (b < 0) continue;
+    RigidBody& rb = bodies_[static_cast<std::size_t>(b)];
+    rb.contact_fx += W.bfx[k];
+    rb.contact_fy += W.bfy[k];
+    rb.contact_torque += W.bt[k];
+  }
+  for (RigidBody& rb : bodies_) {
+    Wrench ext{rb.ext_fx, rb.ext_fy, rb.ext_torque};
+    if (rb.external) {
+      const Wrench cb = rb.external(rb, time_);
+      ext.fx += cb.fx;
+      ext.fy += cb.fy;
+      ext.torque += cb.torque;
+    }
+    rb.fx = rb.contact_fx + (rb.gravity ? rb.mass * gx : 0.0) + ext.fx;
+    rb.fy = rb.contact_fy + (rb.gravity ? rb.mass * gy : 0.0) + ext.fy;
+    rb.torque = rb.lock_rotation ? 0.0 : rb.contact_torque + ext.torque;
+  }
+
+  if (max_overlap_ratio_ > cfg_.max_overlap_fraction) {
+    // Rare path: find the first offending contact for the message.
+    for (std::size_t k = 0; k < P.size(); ++k)
+      if (P.overlap_ratio[k] > cfg_.max_overlap_fraction) {
+        std::ostringstream os;
+        os << "dem: step " << step_ << ": overlap " << P.overlap_ratio[k]
+           << " x min radius between " << describe_particle(p_, static_cast<std::size_t>(P.i[k]))
+           << " and " << describe_particle(p_, static_cast<std::size_t>(P.j[k]))
+           << " exceeds max_overlap_fraction " << cfg_.max_overlap_fraction;
+        throw NumericalError(os.str());
+      }
+    for (std::size_t k = 0; k < W.size(); ++k)
+      if (W.overlap_ratio[k] > cfg_.max_overlap_fraction) {
+        std::ostringstream os;
+        os << "dem: step " << step_ << ": overlap " << W.overlap_ratio[k] << " x radius of "
+           << describe_particle(p_, static_cast<std::size_t>(W.particle[k])) << " with wall element "
+           << W.element[k] << " exceeds max_overlap_fraction " << cfg_.max_overlap_fraction;
+        throw NumericalError(os.str());
+      }
+  }
+}
+
+void System::check_state() const {
+  const long n = static_cast<long>(p_.size());
+  const double* x = p_.x.data();
+  const double* y = p_.y.data();
+  const double* vx = p_.vx.data();
+  const double* vy = p_.vy.data();
+  const double* w = p_.omega.data();
+  const double ylo = box_.y_lo, yhi = box_.y_hi;
+  const double xlo = box_.x0, xhi = box_.x0 + box_.length;
+  const bool px = box_.periodic_x;
+  long bad = std::numeric_limits<long>::max();
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (long i = 0; i < n; ++i) {
+    const bool finite = std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(vx[i]) &&
+                        std::isfinite(vy[i]) && std::isfinite(w[i]);
+    const bool inside = y[i] >= ylo && y[i] <= yhi && (px || (x[i] >= xlo && x[i] <= xhi));
+    if (!(finite && inside) && i < bad) bad = i;
+  }
+  if (bad != std::numeric_limits<long>::max()) {
+    const std::size_t i = static_cast<std::size_t>(bad);
+    std::ostringstream os;
+    os << "dem: step " << step_ << ": " << describe_particle(p_, i);
+    if (!(std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(vx[i]) &&
+          std::isfinite(vy[i]) && std::isfinite(w[i])))
+      os << " has a non-finite position or velocity (NaN/inf)";
+    else
+      os << " left the box at (" << x[i] << ", " << y[i] << ") m";
+    throw NumericalError(os.str());
+  }
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const RigidBody& rb = bodies_[b];
+    if (!(std::isfinite(rb.x) && std::isfinite(rb.y) && std::isfinite(rb.theta) &&
+          std::isfinite(rb.vx) && std::isfinite(rb.vy) && std::isfinite(rb.omega)))
+      throw NumericalError("dem: step " + std::to_string(step_) + ": rigid body " +
+                           std::to_string(b) + " has a non-finite state");
+  }
+}
+
+void System::step() {
+  if (!ready_) throw UsageError("dem: System::step() before setup()");
+  const double dt = cfg_.dt;
+  const double c = inertia_factor(cfg_.inertia);
+  initial_integrate(p_, dt, c);
+  for (RigidBody& b : bodies_) initial_integrate(b, dt);
+  time_ += dt;
+  ++step_;
+  check_state();
+  if (box_.periodic_x) wrap_periodic_x(p_, box_.x0, box_.length);
+  update_wall_lab();
+  if (nl_->needs_rebuild(p_, bodies_)) nl_->build(p_, bodies_, wall_lab_, walls_.elements);
+  compute_forces(/*update_history=*/true);
+  final_integrate(p_, dt, c);
+  for (RigidBody& b : bodies_) final_integrate(b, dt);
+}
+
+void System::run(std::int64_t nsteps) {
+  for (std::int64_t s = 0; s < nsteps; ++s) step();
+}
+
+double System::kinetic_energy() const {
+  double e = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    e += 0.5 * p_.mass[i] * (sq(p_.vx[i]) + sq(p_.vy[i])) + 0.5 * p_.inertia[i] * sq(p_.omega[i]);
+  return e;
+}
+
+std::size_t System::contact_count() const {
+  std::size_t c = 0;
+  for (std::uint8_t t : nl_->pairs.touch) c += t;
+  for (std::uint8_t t : nl_->walls.touch) c += t;
+  return c;
+}
+
+std::int64_t System::neighbor_builds() const { return nl_->builds; }
+double System::max_overlap_ratio() const { return max_overlap_ratio_; }
+
+}  // namespace gs::dem
