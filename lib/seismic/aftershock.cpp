@@ -281,7 +281,12 @@ Bath bath_relation(const AftershockSequences& seq, const BathOptions& o) {
     b.mean_ratio.push_back(mean_r);
     b.mean_ratio_error.push_back(
         two ? std::sqrt(std::max(0.0, (sum_r2 - sum_r * mean_r) / (c - 1)) / c) : kNaN);
-    b.ratio_of_means.push_back(any ? sum_ms / sum_as : kNaN);
+    const double rom = any ? sum_ms / sum_as : kNaN;
+    b.ratio_of_means.push_back(rom);
+    double rom_var = 0;
+    for (std::size_t i : mem) rom_var += std::pow(s_ms[i] - rom * s_as[i], 2);
+    b.ratio_of_means_error.push_back(
+        two ? std::sqrt(rom_var / (c - 1) / c) / (sum_as / c) : kNaN);
     b.predicted_geometric.push_back(finite_size && any ? std::exp(sum_ed / c) : kNaN);
     b.predicted_ratio_of_means.push_back(finite_size && any ? sum_ms / sum_ms_escaled : kNaN);
   }

@@ -37,7 +37,8 @@
 //
 // Båth's relation: over the non-censored mainshocks with N_as ≥ 1, per log bin of S_ms:
 // the mean of ln(S_ms/S_as^max) with its standard error (geometric_ratio = its exp), the
-// median ratio, the mean ratio and the ratio of means Σ S_ms / Σ S_as^max.
+// median ratio, the mean ratio and the ratio of means R = Σ S_ms / Σ S_as^max (error by the
+// delta method, se(R)² = var(S_ms − R S_as^max) / (c · mean(S_as^max)²)).
 // For independent sizes with a pure power law P(S) ∝ S^−beta above s_min one can show
 // exactly (the appendix's extreme-value argument, with the aftershocks' law truncated at
 // S_ms): given S_ms and N_as ≥ 1,
@@ -149,7 +150,8 @@ struct Bath {
   std::vector<std::size_t> count;      // mainshocks with N_as ≥ 1, not censored
   std::vector<double> mean_log_ratio, mean_log_ratio_error;  // <ln(S_ms/S_as^max)>
   std::vector<double> geometric_ratio, geometric_ratio_error;  // exp of the above
-  std::vector<double> median_ratio, mean_ratio, mean_ratio_error, ratio_of_means;
+  std::vector<double> median_ratio, mean_ratio, mean_ratio_error;
+  std::vector<double> ratio_of_means, ratio_of_means_error;  // delta-method error
   std::vector<double> predicted_geometric, predicted_ratio_of_means;  // finite-size, per bin
   Estimate predicted_asymptotic;       // e^(1/(beta−1)), error propagated from beta
   double predicted_median = kNaN;      // 2^(1/(beta−1))
