@@ -1,0 +1,86 @@
+#include "scene/bed.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "scene/pack.hpp"
+
+namespace gs::scene {
+
+void BedSpec::validate() const {
+  sizes.validate();
+  auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  if (n < 1) throw UsageError("bed: n must be >= 1");
+  if (!positive(density)) throw UsageError("bed: density must be finite and > 0");
+  if (!positive(length)) throw UsageError("bed: length must be finite and > 0");
+  if (!positive(fill_fraction)) throw UsageError("bed: fill_fraction must be finite and > 0");
+  if (!(std::isfinite(gravity) && gravity >= 0)) throw UsageError("bed: gravity must be >= 0");
+  if (floor != "flat")
+    throw UsageError("bed: floor '" + floor + "' is not available (flat only; see docs/scene.md)");
+  if (!(dt_factor > 0 && dt_factor <= 0.5)) throw UsageError("bed: dt_factor must be in (0, 0.5]");
+  substrate.validate("substrate material");
+  slider.validate("slider material");
+}
+
+dem::System make_system(const dem::Box& box, const dem::SystemConfig& cfg,
+                        const dem::PairMaterial& substrate, const dem::PairMaterial& slider) {
+  dem::System sys(box, cfg);
+  sys.add_material(substrate);  // kSubstrateMaterial
+  sys.add_material(slider);     // kSliderMaterial
+  sys.set_pair_material(kGrainType, kGrainType, kSubstrateMaterial);
+  return sys;
+}
+
+Scene make_bed(const BedSpec& spec) {
+  spec.validate();
+  const auto r = radii(spec.sizes, spec.n);
+  PackRegion region;
+  region.length = spec.length;
+  region.y_top = spec.fill_fraction * spec.length;
+  const Packing p = pack_disks(r, region, spec.seed, spec.pack_attempts);
+  const double r_max = *std::max_element(r.begin(), r.end());
+  const double r_min = *std::min_element(r.begin(), r.end());
+
+  dem::Box box;
+  box.x0 = 0;
+  box.length = spec.length;
+  box.y_lo = -r_max;
+  box.y_hi = region.y_top;
+  box.periodic_x = true;
+  dem::SystemConfig cfg;
+  cfg.gravity_y = -spec.gravity;
+  cfg.inertia = spec.inertia;
+  cfg.law.damping_mode = spec.damping;
+  cfg.law.stable_safety = spec.stable_safety;
+  cfg.max_overlap_fraction = spec.max_overlap_fraction;
+
+  std::vector<double> masses;
+  masses.reserve(p.radius.size());
+  for (double ri : p.radius) masses.push_back(dem::sphere_mass(ri, spec.density));
+  const auto h = estimate_hydrostatic(p.radius, masses, spec.length, spec.gravity, spec.substrate);
+  Timescales ts;
+  ts.basis = "hydrostatic";
+  ts.dt_factor = spec.dt_factor;
+  ts.omega_n = h.omega_n;
+  ts.damping_ratio = h.damping_ratio;
+  finish_timescales(ts, r_min, spec.gravity);
+  cfg.dt = ts.dt;
+
+  Scene s{make_system(box, cfg, spec.substrate, spec.slider), SceneInfo{}};
+  for (std::size_t i = 0; i < p.x.size(); ++i)
+    s.system.add_particle(p.x[i], p.y[i], p.radius[i], spec.density, kGrainType);
+  s.system.walls().add_line(0.0, 0.0, 0.0, 1.0, kSubstrateMaterial);
+  s.info.stage = "packed";
+  s.info.seed = spec.seed;
+  s.info.floor = spec.floor;
+  s.info.density = spec.density;
+  s.info.n = spec.n;
+  s.info.sizes = spec.sizes;
+  s.info.r_small = r_min;
+  s.info.timescales = ts;
+  s.system.setup();
+  return s;
+}
+
+}  // namespace gs::scene
