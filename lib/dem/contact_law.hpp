@@ -40,6 +40,8 @@
 //   T_j    = -(R_j - delta/2) (n x F_t)_z - R_eff (n x F_r)_z
 // The tangential lever arm R - delta/2 reaches the midpoint of the overlap, the same point
 // seen from i and from j, so angular momentum is conserved although T_i != -T_j.
+// Walls (`fix wall/gran`, 29 Sep 2021): the lever arm is the full radius, T_i = -R_i (n x F_t)_z
+// + R_i (n x F_r)_z (checked against the LAMMPS fixtures; R - delta/2 misses them at 1e-3).
 // History convention: the pair is ordered, xi belongs to "i" (the System orders every pair
 // by ascending particle index, so no sign flip is ever needed); when the disks separate
 // (delta <= 0) the caller zeroes the history.
@@ -63,6 +65,9 @@ struct ContactGeometry {
   double r_i = 0;         // radius of i [m]
   double r_j = 0;         // radius of j [m] (walls: only the lever arm of torque_slide_j)
   double r_eff = 0;       // effective radius [m]
+  // Lever arm of the tangential torque on i: R_i - delta/2 for pairs (pair_style granular);
+  // walls set wall = true and get the full R_i, as LAMMPS 29 Sep 2021 `fix wall/gran` does.
+  bool wall = false;
 };
 
 struct ContactKinematics {
@@ -209,7 +214,7 @@ inline ContactForce evaluate_contact(const ContactGeometry& g, const ContactKine
   out.fx = nx * fntot + fsx;
   out.fy = ny * fntot + fsy;
   const double nxft = nx * fsy - ny * fsx;  // (n x F_t)_z
-  out.torque_slide_i = -((g.r_i - 0.5 * g.delta) * nxft);
+  out.torque_slide_i = -((g.wall ? g.r_i : g.r_i - 0.5 * g.delta) * nxft);
   out.torque_slide_j = -((g.r_j - 0.5 * g.delta) * nxft);
   out.torque_roll = g.r_eff * (nx * fry - ny * frx);
   out.fn = fntot;

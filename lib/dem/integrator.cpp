@@ -20,7 +20,7 @@ void initial_integrate(Particles& p, double dt, double inertia_factor) {
   const double* t = p.torque.data();
   const double* m = p.mass.data();
   const double* r = p.radius.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (long i = 0; i < n; ++i) {
     const double dtfm = dtf / m[i];
     vx[i] += dtfm * fx[i];
@@ -44,7 +44,7 @@ void final_integrate(Particles& p, double dt, double inertia_factor) {
   const double* t = p.torque.data();
   const double* m = p.mass.data();
   const double* r = p.radius.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (long i = 0; i < n; ++i) {
     const double dtfm = dtf / m[i];
     vx[i] += dtfm * fx[i];
@@ -77,7 +77,7 @@ void wrap_periodic_x(Particles& p, double x0, double length) {
   const long n = static_cast<long>(p.size());
   double* x = p.x.data();
   const double x1 = x0 + length;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (long i = 0; i < n; ++i) {
     // As LAMMPS Domain::remap: one image shift (particles move far less than L per step);
     // non-finite values are left for the System's NaN check.

@@ -75,7 +75,7 @@ bool NeighborList::needs_rebuild(const Particles& p, const std::vector<RigidBody
   const double* y = p.y.data();
   const long nl = static_cast<long>(n);
   int moved = 0;
-#pragma omp parallel for schedule(static) reduction(| : moved)
+#pragma omp parallel for schedule(static) reduction(| : moved) if (nl >= kParallelMin)
   for (long i = 0; i < nl; ++i) {
     const double d2 = sq(dx(x[i], xb_[i])) + sq(y[i] - yb_[i]);
     if (!(d2 <= lim2)) moved = 1;  // NaN counts as moved

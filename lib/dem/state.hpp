@@ -21,6 +21,10 @@
 
 namespace gs::dem {
 
+// Loops over fewer items than this run on one thread: on a small system an OpenMP fork/join
+// costs more than the work (and results never depend on the thread count anyway).
+constexpr long kParallelMin = 2048;
+
 enum class InertiaConvention { sphere, disc };
 
 // "sphere" / "disc": the strings the IO layer writes and reads back.

@@ -367,7 +367,7 @@ void System::compute_forces(bool update_history) {
   PairList& P = nl_->pairs;
   const long np = static_cast<long>(P.size());
   double max_ratio = 0;
-#pragma omp parallel for schedule(static) num_threads(nt) reduction(max : max_ratio)
+#pragma omp parallel for schedule(static) num_threads(nt) reduction(max : max_ratio) if (np >= kParallelMin)
   for (long k = 0; k < np; ++k) {
     const std::size_t i = static_cast<std::size_t>(P.i[static_cast<std::size_t>(k)]);
     const std::size_t j = static_cast<std::size_t>(P.j[static_cast<std::size_t>(k)]);
@@ -421,7 +421,7 @@ void System::compute_forces(bool update_history) {
   const WallLab* lab = wall_lab_.data();
   const WallElement* el = walls_.elements.data();
   const RigidBody* bod = bodies_.data();
-#pragma omp parallel for schedule(static) num_threads(nt) reduction(max : max_ratio)
+#pragma omp parallel for schedule(static) num_threads(nt) reduction(max : max_ratio) if (nw >= kParallelMin)
   for (long k = 0; k < nw; ++k) {
     const std::size_t sk = static_cast<std::size_t>(k);
     const std::size_t i = static_cast<std::size_t>(W.particle[sk]);
@@ -440,7 +440,10 @@ void System::compute_forces(bool update_history) {
     g.r_i = rad[i];
     g.r_j = 0;
     g.r_eff = rad[i];
-    const double arm = rad[i] - 0.5 * g.delta;
+    g.wall = true;
+    // The tangential force acts at the disk's surface point x_i - R_i n (lever arm R_i, as
+    // in fix wall/gran); the body's reaction acts there too, conserving angular momentum.
+    const double arm = rad[i];
     const double pcx = px - arm * g.nx, pcy = py - arm * g.ny;  // contact point
     double wvx = 0, wvy = 0, wom = 0, inv_mb = 0;
     const int b = el[e].body;
@@ -486,7 +489,7 @@ void System::compute_forces(bool update_history) {
   double* tq = p_.torque.data();
   const long n = static_cast<long>(p_.size());
   const double gx = cfg_.gravity_x, gy = cfg_.gravity_y;
-#pragma omp parallel for schedule(static) num_threads(nt)
+#pragma omp parallel for schedule(static) num_threads(nt) if (n >= kParallelMin)
   for (long q = 0; q < n; ++q) {
     const std::size_t sq_ = static_cast<std::size_t>(q);
     double sfx = 0, sfy = 0, st = 0;
@@ -573,7 +576,7 @@ void System::check_state() const {
   const double xlo = box_.x0, xhi = box_.x0 + box_.length;
   const bool px = box_.periodic_x;
   long bad = std::numeric_limits<long>::max();
-#pragma omp parallel for schedule(static) reduction(min : bad)
+#pragma omp parallel for schedule(static) reduction(min : bad) if (n >= kParallelMin)
   for (long i = 0; i < n; ++i) {
     const bool finite = std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(vx[i]) &&
                         std::isfinite(vy[i]) && std::isfinite(w[i]);

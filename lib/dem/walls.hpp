@@ -3,9 +3,10 @@
 //
 // Every wall contact is evaluated by the same contact law as a pair (contact_law.hpp), with
 // the wall treated as LAMMPS `fix wall/gran` treats its wall: R_eff = R_i, m_eff = m_i (the wall
-// is infinitely heavy and infinitely large), the wall's own radius never enters the torque.
+// is infinitely heavy and infinitely large), the wall's own radius never enters the torque,
+// and the tangential lever arm is the full radius R_i (not R_i - delta/2 as for pairs).
 // The normal n points from the wall to the disk; the contact point is
-// p_c = x_i - (R_i - delta/2) n, where the wall velocity (body velocity + rotation) is taken
+// p_c = x_i - R_i n, where the wall velocity (body velocity + rotation) is taken
 // and where the reaction -F acts on the body; the reaction torque on the body is
 // (p_c - X) x (-F) - T_roll, so the total angular momentum is conserved.
 //
