@@ -158,8 +158,14 @@ OmoriRates omori_rates(const AftershockSequences& seq, const OmoriOptions& o) {
       }
     }
   }
-  if (!(d_hi > 0))
+  if (o.delay_lo > 0 || o.delay_hi > 0) {
+    if (!(o.delay_lo > 0) || !(o.delay_hi > o.delay_lo))
+      throw InputError("omori_rates: need 0 < delay_lo < delay_hi when fixing the delay range");
+    d_lo = o.delay_lo;
+    d_hi = o.delay_hi;
+  } else if (!(d_hi > 0)) {
     throw InputError("omori_rates: no aftershock with a positive delay in any class");
+  }
   const LogBins dbins = LogBins::per_decade(
       d_lo, d_hi > d_lo ? d_hi : d_lo * std::pow(10.0, 1.0 / o.delay_bins_per_decade),
       o.delay_bins_per_decade);

@@ -26,11 +26,19 @@
 // like the data. alpha_independent = beta − 1 from options.beta (N̄_as ∝ S^(beta−1) for a
 // pure power law).
 //
+// What this productivity can and cannot see: N_as counts events in index, not in time, so it
+// depends only on the order of sizes. Any process whose size sequence is iid gives exactly
+// N̄_as = F/(1−F) — independent events, but also ETAS with independent magnitudes (each size
+// is drawn independently of its own time and of the past, so the time-ordered sizes are
+// iid). Productivity and Båth's ratio therefore agree with the shuffled catalogs even for
+// genuine triggering (tests/seismic/stats_ensemble_test.cpp); the Omori rates and the
+// size–rest-time correlation c(n) are where triggering shows.
+//
 // Omori–Utsu rates: for each class of mainshock sizes [s_lo, s_hi), the aftershock rate
 // lambda(t) = c_k / (M · width_k) over log bins of the delay t (M = non-censored mainshocks
 // in the class, c_k = their aftershocks with delay in bin k), error sqrt(c_k)/(M width_k);
-// Σ lambda_k width_k = N̄_as of the class (delays of 0 cannot be log-binned: counted in
-// zero_delays and left out). normalised = lambda / N̄_as. p from the weighted fit
+// Σ lambda_k width_k = N̄_as of the class when the delay bins span all delays (the default;
+// delays of 0 cannot be log-binned: counted in zero_delays and left out). normalised = lambda / N̄_as. p from the weighted fit
 // lambda ∝ t^−p over delays in [fit_lo, fit_hi]; a class with fewer than 2 usable bins
 // keeps p = NaN and fit.points = 0 (no exception: other classes may still fit).
 // Cost: O(Σ N_as) over the mainshocks in the classes (≈ n ln n for independent sizes).
@@ -116,6 +124,8 @@ struct OmoriOptions {
   std::vector<double> class_edges;     // ascending mainshock-size class edges; empty: decades
   std::size_t classes_per_decade = 1;  // … from the smallest selected size, this many per decade
   std::size_t delay_bins_per_decade = 5;
+  double delay_lo = 0, delay_hi = 0;   // delay bin range; 0: from the data (smallest positive
+                                       // and largest delay). Fix it to compare catalogs.
   double fit_lo = 0, fit_hi = kInf;    // range of delays t
   std::size_t min_count = 1;           // bins with fewer aftershocks are not fitted
 };

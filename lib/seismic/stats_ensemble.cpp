@@ -1,0 +1,125 @@
+// Actual-vs-shuffled comparisons; see stats_ensemble.hpp.
+#include "seismic/stats_ensemble.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+#include "seismic/stats_significance.hpp"
+
+namespace gs::seismic {
+namespace {
+
+Estimate mean_sd(const std::vector<double>& v) {
+  double s = 0, n = 0;
+  for (double x : v)
+    if (std::isfinite(x)) {
+      s += x;
+      n += 1;
+    }
+  Estimate e;
+  if (n < 1) return e;
+  e.value = s / n;
+  if (n < 2) return e;
+  double ss = 0;
+  for (double x : v)
+    if (std::isfinite(x)) ss += (x - e.value) * (x - e.value);
+  e.error = std::sqrt(ss / (n - 1));
+  return e;
+}
+
+void need_members(const std::vector<Catalog>& shuffled, const char* who) {
+  if (shuffled.size() < 2)
+    throw InputError(std::string(who) + ": need at least 2 shuffled catalogs, got " +
+                     std::to_string(shuffled.size()));
+}
+
+}  // namespace
+
+EnsembleComparison compare_with_ensemble(const std::vector<double>& actual,
+                                         const std::vector<std::vector<double>>& members) {
+  const std::size_t nb = actual.size();
+  for (const auto& m : members)
+    if (m.size() != nb) throw InputError("compare_with_ensemble: a member has different bins");
+  EnsembleComparison c;
+  c.mean.assign(nb, kNaN);
+  c.sd.assign(nb, kNaN);
+  c.members.assign(nb, 0);
+  double chi2 = 0;
+  for (std::size_t k = 0; k < nb; ++k) {
+    std::vector<double> v;
+    for (const auto& m : members)
+      if (std::isfinite(m[k])) v.push_back(m[k]);
+    c.members[k] = v.size();
+    const Estimate e = mean_sd(v);
+    c.mean[k] = e.value;
+    c.sd[k] = e.error;
+    if (!std::isfinite(actual[k]) || v.size() < 2 || !(e.error > 0)) continue;
+    const double var = e.error * e.error * (1.0 + 1.0 / static_cast<double>(v.size()));
+    chi2 += (actual[k] - e.value) * (actual[k] - e.value) / var;
+    ++c.dof;
+  }
+  if (c.dof > 0) {
+    c.chi2 = chi2;
+    c.p = chi2_survival(chi2, static_cast<double>(c.dof));
+  }
+  return c;
+}
+
+ProductivityComparison productivity_vs_shuffled(const Catalog& catalog, double s_c,
+                                                const std::vector<Catalog>& shuffled,
+                                                const ProductivityOptions& o) {
+  need_members(shuffled, "productivity_vs_shuffled");
+  ProductivityComparison r;
+  r.actual = productivity(find_aftershocks(catalog, s_c), o);
+  std::vector<std::vector<double>> members;
+  std::vector<double> alphas;
+  for (const Catalog& sc : shuffled) {
+    const AftershockSequences seq = find_aftershocks(sc, s_c);
+    try {
+      const Productivity p = productivity(seq, o);
+      members.push_back(p.bins.y_mean);
+      alphas.push_back(p.alpha.value);
+    } catch (const InputError&) {
+      // A member whose fit range holds too few bins: keep its bin means, not its alpha.
+      ProductivityOptions no_fit = o;
+      no_fit.fit_lo = 0;
+      no_fit.fit_hi = kInf;
+      members.push_back(productivity(seq, no_fit).bins.y_mean);
+    }
+  }
+  r.shuffled = compare_with_ensemble(r.actual.bins.y_mean, members);
+  r.member_alpha = mean_sd(alphas);
+  return r;
+}
+
+OmoriComparison omori_vs_shuffled(const Catalog& catalog, double s_c,
+                                  const std::vector<Catalog>& shuffled, const OmoriOptions& o) {
+  need_members(shuffled, "omori_vs_shuffled");
+  OmoriComparison r;
+  r.actual = omori_rates(find_aftershocks(catalog, s_c), o);
+  OmoriOptions same = o;
+  same.delay_lo = r.actual.delay_edges.front();
+  same.delay_hi = r.actual.delay_edges.back();
+  if (same.class_edges.empty()) {
+    for (const OmoriClass& c : r.actual.classes) same.class_edges.push_back(c.s_lo);
+    same.class_edges.push_back(r.actual.classes.back().s_hi);
+  }
+  const std::size_t n_cls = r.actual.classes.size();
+  std::vector<std::vector<std::vector<double>>> members(n_cls);
+  std::vector<std::vector<double>> ps(n_cls);
+  for (const Catalog& sc : shuffled) {
+    const OmoriRates m = omori_rates(find_aftershocks(sc, s_c), same);
+    for (std::size_t c = 0; c < n_cls; ++c) {
+      members[c].push_back(m.classes[c].rate);
+      ps[c].push_back(m.classes[c].p.value);
+    }
+  }
+  for (std::size_t c = 0; c < n_cls; ++c) {
+    r.shuffled.push_back(compare_with_ensemble(r.actual.classes[c].rate, members[c]));
+    r.member_p.push_back(mean_sd(ps[c]));
+  }
+  return r;
+}
+
+}  // namespace gs::seismic

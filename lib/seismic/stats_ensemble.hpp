@@ -1,0 +1,60 @@
+// Actual against shuffled: a binned statistic of the catalog compared bin by bin with the
+// same statistic over the shuffled ensemble (the paper's null model, shuffle.hpp).
+//
+// compare_with_ensemble(actual, members): per bin, the mean and sample sd over the members
+// whose value there is finite; then
+//   chi2 = Σ_k (a_k − mean_k)² / (sd_k² (1 + 1/K_k)),
+// over bins where a_k is finite, K_k ≥ 2 members have a value and sd_k > 0; dof = number of
+// such bins, p = P(X² ≥ chi2). Under the null hypothesis the actual catalog is one more
+// draw of the ensemble, whence the variance sd²(1 + 1/K) of a − mean. Neighbouring bins are
+// not independent (overlapping sequences), so p is indicative: read 1e−10 as "clearly
+// different", 0.01 as "not clearly".
+//
+// productivity_vs_shuffled / omori_vs_shuffled run productivity() / omori_rates() on the
+// catalog and on every member with the same options and the same bins (sizes are
+// permuted, so the size bins coincide; the delay range of the Omori bins is fixed to the
+// actual catalog's), and compare N̄_as per size bin, respectively lambda(t) per class.
+// member_alpha / member_p: mean ± sd of the members' fitted exponents (members whose fit
+// fails are left out). Fewer than 2 members throw gs::InputError.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "seismic/aftershock.hpp"
+#include "seismic/catalog.hpp"
+#include "seismic/stats_common.hpp"
+
+namespace gs::seismic {
+
+struct EnsembleComparison {
+  std::vector<double> mean, sd;
+  std::vector<std::size_t> members;  // per bin
+  double chi2 = kNaN, p = kNaN;
+  std::size_t dof = 0;
+};
+
+EnsembleComparison compare_with_ensemble(const std::vector<double>& actual,
+                                         const std::vector<std::vector<double>>& members);
+
+struct ProductivityComparison {
+  Productivity actual;
+  EnsembleComparison shuffled;  // of bins.y_mean
+  Estimate member_alpha;
+};
+
+ProductivityComparison productivity_vs_shuffled(const Catalog& catalog, double s_c,
+                                                const std::vector<Catalog>& shuffled,
+                                                const ProductivityOptions& options = {});
+
+struct OmoriComparison {
+  OmoriRates actual;
+  std::vector<EnsembleComparison> shuffled;  // per class, of rate
+  std::vector<Estimate> member_p;            // per class
+};
+
+OmoriComparison omori_vs_shuffled(const Catalog& catalog, double s_c,
+                                  const std::vector<Catalog>& shuffled,
+                                  const OmoriOptions& options = {});
+
+}  // namespace gs::seismic
