@@ -83,7 +83,8 @@ std::vector<double> empirical_cdf_below(const std::vector<double>& sizes) {
   const double n = static_cast<double>(sizes.size());
   for (std::size_t i = 0; i < sizes.size(); ++i)
     f[i] = static_cast<double>(std::lower_bound(sorted.begin(), sorted.end(), sizes[i]) -
-                               sorted.begin()) / n;
+                               sorted.begin()) /
+           n;
   return f;
 }
 
@@ -136,7 +137,8 @@ OmoriRates omori_rates(const AftershockSequences& seq, const OmoriOptions& o) {
     if (!(s >= edges.front()) || s > edges.back()) return AftershockSequences::npos;
     if (s == edges.back()) return n_cls - 1;
     return static_cast<std::size_t>(std::upper_bound(edges.begin(), edges.end(), s) -
-                                    edges.begin()) - 1;
+                                    edges.begin()) -
+           1;
   };
   // Pass 1: the range of positive delays, mainshocks and aftershock counts per class.
   OmoriRates out;
@@ -277,7 +279,8 @@ Bath bath_relation(const AftershockSequences& seq, const BathOptions& o) {
     }
     const bool any = !mem.empty(), two = mem.size() >= 2;
     const double mean_d = any ? sum_d / c : kNaN;
-    const double sem_d = two ? std::sqrt(std::max(0.0, (sum_d2 - sum_d * mean_d) / (c - 1)) / c) : kNaN;
+    const double sem_d =
+        two ? std::sqrt(std::max(0.0, (sum_d2 - sum_d * mean_d) / (c - 1)) / c) : kNaN;
     const double mean_r = any ? sum_r / c : kNaN;
     b.mean_log_ratio.push_back(mean_d);
     b.mean_log_ratio_error.push_back(sem_d);
@@ -291,8 +294,7 @@ Bath bath_relation(const AftershockSequences& seq, const BathOptions& o) {
     b.ratio_of_means.push_back(rom);
     double rom_var = 0;
     for (std::size_t i : mem) rom_var += std::pow(s_ms[i] - rom * s_as[i], 2);
-    b.ratio_of_means_error.push_back(
-        two ? std::sqrt(rom_var / (c - 1) / c) / (sum_as / c) : kNaN);
+    b.ratio_of_means_error.push_back(two ? std::sqrt(rom_var / (c - 1) / c) / (sum_as / c) : kNaN);
     b.predicted_geometric.push_back(finite_size && any ? std::exp(sum_ed / c) : kNaN);
     b.predicted_ratio_of_means.push_back(finite_size && any ? sum_ms / sum_ms_escaled : kNaN);
   }

@@ -38,9 +38,9 @@
 // lambda(t) = c_k / (M · width_k) over log bins of the delay t (M = non-censored mainshocks
 // in the class, c_k = their aftershocks with delay in bin k), error sqrt(c_k)/(M width_k);
 // Σ lambda_k width_k = N̄_as of the class when the delay bins span all delays (the default;
-// delays of 0 cannot be log-binned: counted in zero_delays and left out). normalised = lambda / N̄_as. p from the weighted fit
-// lambda ∝ t^−p over delays in [fit_lo, fit_hi]; a class with fewer than 2 usable bins
-// keeps p = NaN and fit.points = 0 (no exception: other classes may still fit).
+// delays of 0 cannot be log-binned: counted in zero_delays and left out). normalised = lambda /
+// N̄_as. p from the weighted fit lambda ∝ t^−p over delays in [fit_lo, fit_hi]; a class with fewer
+// than 2 usable bins keeps p = NaN and fit.points = 0 (no exception: other classes may still fit).
 // Cost: O(Σ N_as) over the mainshocks in the classes (≈ n ln n for independent sizes).
 //
 // Båth's relation: over the non-censored mainshocks with N_as ≥ 1, per log bin of S_ms:
@@ -81,12 +81,12 @@ namespace gs::seismic {
 struct AftershockSequences {
   static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
 
-  Selection events;                       // the selected events, in catalog order
-  std::vector<std::size_t> closer;        // position of the first strictly larger later event
-                                          // of the same replica; npos: censored
+  Selection events;                        // the selected events, in catalog order
+  std::vector<std::size_t> closer;         // position of the first strictly larger later event
+                                           // of the same replica; npos: censored
   std::vector<std::size_t> n_aftershocks;  // closer − k − 1; for censored: events up to the
                                            // replica's end (a lower bound)
-  std::vector<double> max_aftershock;     // S_as^max; NaN when N_as = 0 or censored
+  std::vector<double> max_aftershock;      // S_as^max; NaN when N_as = 0 or censored
   std::size_t n_censored = 0;
 
   std::size_t count() const { return closer.size(); }
@@ -103,12 +103,12 @@ struct ProductivityOptions {
   std::size_t bins_per_decade = 5;
   double fit_lo = 0, fit_hi = kInf;  // range of S_ms
   std::size_t min_count = 2;
-  Estimate beta;                     // optional: gives alpha_independent = beta − 1
+  Estimate beta;  // optional: gives alpha_independent = beta − 1
 };
 
 struct Productivity {
-  BinnedMeans bins;                  // x = S_ms, y = N_as
-  std::vector<double> predicted;     // bin mean of F/(1 − F), NaN for empty bins
+  BinnedMeans bins;               // x = S_ms, y = N_as
+  std::vector<double> predicted;  // bin mean of F/(1 − F), NaN for empty bins
   ExponentFit fit;
   Estimate alpha;
   Estimate alpha_independent;
@@ -124,26 +124,26 @@ struct OmoriOptions {
   std::vector<double> class_edges;     // ascending mainshock-size class edges; empty: decades
   std::size_t classes_per_decade = 1;  // … from the smallest selected size, this many per decade
   std::size_t delay_bins_per_decade = 5;
-  double delay_lo = 0, delay_hi = 0;   // delay bin range; 0: from the data (smallest positive
-                                       // and largest delay). Fix it to compare catalogs.
-  double fit_lo = 0, fit_hi = kInf;    // range of delays t
-  std::size_t min_count = 1;           // bins with fewer aftershocks are not fitted
+  double delay_lo = 0, delay_hi = 0;  // delay bin range; 0: from the data (smallest positive
+                                      // and largest delay). Fix it to compare catalogs.
+  double fit_lo = 0, fit_hi = kInf;   // range of delays t
+  std::size_t min_count = 1;          // bins with fewer aftershocks are not fitted
 };
 
 struct OmoriClass {
   double s_lo = 0, s_hi = 0;
   std::size_t mainshocks = 0, aftershocks = 0, zero_delays = 0;
   double mean_n_as = kNaN;
-  std::vector<double> center;          // delay bin centres (geometric)
+  std::vector<double> center;  // delay bin centres (geometric)
   std::vector<std::size_t> count;
   std::vector<double> rate, rate_error;              // lambda(t)
   std::vector<double> normalised, normalised_error;  // lambda(t) / N̄_as
-  ExponentFit fit;                     // slope = −p
+  ExponentFit fit;                                   // slope = −p
   Estimate p;
 };
 
 struct OmoriRates {
-  std::vector<double> delay_edges;     // shared by all classes
+  std::vector<double> delay_edges;  // shared by all classes
   std::vector<OmoriClass> classes;
 };
 
@@ -157,14 +157,14 @@ struct BathOptions {
 
 struct Bath {
   std::vector<double> edges, center;
-  std::vector<std::size_t> count;      // mainshocks with N_as ≥ 1, not censored
-  std::vector<double> mean_log_ratio, mean_log_ratio_error;  // <ln(S_ms/S_as^max)>
+  std::vector<std::size_t> count;  // mainshocks with N_as ≥ 1, not censored
+  std::vector<double> mean_log_ratio, mean_log_ratio_error;    // <ln(S_ms/S_as^max)>
   std::vector<double> geometric_ratio, geometric_ratio_error;  // exp of the above
   std::vector<double> median_ratio, mean_ratio, mean_ratio_error;
-  std::vector<double> ratio_of_means, ratio_of_means_error;  // delta-method error
+  std::vector<double> ratio_of_means, ratio_of_means_error;           // delta-method error
   std::vector<double> predicted_geometric, predicted_ratio_of_means;  // finite-size, per bin
-  Estimate predicted_asymptotic;       // e^(1/(beta−1)), error propagated from beta
-  double predicted_median = kNaN;      // 2^(1/(beta−1))
+  Estimate predicted_asymptotic;   // e^(1/(beta−1)), error propagated from beta
+  double predicted_median = kNaN;  // 2^(1/(beta−1))
   double predicted_ratio_of_means_asymptotic = kNaN;  // beta/(beta−1)
 };
 

@@ -65,8 +65,8 @@ Lags correlate(const Selection& s, int max_lag) {
       ++m;
     }
     if (m < 2)
-      throw InputError("cross_correlation: " + std::to_string(m) + " pairs at lag n = " +
-                       std::to_string(lag) + ", need at least 2");
+      throw InputError("cross_correlation: " + std::to_string(m) +
+                       " pairs at lag n = " + std::to_string(lag) + ", need at least 2");
     const double md = static_cast<double>(m), mean = sum / md;
     const double var = std::max(0.0, (sum2 - sum * mean) / (md - 1));
     out.c.push_back(mean);

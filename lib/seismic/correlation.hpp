@@ -25,7 +25,7 @@ namespace gs::seismic {
 
 struct CrossCorrelation {
   double s_c = 0;
-  std::vector<int> lag;              // n = −N..N
+  std::vector<int> lag;  // n = −N..N
   std::vector<double> c, error;
   std::vector<std::size_t> pairs;
   std::size_t n_nonpositive = 0;

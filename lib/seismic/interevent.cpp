@@ -84,8 +84,7 @@ std::vector<IntereventStatistics> interevent_statistics(const Catalog& catalog,
     const Selection sel = select_events(catalog, threshold);
     if (sel.count() < 3)
       throw InputError("interevent_statistics: " + std::to_string(sel.count()) +
-                       " events with S > S_c = " + format_number(threshold) +
-                       ", need at least 3");
+                       " events with S > S_c = " + format_number(threshold) + ", need at least 3");
     IntereventStatistics st;
     st.s_c = threshold;
     st.events = sel.count();

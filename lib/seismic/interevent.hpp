@@ -34,8 +34,8 @@ struct DurationOptions {
 
 struct DurationScaling {
   double s_c = 0;
-  BinnedMeans bins;    // x = S, y = T
-  ExponentFit fit;     // slope = 1/gamma
+  BinnedMeans bins;  // x = S, y = T
+  ExponentFit fit;   // slope = 1/gamma
   Estimate gamma;
 };
 
@@ -49,11 +49,11 @@ struct RescaledOptions {
 };
 
 struct RescaledDistribution {
-  double mean = kNaN;              // v̄
+  double mean = kNaN;  // v̄
   std::size_t n = 0, n_nonpositive = 0;
-  std::vector<double> edges;       // in u
-  Histogram histogram;             // center = u, density = v̄ P(v)
-  ExponentFit fit;                 // slope = −exponent
+  std::vector<double> edges;  // in u
+  Histogram histogram;        // center = u, density = v̄ P(v)
+  ExponentFit fit;            // slope = −exponent
   Estimate exponent;
 };
 

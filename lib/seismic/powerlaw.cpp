@@ -61,7 +61,8 @@ ScanResult scan(const Distinct& u, const std::vector<double>& w,
     if (!(log_sum > 0)) continue;
     const double a = m / log_sum;  // beta − 1
     const std::size_t span = n_u - c.first;
-    const std::size_t stride = std::max<std::size_t>(1, (span + o.max_ks_points - 1) / o.max_ks_points);
+    const std::size_t stride =
+        std::max<std::size_t>(1, (span + o.max_ks_points - 1) / o.max_ks_points);
     double d = 0;
     auto eval = [&](std::size_t j) {
       const double model = 1.0 - std::exp(-a * (u.log_value[j] - c.log_x_min));
@@ -110,9 +111,11 @@ std::vector<Candidate> scan_candidates(const Distinct& u, const std::vector<doub
     // Evenly spaced in log S between the smallest size and u[last].
     const double l0 = u.log_value[0], l1 = u.log_value[last];
     for (std::size_t h = 0; h < half; ++h) {
-      const double l = l0 + (l1 - l0) * static_cast<double>(h) / static_cast<double>(half - 1 ? half - 1 : 1);
+      const double l =
+          l0 + (l1 - l0) * static_cast<double>(h) / static_cast<double>(half - 1 ? half - 1 : 1);
       auto it = std::lower_bound(u.log_value.begin(), u.log_value.begin() + last + 1, l);
-      idx.push_back(std::min<std::size_t>(static_cast<std::size_t>(it - u.log_value.begin()), last));
+      idx.push_back(
+          std::min<std::size_t>(static_cast<std::size_t>(it - u.log_value.begin()), last));
     }
     std::sort(idx.begin(), idx.end());
     idx.erase(std::unique(idx.begin(), idx.end()), idx.end());
@@ -145,8 +148,9 @@ void check_sizes(const std::vector<double>& sizes, const char* who) {
 PowerLawFit fit_power_law_mle(const std::vector<double>& sizes, const PowerLawOptions& o) {
   check_sizes(sizes, "fit_power_law_mle");
   if (o.min_tail < 2 || o.max_candidates < 2 || o.max_ks_points < 1)
-    throw InputError("fit_power_law_mle: need min_tail >= 2, max_candidates >= 2, "
-                     "max_ks_points >= 1");
+    throw InputError(
+        "fit_power_law_mle: need min_tail >= 2, max_candidates >= 2, "
+        "max_ks_points >= 1");
   if (sizes.size() < o.min_tail)
     throw InputError("fit_power_law_mle: " + std::to_string(sizes.size()) +
                      " sizes, need at least min_tail = " + std::to_string(o.min_tail));
@@ -161,8 +165,7 @@ PowerLawFit fit_power_law_mle(const std::vector<double>& sizes, const PowerLawOp
     const auto first = static_cast<std::size_t>(
         std::lower_bound(u.value.begin(), u.value.end(), *o.x_min) - u.value.begin());
     if (first == u.value.size())
-      throw InputError("fit_power_law_mle: no size at or above x_min = " +
-                       format_number(*o.x_min));
+      throw InputError("fit_power_law_mle: no size at or above x_min = " + format_number(*o.x_min));
     candidates.push_back({first, std::log(*o.x_min)});
   } else {
     candidates = scan_candidates(u, sorted, o);
@@ -171,8 +174,8 @@ PowerLawFit fit_power_law_mle(const std::vector<double>& sizes, const PowerLawOp
   if (!best.ok)
     throw InputError("fit_power_law_mle: no x_min leaves " + std::to_string(o.min_tail) +
                      " or more events with distinct sizes above it (" +
-                     std::to_string(sizes.size()) + " sizes, " +
-                     std::to_string(u.value.size()) + " distinct)");
+                     std::to_string(sizes.size()) + " sizes, " + std::to_string(u.value.size()) +
+                     " distinct)");
   PowerLawFit f;
   f.beta.value = best.beta;
   f.x_min = std::exp(best.log_x_min);
@@ -214,8 +217,7 @@ PowerLawFit fit_power_law_mle(const std::vector<double>& sizes, const PowerLawOp
   return f;
 }
 
-SizeDistribution size_distribution(const std::vector<double>& sizes,
-                                   std::size_t bins_per_decade) {
+SizeDistribution size_distribution(const std::vector<double>& sizes, std::size_t bins_per_decade) {
   check_sizes(sizes, "size_distribution");
   if (sizes.empty()) throw InputError("size_distribution: no sizes");
   if (bins_per_decade == 0) throw InputError("size_distribution: bins_per_decade must be >= 1");
@@ -249,7 +251,8 @@ GutenbergRichter gutenberg_richter(const std::vector<double>& sizes, const Power
   for (std::size_t j = 0; j < steps; ++j) {
     const double mj = m_lo + static_cast<double>(j) * dm;
     g.magnitude.push_back(mj);
-    g.n_greater.push_back(static_cast<std::size_t>(m.end() - std::upper_bound(m.begin(), m.end(), mj)));
+    g.n_greater.push_back(
+        static_cast<std::size_t>(m.end() - std::upper_bound(m.begin(), m.end(), mj)));
     g.predicted.push_back(mj >= g.m_c ? static_cast<double>(fit.n_tail) *
                                             std::pow(10.0, -g.b.value * (mj - g.m_c))
                                       : kNaN);
@@ -257,9 +260,8 @@ GutenbergRichter gutenberg_richter(const std::vector<double>& sizes, const Power
   return g;
 }
 
-SizeStatistics size_statistics(const Catalog& catalog, double s_c,
-                               const PowerLawOptions& options, std::size_t bins_per_decade,
-                               double c0, double c1) {
+SizeStatistics size_statistics(const Catalog& catalog, double s_c, const PowerLawOptions& options,
+                               std::size_t bins_per_decade, double c0, double c1) {
   const Selection sel = select_events(catalog, s_c);
   SizeStatistics s;
   s.s_c = s_c;

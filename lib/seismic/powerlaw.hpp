@@ -50,13 +50,13 @@ struct PowerLawOptions {
 };
 
 struct PowerLawFit {
-  Estimate beta;                      // value ± bootstrap standard deviation
+  Estimate beta;                        // value ± bootstrap standard deviation
   double beta_error_asymptotic = kNaN;  // (beta − 1)/sqrt(n_tail)
   double x_min = kNaN;
-  double log10_x_min_error = kNaN;    // bootstrap sd of log10 x_min
-  double ks_distance = kNaN;          // D at the chosen x_min
+  double log10_x_min_error = kNaN;  // bootstrap sd of log10 x_min
+  double ks_distance = kNaN;        // D at the chosen x_min
   std::size_t n_tail = 0, n_total = 0;
-  std::size_t candidates = 0;         // x_min values scanned
+  std::size_t candidates = 0;                           // x_min values scanned
   std::vector<double> bootstrap_beta, bootstrap_x_min;  // one per successful resample
 };
 
@@ -88,9 +88,7 @@ struct GutenbergRichter {
   std::vector<std::size_t> n_greater;
   std::vector<double> predicted;
 };
-inline double magnitude_of(double size, double c0, double c1) {
-  return c0 * std::log10(size) - c1;
-}
+inline double magnitude_of(double size, double c0, double c1) { return c0 * std::log10(size) - c1; }
 GutenbergRichter gutenberg_richter(const std::vector<double>& sizes, const PowerLawFit& fit,
                                    double c0 = 2.0 / 3.0, double c1 = 0, double dm = 0.1);
 
@@ -102,8 +100,7 @@ struct SizeStatistics {
   GutenbergRichter gutenberg_richter;
 };
 SizeStatistics size_statistics(const Catalog& catalog, double s_c,
-                               const PowerLawOptions& options = {},
-                               std::size_t bins_per_decade = 5, double c0 = 2.0 / 3.0,
-                               double c1 = 0);
+                               const PowerLawOptions& options = {}, std::size_t bins_per_decade = 5,
+                               double c0 = 2.0 / 3.0, double c1 = 0);
 
 }  // namespace gs::seismic

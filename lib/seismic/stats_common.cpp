@@ -31,7 +31,8 @@ ExponentFit fit_exponent(const std::vector<double>& x, const std::vector<double>
   }
   if (lx.size() < 2)
     throw InputError(what + ": only " + std::to_string(lx.size()) +
-                     " usable point(s) in the fit range [" + format_number(lo) + ", " + format_number(hi) + "], need at least 2");
+                     " usable point(s) in the fit range [" + format_number(lo) + ", " +
+                     format_number(hi) + "], need at least 2");
   const LineFit f = fit_line(lx, ly, ls);
   ExponentFit e;
   e.slope = f.slope;

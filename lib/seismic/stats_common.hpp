@@ -33,7 +33,7 @@ struct ExponentFit {
   double slope = kNaN;        // exponent of y ∝ x^slope (negative for a decay)
   double slope_error = kNaN;  // one standard error (Birge-scaled, see above)
   double log10_prefactor = kNaN;
-  double lo = 0, hi = kInf;   // range of x asked for
+  double lo = 0, hi = kInf;               // range of x asked for
   double used_lo = kNaN, used_hi = kNaN;  // x-span of the points used
   std::size_t points = 0;
   double chi2_per_dof = kNaN;

@@ -31,8 +31,8 @@ Selection select_events(const Catalog& c, double s_c) {
     s.replica.push_back(rep);
   }
   if (s.row.empty())
-    throw InputError("select_events: no event has S > S_c = " + format_number(s_c) +
-                     " (among " + std::to_string(c.count()) + " events)");
+    throw InputError("select_events: no event has S > S_c = " + format_number(s_c) + " (among " +
+                     std::to_string(c.count()) + " events)");
   return s;
 }
 

@@ -55,7 +55,8 @@ double kolmogorov_survival(double lambda) {
   if (lambda < 1.18) {
     // 1 − Q = sqrt(2π)/λ Σ_j exp(−(2j−1)² π² / (8 λ²)), fast for small λ.
     const double y = std::exp(-kPi * kPi / (8 * lambda * lambda));
-    const double cdf = std::sqrt(2 * kPi) / lambda * (y + std::pow(y, 9) + std::pow(y, 25) + std::pow(y, 49));
+    const double cdf =
+        std::sqrt(2 * kPi) / lambda * (y + std::pow(y, 9) + std::pow(y, 25) + std::pow(y, 49));
     return std::clamp(1.0 - cdf, 0.0, 1.0);
   }
   const double x = std::exp(-2 * lambda * lambda);
@@ -90,8 +91,8 @@ KsTest ks_uniform(std::vector<double> v) {
 
 KsTest ks_two_sample(std::vector<double> a, std::vector<double> b) {
   if (a.empty() || b.empty())
-    throw InputError("ks_two_sample: need values in both samples (got " +
-                     std::to_string(a.size()) + " and " + std::to_string(b.size()) + ")");
+    throw InputError("ks_two_sample: need values in both samples (got " + std::to_string(a.size()) +
+                     " and " + std::to_string(b.size()) + ")");
   std::sort(a.begin(), a.end());
   std::sort(b.begin(), b.end());
   const double na = static_cast<double>(a.size()), nb = static_cast<double>(b.size());

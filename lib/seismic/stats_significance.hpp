@@ -35,7 +35,7 @@ struct Chi2Test {
   std::size_t dof = 0;
 };
 
-double kolmogorov_survival(double lambda);  // Q_KS(λ), in [0, 1]
+double kolmogorov_survival(double lambda);      // Q_KS(λ), in [0, 1]
 double chi2_survival(double chi2, double dof);  // P(X² ≥ chi2) for dof degrees of freedom
 
 KsTest ks_uniform(std::vector<double> v);

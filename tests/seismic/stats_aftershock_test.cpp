@@ -163,8 +163,7 @@ TEST_P(BathIid, GeometricMeanRatioIsTheAppendixFormula) {
     EXPECT_NEAR(b.mean_log_ratio[k], std::log(b.predicted_geometric[k]),
                 4 * b.mean_log_ratio_error[k])
         << "S_ms " << b.center[k];
-    EXPECT_NEAR(b.ratio_of_means[k], b.predicted_ratio_of_means[k],
-                4 * b.ratio_of_means_error[k])
+    EXPECT_NEAR(b.ratio_of_means[k], b.predicted_ratio_of_means[k], 4 * b.ratio_of_means_error[k])
         << "S_ms " << b.center[k];
     if (b.center[k] * std::exp(-1.0) > std::pow(10.0, 3.0 / lambda)) {  // far from s_min
       EXPECT_NEAR(b.predicted_geometric[k], b.predicted_asymptotic.value,

@@ -22,8 +22,7 @@ TEST(CrossCorrelation, VanishesForIndependentEvents) {
     T[i] = 0.01 * rng.uniform_pos();
     S[i] = testing::power_law(rng, 1.5, 1.0);
   }
-  const CrossCorrelation cc =
-      cross_correlation(testing::catalog_from_rest_times(tw, T, S), 0.0, 5);
+  const CrossCorrelation cc = cross_correlation(testing::catalog_from_rest_times(tw, T, S), 0.0, 5);
   ASSERT_EQ(cc.lag.size(), 11u);
   EXPECT_EQ(cc.lag.front(), -5);
   for (std::size_t k = 0; k < cc.lag.size(); ++k) {
@@ -48,7 +47,8 @@ TEST(CrossCorrelation, DetectsInjectedCorrelationAtLagZero) {
   const Catalog c = testing::catalog_from_rest_times(tw, T, S);
   const CrossCorrelation cc = cross_correlation(c, 0.0, 3, shuffle_ensemble(c, 3, 10));
   const double sd_x = 1.0 / ((beta - 1) * std::log(10.0));
-  const double expect = -k * sd_x / std::sqrt(k * k * sd_x * sd_x + std::pow(sigma / std::log(10.0), 2));
+  const double expect =
+      -k * sd_x / std::sqrt(k * k * sd_x * sd_x + std::pow(sigma / std::log(10.0), 2));
   ASSERT_EQ(cc.lag[3], 0);
   EXPECT_NEAR(cc.c[3], expect, 4 * cc.error[3] + 0.02);
   EXPECT_LT(cc.c[3], -10 * cc.error[3]);

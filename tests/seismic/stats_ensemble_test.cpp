@@ -8,6 +8,8 @@
 // P(S): the size sequence in time order is iid, exactly as after shuffling. N_as | S_ms is
 // then geometric with mean F/(1−F) for both. Triggering shows in the delays (Omori rates)
 // and in size–time correlations (c(n)), not in this productivity (nor in Båth's ratio).
+#include "seismic/stats_ensemble.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,7 +18,6 @@
 
 #include "core/error.hpp"
 #include "seismic/shuffle.hpp"
-#include "seismic/stats_ensemble.hpp"
 #include "seismic/stats_significance.hpp"
 #include "seismic/synth.hpp"
 

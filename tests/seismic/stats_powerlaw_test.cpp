@@ -43,8 +43,8 @@ TEST_P(MleBeta, RecoversExponentWithinBootstrapError) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Exponents, MleBeta,
-                         ::testing::Values(BetaCase{1.5, 11}, BetaCase{1.5, 12},
-                                           BetaCase{2.0, 13}, BetaCase{2.5, 14}));
+                         ::testing::Values(BetaCase{1.5, 11}, BetaCase{1.5, 12}, BetaCase{2.0, 13},
+                                           BetaCase{2.5, 14}));
 
 // Bias of the estimator at n = 10^4 with x_min known: the mean over 40 samples is within
 // 3 standard errors of the mean of the true beta (theory: bias (beta−1)/n ≈ 5e−5).
@@ -54,7 +54,8 @@ TEST(MleBeta, BiasIsSmallAtTenThousandEvents) {
   PowerLawOptions o;
   o.x_min = 1.0;
   o.bootstrap = 0;
-  for (int r = 0; r < reps; ++r) sum += fit_power_law_mle(power_law_sample(100 + r, 10000, 1.5, 1.0), o).beta.value;
+  for (int r = 0; r < reps; ++r)
+    sum += fit_power_law_mle(power_law_sample(100 + r, 10000, 1.5, 1.0), o).beta.value;
   const double mean = sum / reps;
   const double se_mean = 0.5 / std::sqrt(10000.0) / std::sqrt(static_cast<double>(reps));
   EXPECT_NEAR(mean, 1.5, 3 * se_mean);

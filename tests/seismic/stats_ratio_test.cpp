@@ -64,7 +64,8 @@ TEST(RatioTest, FlatForPoissonEvents) {
 TEST(RatioTest, StronglyNonFlatForClusteredEvents) {
   Rng rng(4);
   std::vector<double> tw(10000), T(10000, 0.0), S(10000, 1.0);
-  for (std::size_t i = 0; i < tw.size(); ++i) tw[i] = testing::exponential(rng, i % 5 ? 0.01 : 10.0);
+  for (std::size_t i = 0; i < tw.size(); ++i)
+    tw[i] = testing::exponential(rng, i % 5 ? 0.01 : 10.0);
   const Catalog c = testing::catalog_from_rest_times(tw, T, S);
   const RatioTest t = ratio_test(c, 0.0, shuffle_ensemble(c, 77, 8));
   EXPECT_LT(t.r.ks_uniform.p, 1e-10);
