@@ -326,6 +326,7 @@ void write_attr(hid_t obj, const std::string& attr, hid_t mem_type, hid_t file_t
 void File::set_attr(const std::string& object, const std::string& attr, double value,
                     const std::string& unit) {
   if (unit.empty()) fail(object, "attribute " + attr + " written without a unit");
+  if (!exists(object)) create_group(object);
   Handle o = open_object(object);
   write_attr(o.get(), attr, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, &value);
   set_attr(object, attr + ".unit", unit);
@@ -334,12 +335,14 @@ void File::set_attr(const std::string& object, const std::string& attr, double v
 void File::set_attr(const std::string& object, const std::string& attr, std::int64_t value,
                     const std::string& unit) {
   if (unit.empty()) fail(object, "attribute " + attr + " written without a unit");
+  if (!exists(object)) create_group(object);
   Handle o = open_object(object);
   write_attr(o.get(), attr, H5T_NATIVE_INT64, H5T_STD_I64LE, &value);
   set_attr(object, attr + ".unit", unit);
 }
 
 void File::set_attr(const std::string& object, const std::string& attr, const std::string& value) {
+  if (!exists(object)) create_group(object);
   Handle o = open_object(object);
   Handle type(H5Tcopy(H5T_C_S1));
   H5Tset_size(type.get(), H5T_VARIABLE);

@@ -87,7 +87,8 @@ class File {
   std::vector<std::size_t> shape(const std::string& name) const;
   std::string unit(const std::string& dataset) const;
 
-  // Attributes on a group or dataset `object` ("/" for the root).
+  // Attributes on a group or dataset `object` ("/" for the root); setting one on a missing
+  // object creates it as a group.
   void set_attr(const std::string& object, const std::string& attr, double value,
                 const std::string& unit);
   void set_attr(const std::string& object, const std::string& attr, std::int64_t value,

@@ -1,0 +1,430 @@
+#include "seismic/stats_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace gs::seismic {
+namespace {
+
+AftershockReport aftershock_report(const Catalog& catalog, const StatsOptions& o, const Estimate& beta,
+                                   double s_min) {
+  AftershockReport r;
+  const auto seq = find_aftershocks(catalog, o.s_c.front());
+  ProductivityOptions po = o.productivity;
+  po.beta = beta;
+  r.productivity = productivity(seq, po);
+  r.omori = omori_rates(seq, o.omori);
+  BathOptions bo;
+  bo.bins_per_decade = o.bath_bins_per_decade;
+  bo.beta = beta;
+  bo.s_min = s_min;
+  r.bath = bath_relation(seq, bo);
+  r.mainshocks = seq.count();
+  r.censored = seq.n_censored;
+  return r;
+}
+
+std::vector<double> as_double(const std::vector<std::size_t>& v) { return {v.begin(), v.end()}; }
+std::vector<double> as_double(const std::vector<int>& v) { return {v.begin(), v.end()}; }
+
+double z_score(const Estimate& a, const Estimate& s) {
+  return (a.value - s.value) / std::sqrt(a.error * a.error + s.error * s.error);
+}
+
+}  // namespace
+
+Catalog pool_shuffles(const std::vector<Catalog>& shuffles) {
+  Catalog pooled;
+  std::int32_t next = 0;
+  for (const auto& s : shuffles) {
+    std::int32_t offset = next;
+    for (std::size_t i = 0; i < s.count(); ++i) {
+      const std::int32_t rep = offset + s.replica[i] - s.replica.front();
+      pooled.push_back(s.onset[i], s.duration[i], s.size[i], s.peak[i], rep);
+      next = std::max(next, rep + 1);
+    }
+  }
+  return pooled;
+}
+
+StatsReport compute_stats(const Catalog& catalog, const std::vector<Catalog>& shuffles,
+                          const StatsOptions& o) {
+  if (catalog.count() == 0) throw InputError("the catalog is empty: no statistics");
+  if (o.s_c.empty()) throw UsageError("at least one size threshold S_c is needed");
+  catalog.validate();
+  StatsReport r;
+  r.events = catalog.count();
+  r.replicas = catalog.replica_ranges().size();
+  r.shuffles = shuffles.size();
+  r.s_c = o.s_c.front();
+  r.sizes = size_statistics(catalog, r.s_c, o.powerlaw, o.bins_per_decade, o.c0, o.c1);
+  auto attempt = [&r](const char* name, auto&& compute) {
+    try {
+      compute();
+    } catch (const InputError& e) {
+      r.skipped.emplace_back(name, e.what());
+    }
+  };
+  attempt("duration", [&] { r.duration = duration_vs_size(catalog, r.s_c, o.duration); });
+  attempt("interevent", [&] { r.interevent = interevent_statistics(catalog, o.s_c, o.interevent); });
+  attempt("ratio", [&] { r.ratio = ratio_test(catalog, r.s_c, shuffles, o.ratio); });
+  attempt("correlation", [&] { r.correlation = cross_correlation(catalog, r.s_c, o.max_lag, shuffles); });
+  const Estimate beta = r.sizes.fit.beta;
+  attempt("aftershocks", [&] { r.aftershocks = aftershock_report(catalog, o, beta, r.sizes.fit.x_min); });
+  if (!shuffles.empty()) {
+    const Catalog pooled = pool_shuffles(shuffles);
+    attempt("interevent_shuffled", [&] { r.interevent_shuffled = interevent_statistics(pooled, o.s_c, o.interevent); });
+    attempt("aftershocks_shuffled",
+            [&] { r.aftershocks_shuffled = aftershock_report(pooled, o, beta, r.sizes.fit.x_min); });
+  }
+  return r;
+}
+
+// ---------------------------------------------------------------------------------------
+// HDF5
+
+namespace {
+
+void write_estimate(io::File& f, const std::string& g, const std::string& name, const Estimate& e,
+                    const std::string& unit) {
+  f.set_attr(g, name, e.value, unit);
+  f.set_attr(g, name + "_error", e.error, unit);
+}
+
+void write_fit(io::File& f, const std::string& g, const ExponentFit& fit, const std::string& x_unit) {
+  f.create_group(g);
+  f.set_attr(g, "slope", fit.slope, "1");
+  f.set_attr(g, "slope_error", fit.slope_error, "1");
+  f.set_attr(g, "log10_prefactor", fit.log10_prefactor, "1");
+  f.set_attr(g, "range_lo", fit.lo, x_unit);
+  f.set_attr(g, "range_hi", fit.hi, x_unit);
+  f.set_attr(g, "used_lo", fit.used_lo, x_unit);
+  f.set_attr(g, "used_hi", fit.used_hi, x_unit);
+  f.set_attr(g, "points", static_cast<std::int64_t>(fit.points), "1");
+  f.set_attr(g, "chi2_per_dof", fit.chi2_per_dof, "1");
+}
+
+void write_histogram(io::File& f, const std::string& g, const Histogram& h, const std::string& x_unit,
+                     const std::string& density_unit) {
+  f.write(g + "/center", h.center, x_unit);
+  f.write(g + "/count", as_double(h.count), "1");
+  f.write(g + "/density", h.density, density_unit);
+  f.write(g + "/error", h.error, density_unit);
+}
+
+void write_binned(io::File& f, const std::string& g, const BinnedMeans& b, const std::string& x_unit,
+                  const std::string& y_unit) {
+  f.write(g + "/center", b.center, x_unit);
+  f.write(g + "/count", as_double(b.count), "1");
+  f.write(g + "/x_mean", b.x_mean, x_unit);
+  f.write(g + "/y_mean", b.y_mean, y_unit);
+  f.write(g + "/y_sem", b.y_sem, y_unit);
+}
+
+void write_rescaled(io::File& f, const std::string& g, const RescaledDistribution& d, const std::string& unit) {
+  f.create_group(g);
+  f.set_attr(g, "mean", d.mean, unit);
+  f.set_attr(g, "n", static_cast<std::int64_t>(d.n), "1");
+  write_histogram(f, g, d.histogram, "1", "1");
+  write_fit(f, g + "/fit", d.fit, "1");
+}
+
+void write_ratio(io::File& f, const std::string& g, const RatioDistribution& d) {
+  f.write(g + "/center", d.center, "1");
+  f.write(g + "/count", as_double(d.count), "1");
+  f.write(g + "/density", d.density, "1");
+  f.write(g + "/error", d.error, "1");
+  f.write(g + "/shuffled_mean", d.shuffled_mean, "1");
+  f.write(g + "/shuffled_sd", d.shuffled_sd, "1");
+  f.write(g + "/pooled_density", d.pooled_density, "1");
+  f.write(g + "/pooled_error", d.pooled_error, "1");
+  f.set_attr(g, "n", static_cast<std::int64_t>(d.n), "1");
+  f.set_attr(g, "ks_uniform_d", d.ks_uniform.d, "1");
+  f.set_attr(g, "ks_uniform_p", d.ks_uniform.p, "1");
+  f.set_attr(g, "ks_uniform_shuffled_p", d.ks_uniform_shuffled.p, "1");
+  f.set_attr(g, "ks_shuffled_d", d.ks_shuffled.d, "1");
+  f.set_attr(g, "ks_shuffled_p", d.ks_shuffled.p, "1");
+  f.set_attr(g, "chi2_shuffled", d.chi2_shuffled.chi2, "1");
+  f.set_attr(g, "chi2_shuffled_p", d.chi2_shuffled.p, "1");
+}
+
+void write_aftershocks(io::File& f, const std::string& g, const AftershockReport& a) {
+  f.create_group(g);
+  f.set_attr(g, "mainshocks", static_cast<std::int64_t>(a.mainshocks), "1");
+  f.set_attr(g, "censored", static_cast<std::int64_t>(a.censored), "1");
+  write_binned(f, g + "/productivity", a.productivity.bins, "J", "1");
+  f.write(g + "/productivity/predicted", a.productivity.predicted, "1");
+  write_fit(f, g + "/productivity/fit", a.productivity.fit, "J");
+  write_estimate(f, g + "/productivity", "alpha", a.productivity.alpha, "1");
+  write_estimate(f, g + "/productivity", "alpha_independent", a.productivity.alpha_independent, "1");
+  f.write(g + "/omori/delay_edges", a.omori.delay_edges, "s");
+  for (std::size_t k = 0; k < a.omori.classes.size(); ++k) {
+    const auto& c = a.omori.classes[k];
+    const std::string cg = g + "/omori/class_" + std::to_string(k);
+    f.write(cg + "/center", c.center, "s");
+    f.write(cg + "/count", as_double(c.count), "1");
+    f.write(cg + "/rate", c.rate, "1/s");
+    f.write(cg + "/rate_error", c.rate_error, "1/s");
+    f.write(cg + "/normalised", c.normalised, "1/s");
+    f.write(cg + "/normalised_error", c.normalised_error, "1/s");
+    f.set_attr(cg, "s_lo", c.s_lo, "J");
+    f.set_attr(cg, "s_hi", c.s_hi, "J");
+    f.set_attr(cg, "mainshocks", static_cast<std::int64_t>(c.mainshocks), "1");
+    f.set_attr(cg, "mean_n_as", c.mean_n_as, "1");
+    write_estimate(f, cg, "p", c.p, "1");
+    write_fit(f, cg + "/fit", c.fit, "s");
+  }
+  const auto& b = a.bath;
+  const std::string bg = g + "/bath";
+  f.write(bg + "/center", b.center, "J");
+  f.write(bg + "/count", as_double(b.count), "1");
+  f.write(bg + "/geometric_ratio", b.geometric_ratio, "1");
+  f.write(bg + "/geometric_ratio_error", b.geometric_ratio_error, "1");
+  f.write(bg + "/median_ratio", b.median_ratio, "1");
+  f.write(bg + "/ratio_of_means", b.ratio_of_means, "1");
+  f.write(bg + "/predicted_geometric", b.predicted_geometric, "1");
+  write_estimate(f, bg, "predicted_asymptotic", b.predicted_asymptotic, "1");
+  f.set_attr(bg, "predicted_median", b.predicted_median, "1");
+}
+
+}  // namespace
+
+void write_stats(io::File& f, const StatsReport& r) {
+  f.create_group("/catalog");
+  f.set_attr("/catalog", "events", static_cast<std::int64_t>(r.events), "1");
+  f.set_attr("/catalog", "replicas", static_cast<std::int64_t>(r.replicas), "1");
+  f.set_attr("/catalog", "shuffles", static_cast<std::int64_t>(r.shuffles), "1");
+  f.set_attr("/catalog", "s_c", r.s_c, "J");
+
+  const auto& s = r.sizes;
+  write_histogram(f, "/sizes/distribution", s.distribution.histogram, "J", "1/J");
+  write_estimate(f, "/sizes", "beta", s.fit.beta, "1");
+  f.set_attr("/sizes", "beta_error_asymptotic", s.fit.beta_error_asymptotic, "1");
+  f.set_attr("/sizes", "x_min", s.fit.x_min, "J");
+  f.set_attr("/sizes", "ks_distance", s.fit.ks_distance, "1");
+  f.set_attr("/sizes", "n_tail", static_cast<std::int64_t>(s.fit.n_tail), "1");
+  f.set_attr("/sizes", "bootstrap", static_cast<std::int64_t>(s.fit.bootstrap_beta.size()), "1");
+  write_estimate(f, "/sizes/gutenberg_richter", "b", s.gutenberg_richter.b, "1");
+  f.set_attr("/sizes/gutenberg_richter", "c0", s.gutenberg_richter.c0, "1");
+  f.write("/sizes/gutenberg_richter/magnitude", s.gutenberg_richter.magnitude, "1");
+  f.write("/sizes/gutenberg_richter/n_greater", as_double(s.gutenberg_richter.n_greater), "1");
+  f.write("/sizes/gutenberg_richter/predicted", s.gutenberg_richter.predicted, "1");
+
+  for (const auto& [name, why] : r.skipped) f.set_attr("/skipped", name, why);
+  if (r.duration) {
+    write_binned(f, "/duration", r.duration->bins, "J", "s");
+    write_fit(f, "/duration/fit", r.duration->fit, "J");
+    write_estimate(f, "/duration", "gamma", r.duration->gamma, "1");
+  }
+
+  for (std::size_t k = 0; k < r.interevent.size(); ++k) {
+    const auto& ie = r.interevent[k];
+    const std::string g = "/interevent/sc_" + std::to_string(k);
+    f.create_group(g);
+    f.set_attr(g, "s_c", ie.s_c, "J");
+    f.set_attr(g, "events", static_cast<std::int64_t>(ie.events), "1");
+    write_rescaled(f, g + "/tau", ie.tau, "s");
+    write_rescaled(f, g + "/tau_w", ie.tau_w, "s");
+    if (k < r.interevent_shuffled.size()) {
+      write_rescaled(f, g + "/shuffled/tau", r.interevent_shuffled[k].tau, "s");
+      write_rescaled(f, g + "/shuffled/tau_w", r.interevent_shuffled[k].tau_w, "s");
+    }
+  }
+  if (r.ratio) {
+    write_ratio(f, "/ratio/r", r.ratio->r);
+    write_ratio(f, "/ratio/r_w", r.ratio->r_w);
+  }
+  if (r.correlation) {
+    const auto& c = *r.correlation;
+    f.write("/correlation/lag", as_double(c.lag), "1");
+    f.write("/correlation/c", c.c, "1");
+    f.write("/correlation/error", c.error, "1");
+    f.write("/correlation/pairs", as_double(c.pairs), "1");
+    f.write("/correlation/shuffled_mean", c.shuffled_mean, "1");
+    f.write("/correlation/shuffled_sd", c.shuffled_sd, "1");
+  }
+  if (r.aftershocks) write_aftershocks(f, "/aftershocks/actual", *r.aftershocks);
+  if (r.aftershocks_shuffled) write_aftershocks(f, "/aftershocks/shuffled", *r.aftershocks_shuffled);
+}
+
+// ---------------------------------------------------------------------------------------
+// Text tables
+
+namespace {
+
+io::TableBlock histogram_block(const std::string& title, const Histogram& h, const std::string& x,
+                               const std::string& xu, const std::string& du) {
+  return {title, {{x, xu, h.center}, {"density", du, h.density}, {"error", du, h.error}, {"count", "1", as_double(h.count)}}};
+}
+
+io::TableBlock binned_block(const std::string& title, const BinnedMeans& b, const std::string& x,
+                            const std::string& xu, const std::string& y, const std::string& yu) {
+  return {title,
+          {{x, xu, b.center}, {y + "_mean", yu, b.y_mean}, {y + "_sem", yu, b.y_sem}, {"count", "1", as_double(b.count)}}};
+}
+
+std::string fit_text(const std::string& what, const ExponentFit& f) {
+  std::ostringstream s;
+  s << what << " slope " << format_number(f.slope) << " +- " << format_number(f.slope_error)
+    << " log10_prefactor " << format_number(f.log10_prefactor) << " over [" << format_number(f.used_lo)
+    << ", " << format_number(f.used_hi) << "]";
+  return s.str();
+}
+
+void add_aftershock_tables(std::vector<std::pair<std::string, std::vector<io::TableBlock>>>& out,
+                           const AftershockReport& a, const std::string& tag) {
+  auto prod = binned_block("productivity (" + tag + "): " + fit_text("N_as ~ S_ms^alpha:", a.productivity.fit),
+                           a.productivity.bins, "S_ms", "J", "N_as", "1");
+  prod.columns.push_back({"predicted_F_over_1mF", "1", a.productivity.predicted});
+  out.push_back({"productivity_" + tag, {prod}});
+  std::vector<io::TableBlock> omori;
+  for (const auto& c : a.omori.classes) {
+    omori.push_back({"omori (" + tag + ") class S_ms in [" + format_number(c.s_lo) + ", " + format_number(c.s_hi) +
+                         "), mainshocks " + std::to_string(c.mainshocks) + ", mean N_as " + format_number(c.mean_n_as) +
+                         "; " + fit_text("lambda ~ t^-p:", c.fit),
+                     {{"t", "s", c.center},
+                      {"rate", "1/s", c.rate},
+                      {"rate_error", "1/s", c.rate_error},
+                      {"normalised", "1/s", c.normalised},
+                      {"normalised_error", "1/s", c.normalised_error}}});
+  }
+  if (!omori.empty()) out.push_back({"omori_" + tag, omori});
+  const auto& b = a.bath;
+  out.push_back({"bath_" + tag,
+                 {{"bath (" + tag + "): S_ms/S_as^max per S_ms bin; asymptotic prediction e^(1/(beta-1)) = " +
+                       format_number(b.predicted_asymptotic.value),
+                   {{"S_ms", "J", b.center},
+                    {"geometric_ratio", "1", b.geometric_ratio},
+                    {"geometric_ratio_error", "1", b.geometric_ratio_error},
+                    {"median_ratio", "1", b.median_ratio},
+                    {"ratio_of_means", "1", b.ratio_of_means},
+                    {"predicted_geometric", "1", b.predicted_geometric},
+                    {"count", "1", as_double(b.count)}}}}});
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::vector<io::TableBlock>>> stats_tables(const StatsReport& r) {
+  std::vector<std::pair<std::string, std::vector<io::TableBlock>>> out;
+  const auto& s = r.sizes;
+  out.push_back({"sizes", {histogram_block("P(S), beta = " + format_number(s.fit.beta.value) + " +- " +
+                                               format_number(s.fit.beta.error) + " above x_min = " +
+                                               format_number(s.fit.x_min),
+                                           s.distribution.histogram, "S", "J", "1/J")}});
+  out.push_back({"magnitudes",
+                 {{"Gutenberg-Richter: N(>m), b = " + format_number(s.gutenberg_richter.b.value),
+                   {{"m", "1", s.gutenberg_richter.magnitude},
+                    {"n_greater", "1", as_double(s.gutenberg_richter.n_greater)},
+                    {"predicted", "1", s.gutenberg_richter.predicted}}}}});
+  if (r.duration) {
+    out.push_back({"duration", {binned_block("T vs S: " + fit_text("T ~ S^(1/gamma):", r.duration->fit),
+                                             r.duration->bins, "S", "J", "T", "s")}});
+  }
+  std::vector<io::TableBlock> tau, tau_w;
+  auto add_ie = [&](const std::vector<IntereventStatistics>& v, const std::string& tag) {
+    for (const auto& ie : v) {
+      tau.push_back(histogram_block("tau (" + tag + ") S_c = " + format_number(ie.s_c) + ", mean " +
+                                        format_number(ie.tau.mean) + " s; " + fit_text("P ~ u^slope:", ie.tau.fit),
+                                    ie.tau.histogram, "tau_over_mean", "1", "1"));
+      tau_w.push_back(histogram_block("tau_w (" + tag + ") S_c = " + format_number(ie.s_c) + ", mean " +
+                                          format_number(ie.tau_w.mean) + " s; " + fit_text("P ~ u^slope:", ie.tau_w.fit),
+                                      ie.tau_w.histogram, "tau_w_over_mean", "1", "1"));
+    }
+  };
+  add_ie(r.interevent, "actual");
+  add_ie(r.interevent_shuffled, "shuffled");
+  if (!tau.empty()) out.push_back({"interevent_tau", tau});
+  if (!tau_w.empty()) out.push_back({"interevent_tau_w", tau_w});
+  auto ratio_block = [](const std::string& title, const RatioDistribution& d) {
+    return io::TableBlock{title + ": KS vs uniform p = " + format_number(d.ks_uniform.p) +
+                              ", KS vs shuffled p = " + format_number(d.ks_shuffled.p),
+                          {{"R", "1", d.center},
+                           {"density", "1", d.density},
+                           {"error", "1", d.error},
+                           {"shuffled_mean", "1", d.shuffled_mean},
+                           {"shuffled_sd", "1", d.shuffled_sd}}};
+  };
+  if (r.ratio) out.push_back({"ratio", {ratio_block("P(R)", r.ratio->r), ratio_block("P(R_w)", r.ratio->r_w)}});
+  if (r.correlation) {
+    const auto& c = *r.correlation;
+    const bool null = !c.shuffled_mean.empty();
+    const std::vector<double> none(c.lag.size(), kNaN);
+    out.push_back({"correlation",
+                   {{"c(n) = <x_i y_(i+1+n)>, x = log10 S, y = log10 tau_w",
+                     {{"n", "1", as_double(c.lag)},
+                      {"c", "1", c.c},
+                      {"error", "1", c.error},
+                      {"shuffled_mean", "1", null ? c.shuffled_mean : none},
+                      {"shuffled_sd", "1", null ? c.shuffled_sd : none}}}}});
+  }
+  if (r.aftershocks) add_aftershock_tables(out, *r.aftershocks, "actual");
+  if (r.aftershocks_shuffled) add_aftershock_tables(out, *r.aftershocks_shuffled, "shuffled");
+  return out;
+}
+
+std::string stats_summary(const StatsReport& r) {
+  std::ostringstream s;
+  s << "# name value error range_lo range_hi   (ranges: the x-span of the points fitted; nan: none)\n";
+  auto line = [&](const std::string& name, double v, double e, double lo, double hi) {
+    s << name << " " << format_number(v) << " " << format_number(e) << " " << format_number(lo) << " "
+      << format_number(hi) << "\n";
+  };
+  const double nan = kNaN;
+  line("events", static_cast<double>(r.events), nan, nan, nan);
+  line("beta", r.sizes.fit.beta.value, r.sizes.fit.beta.error, r.sizes.fit.x_min, nan);
+  line("b_value", r.sizes.gutenberg_richter.b.value, r.sizes.gutenberg_richter.b.error, nan, nan);
+  if (r.duration) {
+    line("gamma", r.duration->gamma.value, r.duration->gamma.error, r.duration->fit.used_lo, r.duration->fit.used_hi);
+  }
+  for (std::size_t k = 0; k < r.interevent.size(); ++k) {
+    const auto& ie = r.interevent[k];
+    const std::string sc = "_sc" + format_number(ie.s_c);
+    line("tau_exponent" + sc, ie.tau.exponent.value, ie.tau.exponent.error, ie.tau.fit.used_lo, ie.tau.fit.used_hi);
+    line("tau_w_exponent" + sc, ie.tau_w.exponent.value, ie.tau_w.exponent.error, ie.tau_w.fit.used_lo,
+         ie.tau_w.fit.used_hi);
+  }
+  if (r.ratio) {
+    line("ratio_R_ks_uniform_p", r.ratio->r.ks_uniform.p, nan, nan, nan);
+    line("ratio_R_ks_shuffled_p", r.ratio->r.ks_shuffled.p, nan, nan, nan);
+    line("ratio_Rw_ks_uniform_p", r.ratio->r_w.ks_uniform.p, nan, nan, nan);
+    line("ratio_Rw_ks_shuffled_p", r.ratio->r_w.ks_shuffled.p, nan, nan, nan);
+  }
+  if (r.correlation) {
+    const auto& c = *r.correlation;
+    for (std::size_t k = 0; k < c.lag.size(); ++k) {
+      if (c.lag[k] != 0) continue;
+      line("c0", c.c[k], c.error[k], nan, nan);
+      if (!c.shuffled_mean.empty()) line("c0_shuffled", c.shuffled_mean[k], c.shuffled_sd[k], nan, nan);
+    }
+  }
+  for (const auto& [name, why] : r.skipped) s << "# skipped " << name << ": " << why << "\n";
+  if (!r.aftershocks) return s.str();
+  const auto& a = *r.aftershocks;
+  line("alpha", a.productivity.alpha.value, a.productivity.alpha.error, a.productivity.fit.used_lo,
+       a.productivity.fit.used_hi);
+  line("alpha_independent_beta_minus_1", a.productivity.alpha_independent.value, a.productivity.alpha_independent.error,
+       nan, nan);
+  for (std::size_t k = 0; k < a.omori.classes.size(); ++k) {
+    const auto& c = a.omori.classes[k];
+    line("omori_p_class" + std::to_string(k), c.p.value, c.p.error, c.fit.used_lo, c.fit.used_hi);
+  }
+  line("bath_predicted_e_pow_1_over_beta_minus_1", a.bath.predicted_asymptotic.value, a.bath.predicted_asymptotic.error,
+       nan, nan);
+  if (r.aftershocks_shuffled) {
+    const auto& sh = *r.aftershocks_shuffled;
+    line("alpha_shuffled", sh.productivity.alpha.value, sh.productivity.alpha.error, sh.productivity.fit.used_lo,
+         sh.productivity.fit.used_hi);
+    line("alpha_z_actual_vs_shuffled", z_score(a.productivity.alpha, sh.productivity.alpha), nan, nan, nan);
+    for (std::size_t k = 0; k < sh.omori.classes.size() && k < a.omori.classes.size(); ++k) {
+      const auto& c = sh.omori.classes[k];
+      line("omori_p_shuffled_class" + std::to_string(k), c.p.value, c.p.error, c.fit.used_lo, c.fit.used_hi);
+      line("omori_p_z_class" + std::to_string(k), z_score(a.omori.classes[k].p, c.p), nan, nan, nan);
+    }
+  }
+  return s.str();
+}
+
+}  // namespace gs::seismic

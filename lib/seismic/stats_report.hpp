@@ -1,0 +1,80 @@
+// Every statistic of the paper for one catalog and its null model: what gs-stats computes.
+//
+// The null model is the shuffled ensemble (gs-shuffle). Where a statistic is a curve
+// (productivity, Omori rates, Båth, inter-event distributions) the ensemble is pooled: each
+// member becomes its own replica of one large catalog, so no sequence or inter-event time
+// ever crosses from one member (or one original replica) into another, and the null curve
+// has K times the events of the actual one. The ratio test and c(n) use the members one by
+// one (mean and spread across members). Every fitted exponent is reported with its one
+// standard error and the range it was fitted over; "z" values compare actual and shuffled
+// fits, z = (a − s)/sqrt(σa² + σs²).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/hdf5.hpp"
+#include "io/table.hpp"
+#include "seismic/aftershock.hpp"
+#include "seismic/catalog.hpp"
+#include "seismic/correlation.hpp"
+#include "seismic/interevent.hpp"
+#include "seismic/powerlaw.hpp"
+#include "seismic/ratio.hpp"
+
+namespace gs::seismic {
+
+struct StatsOptions {
+  std::vector<double> s_c = {1e-6};  // size thresholds [J]; the first is the primary one
+  std::size_t bins_per_decade = 5;
+  PowerLawOptions powerlaw;
+  double c0 = 2.0 / 3.0;             // magnitude m = c0 log10 S − c1
+  double c1 = 0.0;
+  DurationOptions duration;
+  RescaledOptions interevent;
+  RatioOptions ratio;
+  int max_lag = 5;                   // c(n) for n = −max_lag..max_lag
+  ProductivityOptions productivity;
+  OmoriOptions omori;
+  std::size_t bath_bins_per_decade = 5;
+};
+
+struct AftershockReport {
+  Productivity productivity;
+  OmoriRates omori;
+  Bath bath;
+  std::size_t mainshocks = 0, censored = 0;
+};
+
+// A statistic the catalog cannot support (too few events in range, zero durations, ...) is
+// left out and listed in `skipped` with the reason; the others are still computed. Only an
+// empty catalog, or one where not even the size distribution can be computed, is an error.
+struct StatsReport {
+  std::size_t events = 0, replicas = 0, shuffles = 0;
+  double s_c = 0;  // primary threshold
+  SizeStatistics sizes;
+  std::optional<DurationScaling> duration;
+  std::vector<IntereventStatistics> interevent, interevent_shuffled;
+  std::optional<RatioTest> ratio;
+  std::optional<CrossCorrelation> correlation;
+  std::optional<AftershockReport> aftershocks, aftershocks_shuffled;
+  std::vector<std::pair<std::string, std::string>> skipped;  // statistic, reason
+};
+
+// Throws InputError for an empty catalog or one too small for a statistic, naming it.
+StatsReport compute_stats(const Catalog& catalog, const std::vector<Catalog>& shuffles,
+                          const StatsOptions& options);
+
+// All K members as replicas of one catalog (replica ids remapped, blocks kept apart).
+Catalog pool_shuffles(const std::vector<Catalog>& shuffles);
+
+void write_stats(io::File& file, const StatsReport& report);
+
+// One text table file per statistic: name -> blocks (gnuplot `index` per block).
+std::vector<std::pair<std::string, std::vector<io::TableBlock>>> stats_tables(const StatsReport& report);
+
+// "name value error lo hi" lines of every fitted number, for people and for figure scripts.
+std::string stats_summary(const StatsReport& report);
+
+}  // namespace gs::seismic

@@ -1,0 +1,65 @@
+// gs-synth -> gs-shuffle -> gs-stats, run as a user runs them: the shuffle test must find no
+// difference for independent events and a clear one for genuine (ETAS) triggering.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "io/hdf5.hpp"
+#include "run_tool.hpp"
+
+namespace {
+
+class StatsCli : public ScratchDir {
+ protected:
+  // z of c(0) against the shuffled ensemble's mean and spread.
+  double c0_z(const std::string& synth_args) {
+    EXPECT_EQ(run_tool("gs-synth", "-q --seed 5 -o " + path("c.h5") + " " + synth_args, path("")).exit_code, 0);
+    EXPECT_EQ(run_tool("gs-shuffle", "-q -k 30 --seed 6 -i " + path("c.h5") + " -o " + path("s.h5"), path("")).exit_code, 0);
+    const auto r = run_tool("gs-stats", "-q --bootstrap 20 --s-c 1e-6 -i " + path("c.h5") + " --shuffles " +
+                                            path("s.h5") + " -o " + path("st.h5") + " --tables " + path("tables"),
+                            path(""));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const auto f = gs::io::File::open(path("st.h5"), gs::io::Mode::read);
+    const auto lag = f.read_doubles("/correlation/lag");
+    const auto c = f.read_doubles("/correlation/c");
+    const auto mean = f.read_doubles("/correlation/shuffled_mean");
+    const auto sd = f.read_doubles("/correlation/shuffled_sd");
+    for (std::size_t k = 0; k < lag.size(); ++k)
+      if (lag[k] == 0) return (c[k] - mean[k]) / sd[k];
+    ADD_FAILURE() << "no lag 0";
+    return 0;
+  }
+};
+
+TEST_F(StatsCli, ShuffleTestSeesNothingInIndependentEvents) {
+  const double z = c0_z("--model independent --events 4000 --t0 0.01 --rest pareto --rest-exponent 0.5 --rest-min 0.01");
+  EXPECT_LT(std::abs(z), 4.0);
+  // Every statistic has its table, and the summary lists the fitted numbers.
+  for (const char* t : {"sizes", "duration", "interevent_tau", "ratio", "correlation", "productivity_actual",
+                        "omori_actual", "bath_actual", "productivity_shuffled", "summary"}) {
+    EXPECT_TRUE(std::filesystem::exists(path(std::string("tables/") + t + ".txt"))) << t;
+  }
+  std::ifstream summary(path("tables/summary.txt"));
+  std::string text((std::istreambuf_iterator<char>(summary)), {});
+  EXPECT_NE(text.find("\nbeta "), std::string::npos);
+  EXPECT_NE(text.find("\nalpha "), std::string::npos);
+}
+
+TEST_F(StatsCli, ShuffleTestFindsEtasTriggering) {
+  // Branching ratio K·(beta−1)/(beta−1−alpha) = 0.8: big events are followed within c..seconds by their
+  // aftershocks, so log S_i and log tau_w,i+1 anticorrelate far beyond the null spread.
+  const double z = c0_z("--model etas --t-end 3000 --mu 0.5 --alpha 0.5 --beta 2 --K 0.4 --c 0.01 --p 1.3");
+  EXPECT_LT(z, -5.0);
+}
+
+TEST_F(StatsCli, EmptyOrTinyCatalogIsAClearError) {
+  ASSERT_EQ(run_tool("gs-synth", "-q --events 1 -o " + path("one.h5"), path("")).exit_code, 0);
+  const auto r = run_tool("gs-stats", "-i " + path("one.h5") + " -o " + path("out.h5"), path(""));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(is_one_line_error(r, "gs-stats")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(path("out.h5")));
+}
+
+}  // namespace

@@ -1,0 +1,82 @@
+// gs-stats: every statistic of the paper for a catalog and its shuffled null model.
+#include <fstream>
+
+#include "cli/tool.hpp"
+#include "core/error.hpp"
+#include "io/output.hpp"
+#include "io/schemas.hpp"
+#include "io/table.hpp"
+#include "seismic/catalog_file.hpp"
+#include "seismic/stats_report.hpp"
+
+int main(int argc, char** argv) {
+  gs::cli::Tool tool("gs-stats",
+                     "Statistics of an avalanche catalog against its shuffled ensemble: P(S) with "
+                     "the MLE exponent beta (KS-chosen x_min, bootstrap error) and the GR b-value; "
+                     "T vs S (gamma); rescaled P(tau), P(tau_w) per S_c; the ratio test; c(n); "
+                     "aftershock productivity (alpha, F/(1-F)), Omori rates (p) and Bath's ratio. "
+                     "Writes a granseis.stats file, one text table per statistic and a summary "
+                     "of every fitted number with its error and range.");
+  std::string in, shuffles_path, out, tables;
+  gs::seismic::StatsOptions o;
+  std::uint64_t seed = 1;
+  auto& app = tool.app();
+  tool.add_input(in, "granseis.catalog file");
+  tool.add_output(out, "granseis.stats file to write");
+  tool.add_seed(seed);
+  app.add_option("--shuffles", shuffles_path, "granseis.shuffles file (the null model)");
+  app.add_option("--tables", tables, "directory for the text tables and summary.txt");
+  app.add_option("--s-c", o.s_c, "size thresholds S_c [J]; the first is the primary one")->check(gs::cli::positive())->capture_default_str();
+  app.add_option("--bins-per-decade", o.bins_per_decade, "log bins per decade")->check(CLI::Range(1ul, 100ul))->capture_default_str();
+  app.add_option("--bootstrap", o.powerlaw.bootstrap, "bootstrap resamples for beta")->check(CLI::Range(0ul, 100000ul))->capture_default_str();
+  app.add_option("--min-tail", o.powerlaw.min_tail, "fewest events above a candidate x_min")->check(CLI::Range(2ul, 100000000ul))->capture_default_str();
+  app.add_option("--c0", o.c0, "magnitude m = c0 log10 S - c1")->check(gs::cli::positive())->capture_default_str();
+  app.add_option("--max-lag", o.max_lag, "c(n) for n = -N..N")->check(CLI::Range(0, 1000))->capture_default_str();
+  app.add_option("--gamma-fit-lo", o.duration.fit_lo, "T vs S fit range, lower S [J]")->check(gs::cli::finite_range(0, 1e300))->capture_default_str();
+  app.add_option("--gamma-fit-hi", o.duration.fit_hi, "T vs S fit range, upper S [J]")->capture_default_str();
+  app.add_option("--tau-fit-lo", o.interevent.fit_lo, "P(tau/mean) fit range, lower")->check(gs::cli::finite_range(0, 1e300))->capture_default_str();
+  app.add_option("--tau-fit-hi", o.interevent.fit_hi, "P(tau/mean) fit range, upper")->capture_default_str();
+  app.add_option("--alpha-fit-lo", o.productivity.fit_lo, "productivity fit range, lower S_ms [J]")->check(gs::cli::finite_range(0, 1e300))->capture_default_str();
+  app.add_option("--alpha-fit-hi", o.productivity.fit_hi, "productivity fit range, upper S_ms [J]")->capture_default_str();
+  app.add_option("--p-fit-lo", o.omori.fit_lo, "Omori fit range, lower delay [s]")->check(gs::cli::finite_range(0, 1e300))->capture_default_str();
+  app.add_option("--p-fit-hi", o.omori.fit_hi, "Omori fit range, upper delay [s]")->capture_default_str();
+  app.add_option("--ratio-bins", o.ratio.bins, "bins of P(R) on (0,1)")->check(CLI::Range(2ul, 1000ul))->capture_default_str();
+  return tool.run(argc, argv, [&] {
+    for (auto [lo, hi, name] : {std::tuple{o.duration.fit_lo, o.duration.fit_hi, "gamma"},
+                                {o.interevent.fit_lo, o.interevent.fit_hi, "tau"},
+                                {o.productivity.fit_lo, o.productivity.fit_hi, "alpha"},
+                                {o.omori.fit_lo, o.omori.fit_hi, "p"}}) {
+      if (!(hi > lo)) throw gs::UsageError(std::string("--") + name + "-fit-hi must exceed --" + name + "-fit-lo");
+    }
+    o.powerlaw.seed = seed;
+    auto& prov = tool.provenance();
+    prov.add_input(in);
+    prov.set_seed(seed);
+    const auto catalog = gs::seismic::load_catalog(in);
+    std::vector<gs::seismic::Catalog> shuffles;
+    if (!shuffles_path.empty()) {
+      prov.add_input(shuffles_path);
+      shuffles = gs::seismic::load_shuffles(shuffles_path);
+      for (const auto& s : shuffles) {
+        if (s.count() != catalog.count()) {
+          throw gs::InputError(shuffles_path + ": shuffles have " + std::to_string(s.count()) +
+                               " events, the catalog " + in + " has " + std::to_string(catalog.count()));
+        }
+      }
+    }
+    gs::seismic::StatsReport report;
+    try {
+      report = gs::seismic::compute_stats(catalog, shuffles, o);
+    } catch (const gs::InputError& e) {
+      throw gs::InputError(in + ": " + e.what());
+    }
+    gs::io::write_output(out, gs::io::kStatsSchema, prov, [&](gs::io::File& f) { gs::seismic::write_stats(f, report); });
+    const std::string summary = gs::seismic::stats_summary(report);
+    if (!tables.empty()) {
+      for (const auto& [name, blocks] : gs::seismic::stats_tables(report)) gs::io::write_tables(tables + "/" + name + ".txt", blocks);
+      std::ofstream(tables + "/summary.txt.partial") << summary;
+      gs::io::durable_rename(tables + "/summary.txt.partial", tables + "/summary.txt");
+    }
+    if (!tool.quiet()) std::cerr << summary;
+  });
+}
