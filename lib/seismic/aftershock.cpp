@@ -15,8 +15,7 @@ namespace {
 LogBins bins_over(const std::vector<double>& v, std::size_t per_decade, const char* who) {
   if (per_decade == 0) throw InputError(std::string(who) + ": bins per decade must be >= 1");
   const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
-  const double top = *hi > *lo ? *hi : *lo * std::pow(10.0, 1.0 / per_decade);
-  return LogBins::per_decade(*lo, top, per_decade);
+  return covering_bins(*lo, *hi, per_decade);
 }
 
 double median_of(std::vector<double> v) {
@@ -168,9 +167,7 @@ OmoriRates omori_rates(const AftershockSequences& seq, const OmoriOptions& o) {
   } else if (!(d_hi > 0)) {
     throw InputError("omori_rates: no aftershock with a positive delay in any class");
   }
-  const LogBins dbins = LogBins::per_decade(
-      d_lo, d_hi > d_lo ? d_hi : d_lo * std::pow(10.0, 1.0 / o.delay_bins_per_decade),
-      o.delay_bins_per_decade);
+  const LogBins dbins = covering_bins(d_lo, d_hi, o.delay_bins_per_decade);
   out.delay_edges = dbins.edges();
   const std::size_t nb = dbins.size();
   for (std::size_t c = 0; c < n_cls; ++c) {

@@ -18,7 +18,7 @@ DurationScaling duration_vs_size(const Catalog& catalog, double s_c, const Durat
   if (o.bins_per_decade == 0) throw InputError("duration_vs_size: bins_per_decade must be >= 1");
   const auto [lo, hi] = std::minmax_element(sel.size.begin(), sel.size.end());
   if (!(*hi > *lo)) throw InputError("duration_vs_size: all selected sizes are equal");
-  const LogBins bins = LogBins::per_decade(*lo, *hi, o.bins_per_decade);
+  const LogBins bins = covering_bins(*lo, *hi, o.bins_per_decade);
   DurationScaling d;
   d.s_c = s_c;
   d.bins = bin_means(bins, sel.size, sel.duration);
@@ -58,8 +58,7 @@ RescaledDistribution rescaled_distribution(const std::vector<double>& values,
   r.mean = mean;
   r.n = u.size();
   const auto [lo, hi] = std::minmax_element(u.begin(), u.end());
-  const LogBins bins = LogBins::per_decade(
-      *lo, *hi > *lo ? *hi : *lo * std::pow(10.0, 1.0 / o.bins_per_decade), o.bins_per_decade);
+  const LogBins bins = covering_bins(*lo, *hi, o.bins_per_decade);
   r.edges = bins.edges();
   r.histogram = log_histogram(bins, u);
   std::vector<double> x, y, e;

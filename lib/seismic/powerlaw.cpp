@@ -223,8 +223,7 @@ SizeDistribution size_distribution(const std::vector<double>& sizes, std::size_t
   if (bins_per_decade == 0) throw InputError("size_distribution: bins_per_decade must be >= 1");
   const auto [lo_it, hi_it] = std::minmax_element(sizes.begin(), sizes.end());
   const double lo = *lo_it;
-  const double hi = *hi_it > lo ? *hi_it : lo * std::pow(10.0, 1.0 / bins_per_decade);
-  const LogBins bins = LogBins::per_decade(lo, hi, bins_per_decade);
+  const LogBins bins = covering_bins(lo, *hi_it, bins_per_decade);
   SizeDistribution s;
   s.edges = bins.edges();
   s.histogram = log_histogram(bins, sizes);

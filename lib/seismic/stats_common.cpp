@@ -9,6 +9,17 @@
 
 namespace gs::seismic {
 
+LogBins covering_bins(double lo, double hi, std::size_t per_decade) {
+  if (per_decade == 0) throw InputError("covering_bins: bins per decade must be >= 1");
+  if (!(lo > 0) || !(hi >= lo) || !std::isfinite(hi))
+    throw InputError("covering_bins: need 0 < lo <= hi, got lo=" + format_number(lo) +
+                     " hi=" + format_number(hi));
+  const double top = hi > lo ? hi : lo * std::pow(10.0, 1.0 / static_cast<double>(per_decade));
+  LogBins b = LogBins::per_decade(lo, top, per_decade);
+  if (b.index(top) == LogBins::npos) b = LogBins(lo, top, b.size());
+  return b;
+}
+
 std::string format_number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);

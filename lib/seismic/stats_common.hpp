@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "seismic/binning.hpp"
+
 namespace gs::seismic {
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -38,6 +40,12 @@ struct ExponentFit {
   std::size_t points = 0;
   double chi2_per_dof = kNaN;
 };
+
+// Log bins of 1/per_decade decades from lo that are sure to contain hi: LogBins::per_decade
+// rounds its last edge, which can fall an ulp below hi (then the largest value would be
+// dropped silently); in that case the same number of bins is stretched to end at hi exactly.
+// hi == lo gets one bin of 1/per_decade decades. Needs 0 < lo ≤ hi and per_decade ≥ 1.
+LogBins covering_bins(double lo, double hi, std::size_t per_decade);
 
 // %.6g of v, for error messages (std::to_string prints 1e-6 as 0.000001).
 std::string format_number(double v);
