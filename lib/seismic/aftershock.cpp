@@ -232,7 +232,10 @@ Bath bath_relation(const AftershockSequences& seq, const BathOptions& o) {
   const LogBins bins = bins_over(s_ms, o.bins_per_decade, "bath_relation");
   const std::size_t nb = bins.size();
   std::vector<std::vector<std::size_t>> members(nb);
-  for (std::size_t i = 0; i < s_ms.size(); ++i) members[bins.index(s_ms[i])].push_back(i);
+  for (std::size_t i = 0; i < s_ms.size(); ++i) {
+    const std::size_t k = bins.index(s_ms[i]);  // covering_bins: never npos
+    if (k != LogBins::npos) members[k].push_back(i);
+  }
 
   const double beta = o.beta.value;
   const bool predict = std::isfinite(beta) && beta > 1;
