@@ -46,7 +46,7 @@ Scene make_bed(const BedSpec& spec) {
   box.x0 = 0;
   box.length = spec.length;
   box.y_lo = -r_max;
-  box.y_hi = region.y_top;
+  box.y_hi = region.y_top + 0.5 * (region.y_top - region.y_floor);  // headroom for the shear
   box.periodic_x = true;
   dem::SystemConfig cfg;
   cfg.gravity_y = -spec.gravity;
@@ -54,6 +54,7 @@ Scene make_bed(const BedSpec& spec) {
   cfg.law.damping_mode = spec.damping;
   cfg.law.stable_safety = spec.stable_safety;
   cfg.max_overlap_fraction = spec.max_overlap_fraction;
+  cfg.threads = spec.threads;
 
   std::vector<double> masses;
   masses.reserve(p.radius.size());

@@ -8,8 +8,9 @@
 // not offered: the DEM has no frozen particles, and static vertex walls are not equivalent,
 // their contacts having R_eff = R_i instead of R_i R_j/(R_i + R_j).)
 //
-// The box is x in [0, L), y in [-R_max, fill top]: a grain whose centre goes below the floor
-// by more than R_max, or above the fill region, has escaped (gs::NumericalError from the DEM).
+// The box is x in [0, L), y in [-R_max, 1.5 x fill top]: a grain whose centre goes below the
+// floor by more than R_max, or far above the fill region, has escaped (gs::NumericalError from
+// the DEM). The slider is a rigid body, which the box does not bound.
 // dt comes from the hydrostatic estimate (timescales.hpp) until gs-relax measures contacts.
 #pragma once
 
@@ -38,6 +39,7 @@ struct BedSpec {
   double max_overlap_fraction = 0.5;
   std::uint64_t seed = 1;
   int pack_attempts = 10000;
+  int threads = 0;              // DEM force-loop threads (0 = OpenMP default)
 
   void validate() const;  // throws UsageError
 };

@@ -80,7 +80,14 @@ std::vector<dem::WallElement> slider_walls(const SliderGeometry& g, int m, int b
   out.push_back(vertex(-half, yt, 1, 0, 0, -1, m, b));  // top-left
   out.push_back(segment(-half, yb, -half, yt, m, b));   // left side
   out.push_back(segment(half, yb, half, yt, m, b));     // right side
-  out.push_back(segment(-half, yt, half, yt, m, b));    // top
+  // Top, in kTopPieces collinear pieces joined by vertices (the DEM refuses segments longer
+  // than half the periodic box; a slider is shorter than the box, a quarter of it is safe).
+  constexpr int kTopPieces = 4;
+  for (int k = 0; k < kTopPieces; ++k) {
+    const double xa = -half + g.length * k / kTopPieces, xb = -half + g.length * (k + 1) / kTopPieces;
+    out.push_back(segment(xa, yt, xb, yt, m, b));
+    if (k > 0) out.push_back(vertex(xa, yt, -1, 0, 1, 0, m, b));
+  }
   // Base: land, groove, land, ..., land.
   double land_start = -half;
   for (int k = 0; k < n; ++k) {

@@ -15,7 +15,7 @@
 // along the base, a flat land at both ends). Between grooves the base is flat segments; a
 // vertex sits at every corner, its exclusion directions the adjacent segment's direction and
 // the arc's tangent into the groove, so each point of the outline is counted by one element.
-// The sides and the top are segments with corner vertices (a disk reaching them is already
+// The sides and the top (in four pieces) are segments with vertices (a disk reaching them is already
 // far from equilibrium, but nothing may pass through the body).
 #pragma once
 

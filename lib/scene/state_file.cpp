@@ -304,8 +304,9 @@ void write_state(File& f, const Scene& s) {
   write_info(f, s.info);
 }
 
-Scene read_state(const File& f) {
+Scene read_state(const File& f, int threads) {
   dem::SystemConfig cfg;
+  cfg.threads = threads;
   cfg.dt = f.attr_double("/run", "dt");
   cfg.gravity_x = f.attr_double("/run", "gravity_x");
   cfg.gravity_y = f.attr_double("/run", "gravity_y");
@@ -416,10 +417,10 @@ Scene read_state(const File& f) {
   return s;
 }
 
-Scene load_state(const std::string& path) {
+Scene load_state(const std::string& path, int threads) {
   const File f = File::open(path, io::Mode::read);
   io::require_schema(f, io::kStateSchema);
-  return read_state(f);
+  return read_state(f, threads);
 }
 
 void save_state(const std::string& path, const Scene& s, const io::Provenance& prov) {

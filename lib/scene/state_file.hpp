@@ -21,9 +21,11 @@ namespace gs::scene {
 // Writes the state groups into an open file (the caller stamps schema and provenance).
 void write_state(io::File& f, const Scene& s);
 // Reads a state from an open file whose schema has been checked.
-Scene read_state(const io::File& f);
+Scene read_state(const io::File& f, int threads = 0);
 // Opens `path`, checks the schema (granseis.state), reads it. InputError on any problem.
-Scene load_state(const std::string& path);
+// threads: the DEM force-loop threads of the rebuilt System (0 = OpenMP default); results
+// do not depend on it.
+Scene load_state(const std::string& path, int threads = 0);
 // Writes `path` atomically (schema, state, provenance).
 void save_state(const std::string& path, const Scene& s, const io::Provenance& prov);
 

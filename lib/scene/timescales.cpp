@@ -142,8 +142,12 @@ Timescales timescales_from_contacts(const ContactStats& s, const std::string& ba
 std::vector<std::string> Timescales::describe() const {
   char buf[256];
   std::vector<std::string> out;
-  std::snprintf(buf, sizeof buf, "omega_n = %.4g rad/s (%s; median %.4g, stiffest %.4g)",
-                omega_n, basis.c_str(), omega_median, omega_stiffest);
+  if (omega_stiffest > 0)
+    std::snprintf(buf, sizeof buf, "omega_n = %.4g rad/s (%s; median %.4g, stiffest %.4g)",
+                  omega_n, basis.c_str(), omega_median, omega_stiffest);
+  else
+    std::snprintf(buf, sizeof buf, "omega_n = %.4g rad/s (%s estimate, no contacts yet)",
+                  omega_n, basis.c_str());
   out.emplace_back(buf);
   std::snprintf(buf, sizeof buf, "dt = %.4g/omega_n = %.4g s", dt_factor, dt);
   out.emplace_back(buf);

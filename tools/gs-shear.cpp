@@ -1,0 +1,66 @@
+// gs-shear: pull the spring at speed c and record the slider's time series.
+#include <cstdio>
+
+#include "cli/tool.hpp"
+#include "core/error.hpp"
+#include "scene/shear.hpp"
+#include "scene/state_file.hpp"
+
+int main(int argc, char** argv) {
+  gs::cli::Tool tool("gs-shear",
+                     "Pulls the spring's free end of a gs-relax state at constant speed c for a "
+                     "distance or a duration. Writes the series (granseis.series, every k steps) "
+                     "and the final state; checkpoints to <out>.checkpoint.h5; SIGINT/SIGTERM "
+                     "checkpoint and exit 5; --resume continues bit-identically.");
+  std::string in, out;
+  int threads = 0;
+  gs::scene::ShearOptions o;
+  auto& app = tool.app();
+  auto* in_opt = app.add_option("-i,--in", in, "granseis.state from gs-relax (not with --resume)");
+  tool.add_output(out, "granseis.series file to write");
+  app.add_option("--state-out", o.state_out, "final granseis.state file")->required();
+  tool.add_threads(threads);
+  app.add_option("--speed", o.speed, "pulling speed c [m/s]")->check(gs::cli::positive())->capture_default_str();
+  app.add_option("--distance", o.distance, "pull distance [m] (or --duration)")->check(gs::cli::positive());
+  app.add_option("--duration", o.duration, "pull time [s] (or --distance)")->check(gs::cli::positive());
+  app.add_option("--sample-every", o.sample_every, "steps between series rows")->check(CLI::Range(1l, 1000000000l))->capture_default_str();
+  app.add_option("--chunk-rows", o.chunk_rows, "rows per HDF5 chunk")->check(CLI::Range(1ul, 100000000ul))->capture_default_str();
+  app.add_option("--flush-every", o.flush_every_s, "wall seconds between flushes")->check(gs::cli::finite_range(0, 1e9))->capture_default_str();
+  app.add_option("--checkpoint-every", o.checkpoint_every_s, "wall seconds between checkpoints (0: off)")->check(gs::cli::finite_range(0, 1e9))->capture_default_str();
+  app.add_option("--checkpoint-every-steps", o.checkpoint_every_steps, "steps between checkpoints (0: off)")->check(CLI::Range(0l, 1000000000000l))->capture_default_str();
+  app.add_option("--checkpoint", o.checkpoint, "checkpoint file (default <out>.checkpoint.h5)");
+  app.add_option("--progress-every", o.progress_every_s, "wall seconds between progress lines")->check(gs::cli::finite_range(0, 1e9))->capture_default_str();
+  app.add_flag("--resume", o.resume, "continue from the checkpoint and <out>.partial");
+  return tool.run(argc, argv, [&] {
+    o.out = out;
+    auto progress = [&](const gs::scene::ShearProgress& p) {
+      const long eta = static_cast<long>(p.eta_s);
+      char line[160];
+      std::snprintf(line, sizeof line, "t = %.6g s (%.1f%%), %.0f steps/s, ETA %ld:%02ld:%02ld", p.time,
+                    100 * p.fraction, p.steps_per_s, eta / 3600, eta / 60 % 60, eta % 60);
+      tool.note(line);
+    };
+    gs::scene::ShearResult res;
+    if (o.resume) {
+      if (in_opt->count() > 0) tool.note("--resume: ignoring --in, continuing " + o.checkpoint_path());
+      tool.provenance().add_input(o.checkpoint_path());
+      res = gs::scene::resume_shear(o, tool.provenance(), threads, progress).result;
+    } else {
+      if (in.empty()) throw gs::UsageError("--in is required (unless --resume)");
+      tool.provenance().add_input(in);
+      auto scene = gs::scene::load_state(in, threads);
+      tool.provenance().set_seed(scene.info.seed);
+      res = gs::scene::run_shear(scene, o, tool.provenance(), progress);
+    }
+    if (res.status == gs::scene::ShearStatus::interrupted) {
+      tool.note("interrupted: checkpoint " + o.checkpoint_path() + " written; continue with --resume");
+      return;
+    }
+    char line[200];
+    std::snprintf(line, sizeof line, "%lld steps, %lld rows in %.1f s (%.0f steps/s) -> %s, %s",
+                  static_cast<long long>(res.steps), static_cast<long long>(res.rows), res.wall_s,
+                  res.wall_s > 0 ? static_cast<double>(res.steps) / res.wall_s : 0.0, out.c_str(),
+                  o.state_out.c_str());
+    tool.note(line);
+  });
+}
