@@ -92,7 +92,7 @@ struct ContactStep {
   double dt = 0;               // time step [s]
   bool update_history = true;  // false only for the set-up force evaluation (LAMMPS setupflag)
   DampingMode damping_mode = DampingMode::exact;
-  double stable_safety = 4.0;
+  double stable_safety = 12.0;
 };
 
 struct ContactForce {

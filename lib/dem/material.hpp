@@ -46,10 +46,11 @@ DampingMode damping_mode_from_string(const std::string& s);  // throws UsageErro
 
 struct ContactLawOptions {
   DampingMode damping_mode = DampingMode::exact;
-  // Only for DampingMode::stable; >= 1. A disk with z contacts feels up to ~z capped terms at
-  // once; safety = 4 keeps the worst lattice mode of a 2D packing (z <= 6) inside the explicit
-  // stability limit (derivation in docs/contact-law.md).
-  double stable_safety = 4.0;
+  // Only for DampingMode::stable; >= 1. A disk's spin is damped by two terms per contact
+  // (tangential and rolling), and a disk has up to 6 contacts in 2D; safety = 2 · 6 = 12 keeps
+  // the fastest damped mode of any packing inside the explicit stability limit (Gershgorin
+  // bound; derivation and measurements in docs/contact-law.md).
+  double stable_safety = 12.0;
 
   void validate() const;  // throws UsageError
 };
