@@ -47,9 +47,13 @@ struct ScanResult {
 };
 
 ScanResult scan(const Distinct& u, const std::vector<double>& w,
-                const std::vector<Candidate>& candidates, const PowerLawOptions& o) {
+                const std::vector<Candidate>& candidates, const PowerLawOptions& o,
+                std::vector<double>& prefix, std::vector<double>& suffix_log) {
   const std::size_t n_u = u.value.size();
-  std::vector<double> prefix(n_u + 1, 0.0), suffix_log(n_u + 1, 0.0);
+  prefix.resize(n_u + 1);  // scratch, reused across resamples
+  suffix_log.resize(n_u + 1);
+  prefix[0] = 0;
+  suffix_log[n_u] = 0;
   for (std::size_t j = 0; j < n_u; ++j) prefix[j + 1] = prefix[j] + w[j];
   for (std::size_t j = n_u; j-- > 0;) suffix_log[j] = suffix_log[j + 1] + w[j] * u.log_value[j];
   const double total = prefix[n_u];
@@ -170,7 +174,8 @@ PowerLawFit fit_power_law_mle(const std::vector<double>& sizes, const PowerLawOp
   } else {
     candidates = scan_candidates(u, sorted, o);
   }
-  const ScanResult best = scan(u, u.count, candidates, o);
+  std::vector<double> prefix, suffix_log;
+  const ScanResult best = scan(u, u.count, candidates, o, prefix, suffix_log);
   if (!best.ok)
     throw InputError("fit_power_law_mle: no x_min leaves " + std::to_string(o.min_tail) +
                      " or more events with distinct sizes above it (" +
@@ -193,13 +198,13 @@ PowerLawFit fit_power_law_mle(const std::vector<double>& sizes, const PowerLawOp
   std::vector<double> beta_b(o.bootstrap, kNaN), log_x_b(o.bootstrap, kNaN);
 #pragma omp parallel
   {
-    std::vector<double> w(u.value.size());
+    std::vector<double> w(u.value.size()), pre, suf;
 #pragma omp for schedule(dynamic)
     for (long b = 0; b < n_boot; ++b) {
       Rng rng(derive_seed(o.seed, static_cast<std::uint64_t>(b)));
       std::fill(w.begin(), w.end(), 0.0);
       for (std::uint64_t i = 0; i < n; ++i) w[u.of_sorted[rng.below(n)]] += 1;
-      const ScanResult r = scan(u, w, candidates, o);
+      const ScanResult r = scan(u, w, candidates, o, pre, suf);
       if (!r.ok) continue;
       beta_b[static_cast<std::size_t>(b)] = r.beta;
       log_x_b[static_cast<std::size_t>(b)] = r.log_x_min;

@@ -18,8 +18,11 @@
 // Uncertainty: a non-parametric bootstrap (CSN §3.3) of `bootstrap` resamples, each redoing
 // the x_min scan over the same candidate values; beta.error is the sample standard deviation
 // of the bootstrap betâ's, log10_x_min_error that of log10 x_min. A resample is drawn as
-// multiplicities of the sorted distinct values (O(n), no re-sort), with Rng(seed) of random.hpp, so
-// resamples are identical on every platform. beta_error_asymptotic = (betâ − 1)/sqrt(n_tail)
+// multiplicities of the sorted distinct values (O(n), no re-sort); resample b draws from
+// Rng(derive_seed(seed, b)) of random.hpp, so results are identical on every platform and for
+// any number of OpenMP threads (resamples run in parallel). About 30 ms per resample at 10^6
+// events on one core: the default 100 resamples take ~3 s there.
+// beta_error_asymptotic = (betâ − 1)/sqrt(n_tail)
 // (CSN eq. 3.2) is returned as well. With options.x_min set, the scan is skipped and the
 // bootstrap keeps x_min fixed (then log10_x_min_error = 0).
 //
@@ -45,7 +48,7 @@ struct PowerLawOptions {
   std::size_t min_tail = 50;         // fewest events a candidate x_min must leave above it
   std::size_t max_candidates = 256;  // x_min candidates scanned
   std::size_t max_ks_points = 4096;  // points at which D is evaluated per candidate
-  std::size_t bootstrap = 200;       // resamples (0: no bootstrap, beta.error stays NaN)
+  std::size_t bootstrap = 100;       // resamples (0: no bootstrap, beta.error stays NaN)
   std::uint64_t seed = 1;
 };
 

@@ -1,6 +1,7 @@
 // Size statistics against known answers: the continuous power-law MLE, the KS choice of
 // x_min, the bootstrap error, P(S) normalisation and the Gutenberg–Richter relation.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
@@ -113,6 +114,21 @@ TEST(MleBeta, SameSeedSameBits) {
   EXPECT_EQ(a.beta.value, b.beta.value);
   EXPECT_EQ(a.beta.error, b.beta.error);
   EXPECT_EQ(a.bootstrap_x_min, b.bootstrap_x_min);
+}
+
+// Resample b has its own seed: the result is the same for 1 and 2 threads.
+TEST(MleBeta, ThreadCountDoesNotChangeTheBootstrap) {
+  const auto s = power_law_sample(6, 5000, 1.7, 1.0);
+  PowerLawOptions o;
+  o.bootstrap = 16;
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const PowerLawFit one = fit_power_law_mle(s, o);
+  omp_set_num_threads(2);
+  const PowerLawFit two = fit_power_law_mle(s, o);
+  omp_set_num_threads(before);
+  EXPECT_EQ(one.bootstrap_beta, two.bootstrap_beta);
+  EXPECT_EQ(one.beta.error, two.beta.error);
 }
 
 // 10^6 events with the default candidate cap: the scan is O(n log n) + O(candidates · KS
