@@ -1,6 +1,7 @@
 // Logarithmic bins, histograms and bin means; definitions in binning.hpp.
 #include "seismic/binning.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -28,7 +29,9 @@ LogBins LogBins::per_decade(double lo, double hi, std::size_t per_decade) {
   // The small tolerance keeps an exact number of decades from gaining an extra bin.
   auto n = static_cast<std::size_t>(std::ceil(decades * per_decade - 1e-9));
   if (n == 0) n = 1;
-  return LogBins(lo, lo * std::pow(10.0, static_cast<double>(n) / per_decade), n);
+  // Rounding of pow() can leave the top edge one ulp below hi; hi must stay inside.
+  const double top = std::max(hi, lo * std::pow(10.0, static_cast<double>(n) / per_decade));
+  return LogBins(lo, top, n);
 }
 
 double LogBins::center(std::size_t k) const { return std::sqrt(edges_[k] * edges_[k + 1]); }

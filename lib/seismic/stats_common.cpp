@@ -15,9 +15,7 @@ LogBins covering_bins(double lo, double hi, std::size_t per_decade) {
     throw InputError("covering_bins: need 0 < lo <= hi, got lo=" + format_number(lo) +
                      " hi=" + format_number(hi));
   const double top = hi > lo ? hi : lo * std::pow(10.0, 1.0 / static_cast<double>(per_decade));
-  LogBins b = LogBins::per_decade(lo, top, per_decade);
-  if (b.index(top) == LogBins::npos) b = LogBins(lo, top, b.size());
-  return b;
+  return LogBins::per_decade(lo, top, per_decade);
 }
 
 std::string format_number(double v) {

@@ -97,3 +97,22 @@ TEST(BinMeans, MeansAndStandardErrors) {
 
 }  // namespace
 }  // namespace gs::seismic
+
+// pow() rounding once put the last edge one ulp below hi and silently dropped the largest
+// value (found by the statistics work): hi must always be binned.
+TEST(LogBinsPerDecade, AlwaysContainsHi) {
+  // lo = m 10^e and hi = m 10^(e+d) computed independently, as data extremes are: about one
+  // case in ten put lo·10^(n/per) one ulp below hi before the fix.
+  int cases = 0;
+  for (int e = -9; e < 3; ++e)
+    for (int m = 1; m < 10; ++m)
+      for (std::size_t per : {1u, 3u, 5u, 10u})
+        for (int d = 1; d < 5; ++d) {
+          const double lo = m * std::pow(10.0, e), hi = m * std::pow(10.0, e + d);
+          const auto b = gs::seismic::LogBins::per_decade(lo, hi, per);
+          ASSERT_NE(b.index(hi), gs::seismic::LogBins::npos) << lo << " " << hi << " " << per;
+          ASSERT_NE(b.index(lo), gs::seismic::LogBins::npos);
+          ++cases;
+        }
+  EXPECT_EQ(cases, 12 * 9 * 4 * 4);
+}
