@@ -33,8 +33,17 @@ class Relaxer {
  public:
   Relaxer(Scene& s, const RelaxOptions& o, const RelaxProgress& p) : s_(s), o_(o), progress_(p) {}
 
-  // Runs one phase; returns its simulated duration.
+  // The default end of a phase: grains (and the slider) at rest.
   double phase(const char* name, bool drag, bool watch_slider) {
+    return phase(name, drag, watch_slider, [&](double ke, double ske) {
+      return ke < o_.ke_threshold && ske < o_.ke_threshold;
+    });
+  }
+
+  // Runs one phase until done(KE per grain, slider KE) holds at quiet_checks consecutive
+  // checks; returns its simulated duration.
+  template <class Done>
+  double phase(const char* name, bool drag, bool watch_slider, Done done) {
     dem::System& sys = s_.system;
     const double t_begin = sys.time();
     const double n = static_cast<double>(sys.particles().size());
@@ -49,7 +58,7 @@ class Relaxer {
       steps_ += o_.check_every;
       const double ke = sys.kinetic_energy() / n;
       const double ske = watch_slider ? body_ke(sys.body(s_.info.slider_body)) : 0.0;
-      quiet = (ke < o_.ke_threshold && ske < o_.ke_threshold) ? quiet + 1 : 0;
+      quiet = done(ke, ske) ? quiet + 1 : 0;
       if (progress_) progress_(name, sys.time(), ke);
       if (sys.time() - t_begin > o_.max_phase_time) {
         std::ostringstream m;
@@ -126,7 +135,15 @@ RelaxReport relax(Scene& s, const RelaxOptions& opt, const RelaxProgress& progre
     s.info.slider_body = body;
     s.info.slider = g;
     sys.setup();
-    rep.drop_time = r.phase("drop", true, true);
+    // Landed: the bed carries the slider's weight and the slider moves slower than a tenth
+    // of the terminal speed; the drag is then switched off (creeping into the bed under the
+    // drag would take seconds).
+    const double weight = g.mass * std::hypot(sys.config().gravity_x, sys.config().gravity_y);
+    const double v_land = 0.1 * opt.drag_time * std::hypot(sys.config().gravity_x, sys.config().gravity_y);
+    rep.drop_time = r.phase("drop", true, true, [&](double, double) {
+      const auto& b = sys.body(body);
+      return b.contact_fy > 0.5 * weight && std::hypot(b.vx, b.vy) < v_land;
+    });
     rep.rest_time = r.phase("rest", false, true);
     s.info.spring = attach_spring(sys, body, opt.spring_k);
     rep.attach_time = r.phase("attach", false, true);

@@ -13,7 +13,8 @@
 //              dt = dt_factor/omega_n (stiffest contact by default) replaces the estimate;
 //   3 drop     the slider is placed with its base drop_gap above the highest grain, centred
 //              in x, and falls with the drag applied to it too (terminal speed g·tau_drag);
-//              ends when the slider's kinetic energy is below ke_threshold as well;
+//              ends when it has landed: the bed carries more than half its weight and it
+//              moves slower than 0.1 g·tau_drag;
 //   4 rest     drag off until bed and slider are at rest;
 //   5 attach   the spring (k, F = 0) is attached at the slider's centre; relax until at rest;
 //   then omega_n and dt are measured again and recorded (the shear's dt).

@@ -1,0 +1,64 @@
+// Relaxed scenes shared by the scene tests: built once per test process (pack + relax take
+// seconds), written to a temporary state file that each test loads afresh.
+#pragma once
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "io/provenance.hpp"
+#include "scene/bed.hpp"
+#include "scene/relax.hpp"
+#include "scene/state_file.hpp"
+
+namespace gs::scene::testing {
+
+struct FixtureSpec {
+  std::size_t grains;
+  double length;         // box [m]
+  double slider_length;  // [m]
+};
+
+// 60 grains in a 6 cm box, a 3 cm slider with 3 grooves: the fast fixture.
+inline constexpr FixtureSpec kSmall{60, 0.06, 0.03};
+// 240 grains in a 12 cm box, a 6 cm slider with 6 grooves: thick enough to shear fast.
+inline constexpr FixtureSpec kMedium{240, 0.12, 0.06};
+
+inline Scene make_relaxed(const FixtureSpec& f, std::uint64_t seed = 1) {
+  BedSpec spec;
+  spec.n = f.grains;
+  spec.length = f.length;
+  spec.fill_fraction = 1.0;
+  spec.seed = seed;
+  spec.threads = 1;
+  Scene s = make_bed(spec);
+  RelaxOptions o;
+  o.slider.length = f.slider_length;
+  relax(s, o);
+  return s;
+}
+
+inline std::string fixture_dir() {
+  static const std::string dir = [] {
+    const auto d = std::filesystem::temp_directory_path() /
+                   ("granseis-scene-fixtures-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d.string();
+  }();
+  return dir;
+}
+
+// Path of the relaxed state file of fixture f (built on first use).
+inline const std::string& relaxed_state(const FixtureSpec& f) {
+  static std::string small, medium;
+  std::string& path = f.grains == kSmall.grains ? small : medium;
+  if (path.empty()) {
+    const std::string p = fixture_dir() + "/relaxed-" + std::to_string(f.grains) + ".h5";
+    save_state(p, make_relaxed(f), io::Provenance::begin("test", 0, nullptr));
+    path = p;
+  }
+  return path;
+}
+
+}  // namespace gs::scene::testing
