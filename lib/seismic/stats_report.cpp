@@ -80,6 +80,13 @@ StatsReport compute_stats(const Catalog& catalog, const std::vector<Catalog>& sh
     attempt("aftershocks_shuffled",
             [&] { r.aftershocks_shuffled = aftershock_report(pooled, o, beta, r.sizes.fit.x_min); });
   }
+  if (shuffles.size() >= 2) {
+    attempt("productivity_significance", [&] {
+      r.productivity_significance = productivity_vs_shuffled(catalog, r.s_c, shuffles, o.productivity);
+    });
+    attempt("omori_significance",
+            [&] { r.omori_significance = omori_vs_shuffled(catalog, r.s_c, shuffles, o.omori); });
+  }
   return r;
 }
 
@@ -248,6 +255,28 @@ void write_stats(io::File& f, const StatsReport& r) {
   }
   if (r.aftershocks) write_aftershocks(f, "/aftershocks/actual", *r.aftershocks);
   if (r.aftershocks_shuffled) write_aftershocks(f, "/aftershocks/shuffled", *r.aftershocks_shuffled);
+  if (r.productivity_significance) {
+    const auto& e = r.productivity_significance->shuffled;
+    const std::string g = "/significance/productivity";
+    f.write(g + "/member_mean", e.mean, "1");
+    f.write(g + "/member_sd", e.sd, "1");
+    f.set_attr(g, "chi2", e.chi2, "1");
+    f.set_attr(g, "dof", static_cast<std::int64_t>(e.dof), "1");
+    f.set_attr(g, "p", e.p, "1");
+    write_estimate(f, g, "member_alpha", r.productivity_significance->member_alpha, "1");
+  }
+  if (r.omori_significance) {
+    for (std::size_t k = 0; k < r.omori_significance->shuffled.size(); ++k) {
+      const auto& e = r.omori_significance->shuffled[k];
+      const std::string g = "/significance/omori/class_" + std::to_string(k);
+      f.write(g + "/member_mean", e.mean, "1/s");
+      f.write(g + "/member_sd", e.sd, "1/s");
+      f.set_attr(g, "chi2", e.chi2, "1");
+      f.set_attr(g, "dof", static_cast<std::int64_t>(e.dof), "1");
+      f.set_attr(g, "p", e.p, "1");
+      write_estimate(f, g, "member_p", r.omori_significance->member_p[k], "1");
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -398,6 +427,16 @@ std::string stats_summary(const StatsReport& r) {
       if (c.lag[k] != 0) continue;
       line("c0", c.c[k], c.error[k], nan, nan);
       if (!c.shuffled_mean.empty()) line("c0_shuffled", c.shuffled_mean[k], c.shuffled_sd[k], nan, nan);
+    }
+  }
+  if (r.productivity_significance) {
+    const auto& ps = *r.productivity_significance;
+    line("productivity_vs_shuffled_chi2_p", ps.shuffled.p, nan, nan, nan);
+    line("alpha_shuffled_members", ps.member_alpha.value, ps.member_alpha.error, nan, nan);
+  }
+  if (r.omori_significance) {
+    for (std::size_t k = 0; k < r.omori_significance->shuffled.size(); ++k) {
+      line("omori_vs_shuffled_chi2_p_class" + std::to_string(k), r.omori_significance->shuffled[k].p, nan, nan, nan);
     }
   }
   for (const auto& [name, why] : r.skipped) s << "# skipped " << name << ": " << why << "\n";

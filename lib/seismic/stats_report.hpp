@@ -22,6 +22,7 @@
 #include "seismic/interevent.hpp"
 #include "seismic/powerlaw.hpp"
 #include "seismic/ratio.hpp"
+#include "seismic/stats_ensemble.hpp"
 
 namespace gs::seismic {
 
@@ -59,6 +60,9 @@ struct StatsReport {
   std::optional<RatioTest> ratio;
   std::optional<CrossCorrelation> correlation;
   std::optional<AftershockReport> aftershocks, aftershocks_shuffled;
+  // Member-by-member significance of productivity and Omori rates against the ensemble.
+  std::optional<ProductivityComparison> productivity_significance;
+  std::optional<OmoriComparison> omori_significance;
   std::vector<std::pair<std::string, std::string>> skipped;  // statistic, reason
 };
 

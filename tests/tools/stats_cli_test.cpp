@@ -22,6 +22,7 @@ class StatsCli : public ScratchDir {
                             path(""));
     EXPECT_EQ(r.exit_code, 0) << r.err;
     const auto f = gs::io::File::open(path("st.h5"), gs::io::Mode::read);
+    omori_p0 = f.attr_double("/significance/omori/class_0", "p");
     const auto lag = f.read_doubles("/correlation/lag");
     const auto c = f.read_doubles("/correlation/c");
     const auto mean = f.read_doubles("/correlation/shuffled_mean");
@@ -31,11 +32,16 @@ class StatsCli : public ScratchDir {
     ADD_FAILURE() << "no lag 0";
     return 0;
   }
+  double omori_p0 = 0;  // chi-square p of the smallest class's Omori rate vs the members
 };
 
+// Durations are kept short (t0 = 10 us against rest times >= 10 ms): the null model permutes
+// sizes apart from durations, so with long, size-dependent durations even independent
+// events' Omori delays (which include the mainshock's duration) differ from the shuffles'.
 TEST_F(StatsCli, ShuffleTestSeesNothingInIndependentEvents) {
-  const double z = c0_z("--model independent --events 4000 --t0 0.01 --rest pareto --rest-exponent 0.5 --rest-min 0.01");
+  const double z = c0_z("--model independent --events 4000 --t0 1e-5 --rest pareto --rest-exponent 0.5 --rest-min 0.01");
   EXPECT_LT(std::abs(z), 4.0);
+  EXPECT_GT(omori_p0, 1e-4);
   // Every statistic has its table, and the summary lists the fitted numbers.
   for (const char* t : {"sizes", "duration", "interevent_tau", "ratio", "correlation", "productivity_actual",
                         "omori_actual", "bath_actual", "productivity_shuffled", "summary"}) {
@@ -52,6 +58,8 @@ TEST_F(StatsCli, ShuffleTestFindsEtasTriggering) {
   // aftershocks, so log S_i and log tau_w,i+1 anticorrelate far beyond the null spread.
   const double z = c0_z("--model etas --t-end 3000 --mu 0.5 --alpha 0.5 --beta 2 --K 0.4 --c 0.01 --p 1.3");
   EXPECT_LT(z, -5.0);
+  // Aftershocks arrive early after their mainshock: the Omori rate is far from the null's.
+  EXPECT_LT(omori_p0, 1e-10);
 }
 
 TEST_F(StatsCli, EmptyOrTinyCatalogIsAClearError) {
