@@ -1,0 +1,92 @@
+// The relax protocol: the bed and slider end at rest, the floor carries their weight, the
+// step comes from the measured contacts, and a lost grain is an error naming it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "fixtures.hpp"
+#include "scene/loads.hpp"
+
+namespace gs::scene {
+namespace {
+
+using testing::kSmall;
+using testing::relaxed_state;
+
+TEST(Relax, BedAndSliderAreAtRestAndTheFloorCarriesTheirWeight) {
+  const Scene s = load_state(relaxed_state(kSmall));
+  const auto& sys = s.system;
+  const auto& p = sys.particles();
+  EXPECT_EQ(s.info.stage, "relaxed");
+  ASSERT_TRUE(s.info.has_slider);
+  EXPECT_LT(sys.kinetic_energy() / static_cast<double>(p.size()), 1e-10);
+  const auto& b = sys.body(s.info.slider_body);
+  EXPECT_LT(0.5 * b.mass * (b.vx * b.vx + b.vy * b.vy), 1e-10);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_GT(p.y[i], 0.0) << "grain " << i << " below the floor";
+    // No grain under the slider got inside it: centres stay below its base + groove depth.
+    double dx = p.x[i] - b.x;
+    dx -= sys.box().length * std::round(dx / sys.box().length);
+    if (std::fabs(dx) < 0.5 * s.info.slider.length) {
+      EXPECT_LT(p.y[i], b.y + s.info.slider.base_y() + s.info.slider.groove_depth()) << "grain " << i;
+    }
+  }
+  // Tolerance 1%: the floor load is the elastic Hertz force of the floor contacts (damping
+  // dropped, < 1e-3 at rest); measured agreement is ~1e-4.
+  const double weight = bed_weight(sys) + s.info.slider.mass * 10.0;
+  EXPECT_NEAR(floor_load(sys), weight, 0.01 * weight);
+  // The slider rests on the bed: the bed pushes it up by its weight, the spring is slack.
+  EXPECT_NEAR(b.contact_fy, s.info.slider.mass * 10.0, 0.01 * s.info.slider.mass * 10.0);
+  EXPECT_TRUE(s.info.spring.attached);
+  EXPECT_EQ(s.info.spring.force(b.x, sys.time()), s.info.spring.k * (s.info.spring.drive_x0 - b.x));
+  EXPECT_LT(std::fabs(s.info.spring.force(b.x, sys.time())), 1e-3);
+  // dt from the stiffest measured contact, the paper's time-scale separation holds.
+  const auto& ts = s.info.timescales;
+  EXPECT_EQ(ts.basis, "stiffest");
+  EXPECT_DOUBLE_EQ(sys.config().dt, 0.05 / ts.omega_stiffest);
+  EXPECT_GE(ts.omega_stiffest, ts.omega_median);
+  EXPECT_GT(ts.omega_n / ts.sqrt_g_over_rs, 5);
+  EXPECT_GT(ts.sqrt_g_over_rs / ts.c_over_rs, 100);
+  EXPECT_GT(ts.damping_ratio, 0.1);
+  EXPECT_LT(ts.damping_ratio, 0.5);
+  EXPECT_LT(ts.overlap_max, 0.5);
+}
+
+TEST(Relax, PouredBedWithoutSliderWeighsOnTheFloor) {
+  BedSpec spec;
+  spec.n = 40;
+  spec.sizes.kind = SizeKind::mono;
+  spec.length = 0.05;
+  spec.fill_fraction = 0.8;
+  spec.threads = 1;
+  Scene s = make_bed(spec);
+  RelaxOptions o;
+  o.with_slider = false;
+  const auto rep = relax(s, o);
+  EXPECT_LT(rep.ke_per_grain, 1e-10);
+  EXPECT_NEAR(floor_load(s.system), bed_weight(s.system), 0.01 * bed_weight(s.system));
+}
+
+TEST(Relax, ALostGrainIsAnErrorNamingIt) {
+  BedSpec spec;
+  spec.n = 30;
+  spec.length = 0.05;
+  spec.fill_fraction = 0.8;
+  spec.threads = 1;
+  Scene s = make_bed(spec);
+  s.system.particles().vy[7] = -30.0;  // shot through the soft floor
+  RelaxOptions o;
+  o.with_slider = false;
+  try {
+    relax(s, o);
+    FAIL() << "no error";
+  } catch (const NumericalError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("particle 7"), std::string::npos) << m;
+    EXPECT_NE(m.find("step"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace gs::scene
