@@ -284,6 +284,7 @@ void System::setup(bool compute_forces_now) {
   update_wall_lab();
   nl_->build(p_, bodies_, wall_lab_, walls_.elements);
   apply_pending_history();
+  built_walls_ = walls_.size();
   ready_ = true;
   if (compute_forces_now) compute_forces(/*update_history=*/false);
 }
@@ -605,6 +606,8 @@ void System::check_state() const {
 
 void System::step() {
   if (!ready_) throw UsageError("dem: System::step() before setup()");
+  if (walls_.size() != built_walls_)
+    throw UsageError("dem: walls were added after setup(); call setup() again");
   const double dt = cfg_.dt;
   const double c = inertia_factor(cfg_.inertia);
   initial_integrate(p_, dt, c);
@@ -636,6 +639,29 @@ std::size_t System::contact_count() const {
   for (std::uint8_t t : nl_->pairs.touch) c += t;
   for (std::uint8_t t : nl_->walls.touch) c += t;
   return c;
+}
+
+Wrench System::wall_reaction(int element) const {
+  Wrench r;
+  const WallList& W = nl_->walls;
+  const bool on_body = element >= 0 && static_cast<std::size_t>(element) < walls_.size() &&
+                       walls_.elements[static_cast<std::size_t>(element)].body >= 0;
+  for (std::size_t k = 0; k < W.size(); ++k) {
+    if (!W.touch[k] || W.element[k] != element) continue;
+    r.fx += W.bfx[k];
+    r.fy += W.bfy[k];
+    if (on_body) {
+      r.torque += W.bt[k];
+    } else {
+      // About the origin: contact point x_i - R_i n in the particle's own image.
+      const std::size_t i = static_cast<std::size_t>(W.particle[k]);
+      const double fx = -W.bfx[k], fy = -W.bfy[k];
+      // Torque of -F at the contact point plus the reaction of the particle's wall torque.
+      const double px = p_.x[i], py = p_.y[i];
+      r.torque += -(px * fy - py * fx) - W.t[k];
+    }
+  }
+  return r;
 }
 
 std::int64_t System::neighbor_builds() const { return nl_->builds; }

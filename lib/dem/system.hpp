@@ -124,6 +124,11 @@ class System {
   std::vector<ContactRecord> contact_history() const;
   void set_contact_history(const std::vector<ContactRecord>& records);
 
+  // Force and torque (about the lab origin for static elements, about the body's centre for
+  // body elements) that the disks exerted on wall element e at the last force evaluation;
+  // e.g. the bed's load on the floor. Summed over contacts in a fixed order.
+  Wrench wall_reaction(int element) const;
+
   // --- diagnostics ---
   double kinetic_energy() const;  // particles only, translational + rotational [J]
   std::size_t contact_count() const;  // pairs + wall contacts in touch at the last evaluation
@@ -149,6 +154,7 @@ class System {
   std::unique_ptr<NeighborList> nl_;
   std::vector<WallLab> wall_lab_;
   double max_overlap_ratio_ = 0;
+  std::size_t built_walls_ = 0;
   double time_ = 0;
   std::int64_t step_ = 0;
   bool ready_ = false;

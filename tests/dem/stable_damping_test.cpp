@@ -142,6 +142,10 @@ TEST(StableDamping, PaperTableBedStaysAtRestAtThePaperTimeStep) {
     drift = std::max(drift, std::hypot(dx, sys.particles().y[i] - rest.y[i]));
   }
   EXPECT_LT(drift, 1e-3 * 2e-3);  // < 0.1 % of a radius
+  // At rest the floor carries the bed's weight (static equilibrium, no other support).
+  double weight = 0;
+  for (double mi : sys.particles().mass) weight += mi * 10;
+  EXPECT_NEAR(sys.wall_reaction(0).fy, -weight, 1e-9 * weight);
 
   // Same state, exact law: round-off excites the unresolved damped modes.
   SystemConfig ecfg = cfg;
