@@ -1,0 +1,33 @@
+# The pipelines users run.
+
+# figures of study $1 (every single-study figure its kind allows)
+study_figs = $(foreach f,$(call figs_of,$1),$(RUNS)/$1/figures/$f.png)
+
+# make demo: the demo study end to end, a handful of figures and the exponents beside the
+# paper's. Minutes on a laptop (configs/demo: a small bed).
+DEMO_FIGS := setup series spectrum events size-duration waiting productivity omori bath
+demo: $(DEMO_FIGS:%=$(RUNS)/demo/figures/%.png) $(RUNS)/demo/exponents.txt
+	@cat $(RUNS)/demo/exponents.txt
+	@echo "demo: figures in $(RUNS)/demo/figures/ (PNG and PDF); tables in $(RUNS)/demo/tables/"
+
+# make ci-pipeline: the ci study (a few hundred grains, seconds) through every stage to every
+# figure; pipelines/check-ci.sh then checks the files, not just the exit codes.
+.PHONY: ci-pipeline test-pipeline synthetic-figures paper paper-estimate runs-clean
+ci-pipeline: $(call study_figs,ci) $(RUNS)/ci/exponents.txt $(RUNS)/ci/r1/sheared.txt
+	pipelines/check-ci.sh $(RUNS)/ci
+# The incremental-rebuild checks (make -q / -n) on top of a finished ci pipeline.
+test-pipeline: ci-pipeline
+	pipelines/check-incremental.sh $(RUNS) "$(MAKE)"
+
+# Figures of the synthetic study (no simulation: seconds).
+synthetic-figures: $(call study_figs,synthetic) $(RUNS)/synthetic/exponents.txt
+	@cat $(RUNS)/synthetic/exponents.txt
+
+# make paper: every figure of the paper at full size (see README for the expected cost).
+paper: $(PAPER_FIGS:%=$(RUNS)/paper/figures/%.png) $(foreach s,$(PAPER_STUDIES),$(RUNS)/$s/exponents.txt)
+	@for s in $(PAPER_STUDIES); do cat $(RUNS)/$$s/exponents.txt; echo; done
+	@echo "paper: figures in $(RUNS)/paper/figures/"
+
+# Remove the outputs of the pipelines (never the configs).
+runs-clean:
+	rm -rf $(RUNS)
