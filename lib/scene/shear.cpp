@@ -119,6 +119,7 @@ class Shear {
     const dem::System& sys = s_.system;
     ShearProgress p;
     p.step = sys.step_count();
+    p.run_step = sys.step_count() - plan_.start_step;
     p.time = sys.time() - s_.info.spring.t0;
     const double total = static_cast<double>(plan_.end_step - plan_.start_step);
     p.fraction = total > 0 ? static_cast<double>(sys.step_count() - plan_.start_step) / total : 1;

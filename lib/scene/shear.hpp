@@ -58,7 +58,8 @@ struct ShearProgress {
   double fraction = 0;        // of the run [0, 1]
   double steps_per_s = 0;     // wall-clock throughput of this process
   double eta_s = 0;           // estimated wall seconds left
-  std::int64_t step = 0;
+  std::int64_t step = 0;      // the System's step count
+  std::int64_t run_step = 0;  // steps since the shear started (checkpoints count from here)
 };
 
 enum class ShearStatus { finished, interrupted };
