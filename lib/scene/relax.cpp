@@ -114,6 +114,9 @@ RelaxReport relax(Scene& s, const RelaxOptions& opt, const RelaxProgress& progre
   if (s.info.has_slider) throw InputError("relax: the input already has a slider (relax a packed bed)");
   dem::System& sys = s.system;
   if (sys.particles().size() == 0) throw InputError("relax: the input bed has no grains");
+  if (opt.with_slider && !(opt.slider.length < sys.box().length))
+    throw UsageError("relax: the slider (" + std::to_string(opt.slider.length) +
+                     " m) is longer than the box (" + std::to_string(sys.box().length) + " m)");
   RelaxReport rep;
   Relaxer r(s, opt, progress);
   rep.pour_time = r.phase("pour", /*drag=*/true, false);
@@ -129,7 +132,6 @@ RelaxReport relax(Scene& s, const RelaxOptions& opt, const RelaxProgress& progre
     const double yc = top + opt.drop_gap + 0.5 * g.height;
     // The box bounds grains only (bodies may sit above it; the DEM clamps their cells).
     const dem::Box& box = sys.box();
-    if (g.length >= box.length) throw UsageError("relax: the slider is longer than the box");
     const int body = add_slider(sys, g, box.x0 + 0.5 * box.length, yc, kSliderMaterial);
     s.info.has_slider = true;
     s.info.slider_body = body;

@@ -1,0 +1,136 @@
+// gs-pack, gs-relax and gs-shear run as a user runs them: a tiny bed end to end, an
+// interrupted (SIGINT) shear resumed bit-identically, and the bad-input matrix.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "io/hdf5.hpp"
+#include "io/output.hpp"
+#include "io/schemas.hpp"
+#include "run_tool.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kPackArgs = "-q --grains 40 --length 0.06 --fill-fraction 0.8 --seed 3";
+const char* kRelaxArgs = "-q --slider-length 0.03 --threads 1";
+
+class SceneCli : public ScratchDir {
+ protected:
+  void pack_and_relax() {
+    auto r = run_tool("gs-pack", std::string(kPackArgs) + " -o " + path("pack.h5"), path(""));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    r = run_tool("gs-relax", std::string(kRelaxArgs) + " -i " + path("pack.h5") + " -o " + path("relax.h5"), path(""));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  std::vector<std::vector<double>> series(const std::string& p) {
+    const auto f = gs::io::File::open(p, gs::io::Mode::read);
+    gs::io::require_schema(f, gs::io::kSeriesSchema);
+    std::vector<std::vector<double>> cols;
+    for (const auto& c : gs::io::kSeriesColumns) cols.push_back(f.read_doubles(std::string("/series/") + c.name));
+    return cols;
+  }
+};
+
+TEST_F(SceneCli, PackRelaxShearEndToEnd) {
+  pack_and_relax();
+  const auto r = run_tool("gs-shear", "-i " + path("relax.h5") + " -o " + path("s.h5") + " --state-out " +
+                                          path("end.h5") + " --speed 1e-2 --distance 2e-3 --progress-every 0",
+                          path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("steps/s"), std::string::npos) << r.err;  // progress line
+  EXPECT_NE(r.err.find("ETA"), std::string::npos) << r.err;
+  EXPECT_GT(series(path("s.h5"))[0].size(), 10u);
+  const auto f = gs::io::File::open(path("end.h5"), gs::io::Mode::read);
+  EXPECT_EQ(gs::io::schema_of(f), "granseis.state");
+  EXPECT_EQ(f.attr_string("/scene", "stage"), "sheared");
+  EXPECT_FALSE(fs::exists(path("s.h5.checkpoint.h5")));
+}
+
+TEST_F(SceneCli, SigintCheckpointsAndResumeIsBitIdentical) {
+  pack_and_relax();
+  const std::string common = " --speed 1e-3 --duration 5 --threads 1 --sample-every 5";
+  auto r = run_tool("gs-shear", "-q -i " + path("relax.h5") + " -o " + path("ref.h5") + " --state-out " +
+                                    path("ref.state.h5") + common, path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The same run, interrupted by SIGINT after 0.5 s of wall time.
+  const std::string cmd = "timeout --preserve-status -s INT 0.5 " + tool_path("gs-shear") + " -q -i " + path("relax.h5") +
+                          " -o " + path("int.h5") + " --state-out " + path("int.state.h5") + common +
+                          " 2>" + path("err.txt");
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 5) << "interrupted runs exit 5";
+  EXPECT_TRUE(fs::exists(path("int.h5.checkpoint.h5")));
+  EXPECT_TRUE(fs::exists(path("int.h5.partial")));
+  EXPECT_FALSE(fs::exists(path("int.h5")));
+  r = run_tool("gs-shear", "-q --resume -o " + path("int.h5") + " --state-out " + path("int.state.h5") +
+                               common, path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(series(path("ref.h5")), series(path("int.h5")));
+  const auto a = gs::io::File::open(path("ref.state.h5"), gs::io::Mode::read);
+  const auto b = gs::io::File::open(path("int.state.h5"), gs::io::Mode::read);
+  EXPECT_EQ(a.read_doubles("/particles/x"), b.read_doubles("/particles/x"));
+  EXPECT_EQ(a.read_doubles("/particles/omega"), b.read_doubles("/particles/omega"));
+  EXPECT_EQ(a.read_doubles("/contacts/xi_t_x"), b.read_doubles("/contacts/xi_t_x"));
+  EXPECT_EQ(a.attr_double("/run", "time"), b.attr_double("/run", "time"));
+}
+
+// Bad input: one line naming the problem, the documented exit code, and no output file.
+struct BadRun {
+  const char* name;
+  const char* tool;
+  const char* args;  // {d}: scratch directory; {d}/pack.h5 a packed bed, {d}/s.h5 a series
+  int exit_code;
+  const char* message;
+};
+
+class SceneBadInputs : public ScratchDir, public ::testing::WithParamInterface<BadRun> {};
+
+std::string expand(std::string s, const std::string& dir) {
+  for (auto p = s.find("{d}"); p != std::string::npos; p = s.find("{d}")) s.replace(p, 3, dir);
+  return s;
+}
+
+TEST_P(SceneBadInputs, FailLoudlyAndLeaveNoOutput) {
+  const auto& c = GetParam();
+  ASSERT_EQ(run_tool("gs-pack", std::string(kPackArgs) + " -o " + path("pack.h5"), path("")).exit_code, 0);
+  gs::io::write_output(path("s.h5"), gs::io::kSeriesSchema, gs::io::Provenance::begin("test", 0, nullptr),
+                       [](gs::io::File&) {});
+  std::ofstream(path("unknown.toml")) << "grains = 10\ngrian = 3\n";
+  std::ofstream(path("relax.toml")) << "slider-length = 0.02\nslider-lenght = 0.02\n";
+  const auto r = run_tool(c.tool, expand(c.args, path("")), path(""));
+  EXPECT_EQ(r.exit_code, c.exit_code) << r.err;
+  EXPECT_TRUE(is_one_line_error(r, c.tool)) << r.err;
+  EXPECT_NE(r.err.find(expand(c.message, path(""))), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("out.h5")));
+  EXPECT_FALSE(fs::exists(path("out.h5.partial")));
+}
+
+const BadRun kBadRuns[] = {
+    {"pack_unknown_config_key", "gs-pack", "-o {d}/out.h5 --config {d}/unknown.toml", 1, "unknown config key 'grian'"},
+    {"pack_zero_grains", "gs-pack", "-o {d}/out.h5 --grains 0", 1, "--grains"},
+    {"pack_nan_length", "gs-pack", "-o {d}/out.h5 --length nan", 1, "must be finite"},
+    {"pack_unknown_distribution", "gs-pack", "-o {d}/out.h5 --distribution tri", 1, "--distribution"},
+    {"pack_negative_friction", "gs-pack", "-o {d}/out.h5 --substrate-mu-t -1", 1, "--substrate-mu-t"},
+    {"pack_too_dense", "gs-pack", "-o {d}/out.h5 --grains 2000 --length 0.06 --fill-fraction 0.3", 1, "found no free place"},
+    {"pack_poly_step", "gs-pack", "-o {d}/out.h5 --distribution poly --r-min 3e-3 --r-max 3.5e-3 --dr 0.3e-3", 1, "must be an integer"},
+    {"relax_missing_input", "gs-relax", "-i {d}/none.h5 -o {d}/out.h5", 2, "none.h5: no such file"},
+    {"relax_wrong_schema", "gs-relax", "-i {d}/s.h5 -o {d}/out.h5", 2, "is a granseis.series file, expected granseis.state"},
+    {"relax_deep_grooves", "gs-relax", "-i {d}/pack.h5 -o {d}/out.h5 --groove-depth-ratio 1.5", 1, "--groove-depth-ratio"},
+    {"relax_long_slider", "gs-relax", "-i {d}/pack.h5 -o {d}/out.h5 --slider-length 0.07", 1, "longer than the box"},
+    {"relax_unknown_config_key", "gs-relax", "-i {d}/pack.h5 -o {d}/out.h5 --config {d}/relax.toml", 1, "unknown config key 'slider-lenght'"},
+    {"relax_basis", "gs-relax", "-i {d}/pack.h5 -o {d}/out.h5 --omega-basis mean", 1, "--omega-basis"},
+    {"shear_no_slider", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1", 2, "no slider"},
+    {"shear_wrong_schema", "gs-shear", "-i {d}/s.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1", 2, "expected granseis.state"},
+    {"shear_distance_and_duration", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1 --distance 1", 1, "exactly one of distance and duration"},
+    {"shear_negative_speed", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1 --speed -1", 1, "--speed"},
+    {"shear_no_state_out", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --duration 1", 1, "--state-out"},
+    {"shear_no_input", "gs-shear", "-o {d}/out.h5 --state-out {d}/st.h5 --duration 1", 1, "--in is required"},
+    {"shear_resume_nothing", "gs-shear", "--resume -o {d}/out.h5 --state-out {d}/st.h5 --duration 1", 2, "out.h5.checkpoint.h5: no such file"},
+};
+INSTANTIATE_TEST_SUITE_P(Tools, SceneBadInputs, ::testing::ValuesIn(kBadRuns),
+                         [](const auto& p) { return std::string(p.param.name); });
+
+}  // namespace
