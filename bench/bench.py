@@ -1,0 +1,649 @@
+#!/usr/bin/env python3
+"""granseis benchmark harness (issue 6): `make bench` / `make bench-quick`.
+
+One invocation, on this machine:
+  1. beds: the paper's settled 7770-disk bed (bin/gs-pack + bin/gs-relax, cached in
+     build/bench/) and a settled 1000-disk tile for the size sweep (dem_bench tile, cached);
+  2. the paper bed, grains + floor (slider dropped), from rest with zero contact history:
+       granseis exact mode, gamma_r reduced      1 and 2 threads   } like for like
+       LAMMPS, same table, gamma_r reduced       1 and 2 MPI ranks }
+       granseis stable mode, the paper's table   1 and 2 threads   (what the paper runs)
+     same dt (the bed's 0.05/omega_n), same step count; repetitions interleaved, medians;
+  3. gs-shear itself (slider, spring, series output) on the relaxed state, 1 and 2 threads;
+  4. a size sweep: the tile repeated along x to ~1e3, 1e4, 1e5, 1e6 disks (granseis, and
+     LAMMPS on the same beds);
+  5. the analysis tools: gs-events on a 1e8-sample series, gs-synth + gs-shuffle (100) +
+     gs-stats on a 1e6-event catalog;
+  6. an estimate of the paper's wall time from the measured speed;
+and writes OUT.txt (for people) and OUT.json (for programs). Benchmarks report, never gate.
+Standard library only.
+"""
+import argparse
+import datetime
+import json
+import math
+import os
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BIN = os.path.join(ROOT, "bin")
+DRV = os.path.join(ROOT, "build", "release", "bench")
+CACHE = os.path.join(ROOT, "build", "bench")
+LMP_IN = os.path.join(ROOT, "bench", "in.bench.lmp")
+PAPER_N = 7770
+
+
+def log(msg):
+    print("bench: " + msg, file=sys.stderr, flush=True)
+
+
+def sh(cmd, env=None, cwd=None, check=True):
+    """Runs cmd (list) under /usr/bin/time -v; returns (stdout, stderr, wall_s, max_rss_kb)."""
+    full = ["/usr/bin/time", "-v"] + cmd
+    e = dict(os.environ)
+    if env:
+        e.update(env)
+    t0 = time.monotonic()
+    p = subprocess.run(full, env=e, cwd=cwd, capture_output=True, text=True)
+    wall = time.monotonic() - t0
+    m = re.search(r"Maximum resident set size \(kbytes\): (\d+)", p.stderr)
+    rss = int(m.group(1)) if m else None
+    if check and p.returncode != 0:
+        raise RuntimeError("command failed (%d): %s\n%s" % (p.returncode, " ".join(cmd), p.stderr[-3000:]))
+    return p.stdout, p.stderr, wall, rss, p.returncode
+
+
+def loadavg():
+    with open("/proc/loadavg") as f:
+        return [float(v) for v in f.read().split()[:3]]
+
+
+def machine():
+    info = {}
+    out = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
+    for key, name in (("Model name", "cpu_model"), ("CPU(s)", "cpus"), ("Core(s) per socket", "cores_per_socket"),
+                      ("Thread(s) per core", "threads_per_core"), ("L2 cache", "l2"), ("L3 cache", "l3"),
+                      ("Hypervisor vendor", "hypervisor")):
+        m = re.search(r"^%s:\s+(.*)$" % re.escape(key), out, re.M)
+        if m:
+            info[name] = m.group(1).strip()
+    with open("/proc/meminfo") as f:
+        info["mem_total_gib"] = round(int(f.readline().split()[1]) / 2**20, 1)
+    info["hostname"] = os.uname().nodename
+    info["kernel"] = os.uname().release
+    git = lambda *a: subprocess.run(["git", "-C", ROOT] + list(a), capture_output=True, text=True).stdout.strip()
+    info["git_version"] = git("describe", "--always", "--dirty", "--tags")
+    info["git_commit"] = git("rev-parse", "HEAD")
+    info["compiler"] = subprocess.run(["g++", "--version"], capture_output=True, text=True).stdout.splitlines()[0]
+    lmp = shutil.which("lmp")
+    if lmp:
+        h = subprocess.run([lmp, "-h"], capture_output=True, text=True).stdout
+        m = re.search(r"Large-scale Atomic/Molecular Massively Parallel Simulator - (.*)", h)
+        pkg = subprocess.run(["dpkg-query", "-W", "-f=${Version}", "lammps"], capture_output=True, text=True).stdout
+        info["lammps"] = "%s (Debian lammps %s)" % (m.group(1).strip() if m else "?", pkg or "?")
+    return info
+
+
+def ensure_lammps():
+    if shutil.which("lmp") and shutil.which("mpirun"):
+        return True
+    log("LAMMPS not found: apt-get install -y lammps")
+    r = subprocess.run(["apt-get", "install", "-y", "lammps"], capture_output=True, text=True)
+    if r.returncode != 0:
+        subprocess.run(["apt-get", "update"], capture_output=True)
+        r = subprocess.run(["apt-get", "install", "-y", "lammps"], capture_output=True, text=True)
+    return shutil.which("lmp") is not None and shutil.which("mpirun") is not None
+
+
+def summary(values):
+    v = sorted(values)
+    return {"median": statistics.median(v), "min": v[0], "max": v[-1], "n": len(v), "all": values}
+
+
+# --- beds ------------------------------------------------------------------------------------
+
+def newer(target, *deps):
+    if not os.path.exists(target):
+        return False
+    t = os.path.getmtime(target)
+    return all(not os.path.exists(d) or os.path.getmtime(d) <= t for d in deps)
+
+
+def paper_bed(res):
+    """build/bench/paper7770.state: gs-pack (seed 1, the paper's defaults) + gs-relax."""
+    pack = os.path.join(CACHE, "paper7770.pack.state")
+    relaxed = os.path.join(CACHE, "paper7770.relaxed.state")
+    info = {"path": os.path.relpath(relaxed, ROOT), "cached": True}
+    if not os.path.exists(relaxed):  # delete it to rebuild (takes ~5-10 min)
+        info["cached"] = False
+        log("paper bed: gs-pack + gs-relax (7770 disks; once, then cached)")
+        sh([os.path.join(BIN, "gs-pack"), "-o", pack, "--seed", "1", "-q"])
+        _, err, wall, _, _ = sh([os.path.join(BIN, "gs-relax"), "-i", pack, "-o", relaxed, "--threads", "2"],
+                                env={"OMP_NUM_THREADS": "2"})
+        info["build_wall_s"] = wall
+        info["relax_log"] = err.strip().splitlines()[-12:]
+    res["beds"]["paper"] = info
+    return relaxed
+
+
+def tile_bed(res, grains):
+    tile = os.path.join(CACHE, "tile%d.state" % grains)
+    info = {"path": os.path.relpath(tile, ROOT), "grains": grains, "cached": True}
+    if not os.path.exists(tile):
+        info["cached"] = False
+        log("sweep tile: %d disks poured and settled (once, then cached)" % grains)
+        _, err, wall, _, _ = sh([os.path.join(DRV, "dem_bench"), "tile", "--grains", str(grains), "--out", tile,
+                                 "--threads", "2"], env={"OMP_NUM_THREADS": "2"})
+        info["build_wall_s"] = wall
+        info["log"] = err.strip()
+    res["beds"]["tile"] = info
+    return tile
+
+
+# --- engines ---------------------------------------------------------------------------------
+
+def granseis_run(state, steps, threads, mode="state", gamma_r=None, tile=1, warmup=50, keep_history=False):
+    cmd = [os.path.join(DRV, "dem_bench"), "run", "--state", state, "--steps", str(steps), "--warmup",
+           str(warmup), "--threads", str(threads), "--mode", mode, "--tile", str(tile)]
+    if gamma_r is not None:
+        cmd += ["--gamma-r", repr(gamma_r)]
+    if keep_history:
+        cmd += ["--keep-history"]
+    out, _, wall, rss, _ = sh(cmd, env={"OMP_NUM_THREADS": str(threads)})
+    r = json.loads(out.strip().splitlines()[-1])
+    r["process_wall_s"] = wall
+    r["time_v_max_rss_kb"] = rss
+    r["load"] = loadavg()
+    return r
+
+
+_lammps_params = {}
+
+
+def lammps_data(state, tile=1):
+    path = os.path.join(CACHE, "lmp", "%s.x%d.data" % (os.path.basename(state), tile))
+    key = (state, tile)
+    if key in _lammps_params and os.path.exists(path):
+        return path, _lammps_params[key]
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    out, _, _, _, _ = sh([os.path.join(DRV, "dem_bench"), "lammps-data", "--state", state, "--tile", str(tile),
+                          "--out", path])
+    params = dict(line.split(None, 1) for line in out.strip().splitlines())
+    _lammps_params[key] = params
+    return path, params
+
+
+def lammps_run(state, steps, ranks, gamma_r, tile=1, warmup=50):
+    data, p = lammps_data(state, tile)
+    logf = os.path.join(CACHE, "lmp", "run.np%d.log" % ranks)
+    skin = 0.5 * float(p["rmax"])  # granseis's default skin
+    var = {"data": data, "dt": p["dt"], "steps": str(steps), "warmup": str(warmup), "skin": repr(skin),
+           "k_n": p["k_n"], "eta_n0": p["eta_n0"], "k_t": p["k_t"], "x_gammat": p["x_gammat"],
+           "mu_t": p["mu_t"], "k_r": p["k_r"], "gamma_r": repr(gamma_r), "mu_r": p["mu_r"],
+           "gravity": p["gravity"]}
+    lmp = ["lmp", "-nocite", "-screen", "none", "-log", logf, "-in", LMP_IN]
+    for k, v in var.items():
+        lmp += ["-var", k, v]
+    if ranks > 1:
+        lmp = ["mpirun", "-np", str(ranks), "--allow-run-as-root", "--oversubscribe", "--bind-to", "none"] + lmp
+    _, _, wall, rss, rc = sh(lmp, env={"OMP_NUM_THREADS": "1"}, check=False)
+    text = open(logf).read() if os.path.exists(logf) else ""
+    loops = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", text)
+    builds = re.findall(r"Neighbor list builds = (\d+)", text)
+    mem = re.findall(r"Per MPI rank memory allocation \(min/avg/max\) = [0-9.]+ \| ([0-9.]+) \| ([0-9.]+) Mbytes", text)
+    cpu = re.findall(r"^([0-9.]+)% CPU use with (\d+) MPI tasks", text, re.M)
+    thermo = re.findall(r"^\s+(\d+)\s+(\d+)\s+([0-9.eE+-]+)\s+([0-9.eE+-]+)\s*$", text, re.M)
+    if rc != 0 or len(loops) < 2:
+        err = re.findall(r"^ERROR.*$", text, re.M)
+        return {"engine": "lammps", "ranks": ranks, "ok": False, "error": (err[-1] if err else "rc %d" % rc)}
+    loop_s, procs, nsteps, natoms = loops[-1]
+    n = int(natoms)
+    last = thermo[-1]
+    cpu_s = float(loop_s) * float(cpu[-1][0]) / 100 * ranks if cpu else None
+    return {"engine": "lammps", "ok": True, "ranks": ranks, "n": n, "steps": int(nsteps), "warmup": warmup,
+            "dt": float(p["dt"]), "gamma_r": gamma_r, "skin": skin, "wall_s": float(loop_s),
+            "particle_steps_per_s": n * int(nsteps) / float(loop_s), "neighbor_builds": int(builds[-1]),
+            "ke_per_grain": float(last[2]) / n, "total_mass": float(last[3]), "natoms_end": int(last[1]),
+            "lammps_mem_mb_avg": float(mem[-1][0]) if mem else None,
+            "loop_cpu_s": cpu_s, "particle_steps_per_cpu_s": n * int(nsteps) / cpu_s if cpu_s else None, "process_wall_s": wall,
+            "time_v_max_rss_kb": rss, "load": loadavg()}
+
+
+def shear_run(state, steps, dt, threads, omp_env=True):
+    out = os.path.join(CACHE, "shear", "t%d.series" % threads)
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    for f in (out, out + ".final.state"):
+        if os.path.exists(f):
+            os.remove(f)
+    cmd = [os.path.join(BIN, "gs-shear"), "-i", state, "-o", out, "--state-out", out + ".final.state",
+           "--threads", str(threads), "--duration", repr(steps * dt), "--checkpoint-every", "0",
+           "--progress-every", "0", "-q"]
+    env = {"OMP_NUM_THREADS": str(threads)} if omp_env else {}
+    e = dict(os.environ)
+    if not omp_env:
+        e.pop("OMP_NUM_THREADS", None)
+    t0 = time.monotonic()
+    p = subprocess.run(["/usr/bin/time", "-v"] + cmd, env={**e, **env}, capture_output=True, text=True)
+    wall = time.monotonic() - t0
+    m = re.search(r"Maximum resident set size \(kbytes\): (\d+)", p.stderr)
+    if p.returncode != 0:
+        return {"engine": "gs-shear", "ok": False, "threads": threads, "error": p.stderr.strip().splitlines()[-1:]}
+    return {"engine": "gs-shear", "ok": True, "threads": threads, "omp_num_threads_set": omp_env, "n": PAPER_N,
+            "steps": steps, "process_wall_s": wall, "particle_steps_per_s": PAPER_N * steps / wall,
+            "time_v_max_rss_kb": int(m.group(1)) if m else None, "load": loadavg()}
+
+
+# --- sections --------------------------------------------------------------------------------
+
+def section_paper(res, a, bed):
+    cfg = res["config"]
+    steps, reps, gr = cfg["paper_steps"], cfg["reps"], cfg["gamma_r_reduced"]
+    runs = {}
+    order = [("granseis_exact_reduced", t) for t in (1, 2)] + [("granseis_stable_paper", t) for t in (1, 2)]
+    if res["lammps_available"]:
+        order += [("lammps_reduced", t) for t in (1, 2)]
+    for rep in range(reps):
+        log("paper bed: repetition %d/%d (load %s)" % (rep + 1, reps, loadavg()))
+        for name, t in order:
+            if name == "granseis_exact_reduced":
+                r = granseis_run(bed, steps, t, mode="exact", gamma_r=gr)
+            elif name == "granseis_stable_paper":
+                r = granseis_run(bed, steps, t, mode="stable")
+            else:
+                r = lammps_run(bed, steps, t, gr)
+            runs.setdefault("%s_%d" % (name, t), []).append(r)
+    out = {}
+    for key, rs in runs.items():
+        ok = [r for r in rs if r.get("ok", True)]
+        out[key] = {"runs": rs, "ok": len(ok) == len(rs)}
+        if ok:
+            out[key]["particle_steps_per_s"] = summary([r["particle_steps_per_s"] for r in ok])
+            if all(r.get("particle_steps_per_cpu_s") for r in ok):
+                out[key]["particle_steps_per_cpu_s"] = summary([r["particle_steps_per_cpu_s"] for r in ok])
+            out[key]["peak_rss_kb"] = max(r["time_v_max_rss_kb"] or 0 for r in ok)
+    res["paper"] = out
+
+
+def ratio(num, den):
+    if not num or not den:
+        return None
+    return {"median": num["median"] / den["median"], "min": num["min"] / den["max"], "max": num["max"] / den["min"]}
+
+
+def section_ratios(res):
+    P = res["paper"]
+    g = lambda k: P.get(k, {}).get("particle_steps_per_s")
+    r = {}
+    for t in (1, 2):
+        r["exact_vs_lammps_%d" % t] = ratio(g("granseis_exact_reduced_%d" % t), g("lammps_reduced_%d" % t))
+        r["stable_vs_lammps_%d" % t] = ratio(g("granseis_stable_paper_%d" % t), g("lammps_reduced_%d" % t))
+    c = lambda k: P.get(k, {}).get("particle_steps_per_cpu_s")
+    r["exact_vs_lammps_1_per_cpu_s"] = ratio(c("granseis_exact_reduced_1"), c("lammps_reduced_1"))
+    r["stable_vs_lammps_1_per_cpu_s"] = ratio(c("granseis_stable_paper_1"), c("lammps_reduced_1"))
+    r["exact_2_vs_1_threads"] = ratio(g("granseis_exact_reduced_2"), g("granseis_exact_reduced_1"))
+    r["stable_2_vs_1_threads"] = ratio(g("granseis_stable_paper_2"), g("granseis_stable_paper_1"))
+    r["lammps_2_vs_1_ranks"] = ratio(g("lammps_reduced_2"), g("lammps_reduced_1"))
+    res["ratios"] = r
+
+
+def section_shear(res, a, bed):
+    cfg = res["config"]
+    dt = float(lammps_data(bed)[1]["dt"])  # the state's dt
+    runs = {}
+    for rep in range(cfg["shear_reps"]):
+        for t in (1, 2):
+            runs.setdefault("threads_%d" % t, []).append(shear_run(bed, cfg["shear_steps"], dt, t))
+    # gs-shear --threads 1 without OMP_NUM_THREADS: lib/dem's non-force loops then use the
+    # OpenMP default team (every core), see bench/PROFILE.md.
+    runs["threads_1_omp_unset"] = [shear_run(bed, cfg["shear_steps"], dt, 1, omp_env=False)]
+    out = {}
+    for k, rs in runs.items():
+        ok = [r for r in rs if r["ok"]]
+        out[k] = {"runs": rs}
+        if ok:
+            out[k]["particle_steps_per_s"] = summary([r["particle_steps_per_s"] for r in ok])
+            out[k]["peak_rss_kb"] = max(r["time_v_max_rss_kb"] or 0 for r in ok)
+    res["shear"] = out
+
+
+def section_sweep(res, a, tile):
+    cfg = res["config"]
+    out = []
+    for k in cfg["sweep_tiles"]:
+        n = cfg["tile_grains"] * k
+        steps = int(max(cfg["sweep_min_steps"], min(cfg["sweep_max_steps"], cfg["sweep_work"] / n)))
+        warm = max(5, min(50, steps // 10))
+        log("sweep: %d disks, %d steps (load %s)" % (n, steps, loadavg()))
+        row = {"n": n, "tiles": k, "steps": steps}
+        for t in cfg["sweep_threads"]:
+            rs = [granseis_run(tile, steps, t, mode="stable", tile=k, warmup=warm, keep_history=True)
+                  for _ in range(cfg["sweep_reps"])]
+            row["granseis_%d" % t] = {"particle_steps_per_s": summary([r["particle_steps_per_s"] for r in rs]),
+                                      "ns_per_particle_step": 1e9 / statistics.median([r["particle_steps_per_s"] for r in rs]),
+                                      "cpu_ns_per_particle_step": 1e9 / statistics.median([r["particle_steps_per_cpu_s"] for r in rs]),
+                                      "peak_rss_kb": max(r["time_v_max_rss_kb"] for r in rs),
+                                      "bytes_per_particle": rs[0]["bytes_per_particle"],
+                                      "contacts_per_particle": rs[0]["contacts"] / n,
+                                      "neighbor_builds": [r["neighbor_builds"] for r in rs], "runs": rs}
+        if res["lammps_available"] and n <= cfg["sweep_lammps_max"]:
+            rs = [lammps_run(tile, steps, 1, cfg["gamma_r_reduced"], tile=k, warmup=warm)
+                  for _ in range(cfg["sweep_reps"])]
+            ok = [r for r in rs if r["ok"]]
+            row["lammps_1"] = {"runs": rs}
+            if ok:
+                row["lammps_1"].update({"particle_steps_per_s": summary([r["particle_steps_per_s"] for r in ok]),
+                                        "peak_rss_kb": max(r["time_v_max_rss_kb"] or 0 for r in ok)})
+        out.append(row)
+    for key in ("ns_per_particle_step", "cpu_ns_per_particle_step"):
+        ref = statistics.median([r["granseis_1"][key] for r in out])
+        for r in out:
+            r["granseis_1"][key.replace("ns_per_particle_step", "cost_vs_median")] = r["granseis_1"][key] / ref
+    res["sweep"] = out
+    if len(out) >= 2:
+        big, small = out[-1]["granseis_1"]["runs"][0], out[0]["granseis_1"]["runs"][0]
+        res["memory"] = {
+            "bytes_per_particle_largest": big["bytes_per_particle"],
+            "marginal_bytes_per_particle": (big["rss_run_kb"] - small["rss_run_kb"]) * 1024.0 / (big["n"] - small["n"]),
+            "note": "RSS of the System after set-up and warm-up minus RSS with the state loaded, per particle; "
+                    "marginal: between the largest and the smallest sweep bed"}
+
+
+def section_analysis(res, a):
+    cfg = res["config"]
+    d = os.path.join(CACHE, "analysis")
+    os.makedirs(d, exist_ok=True)
+    out = {}
+    ns = cfg["series_samples"]
+    series = os.path.join(d, "series_%d.series" % ns)
+    gen = os.path.join(DRV, "series_gen")
+    if not newer(series, gen):
+        log("analysis: generating a %.0e-sample series (once, then cached)" % ns)
+        _, _, wall, _, _ = sh([gen, "--out", series, "--samples", str(ns)])
+        out["series_generate_wall_s"] = wall
+    out["series_bytes"] = os.path.getsize(series)
+    log("analysis: gs-events on %.0e samples (load %s)" % (ns, loadavg()))
+    cat = os.path.join(d, "events.catalog")
+    ev = []
+    for _ in range(cfg["analysis_reps"]):
+        _, err, wall, rss, _ = sh([os.path.join(BIN, "gs-events"), "-i", series, "-o", cat])
+        ev.append({"wall_s": wall, "peak_rss_kb": rss, "samples_per_s": ns / wall, "note": err.strip()})
+    out["gs_events"] = {"samples": ns, "runs": ev, "samples_per_s": summary([r["samples_per_s"] for r in ev]),
+                        "wall_s": summary([r["wall_s"] for r in ev])}
+    ne = cfg["catalog_events"]
+    log("analysis: gs-synth + gs-shuffle (100) + gs-stats on %.0e events (load %s)" % (ne, loadavg()))
+    syn = os.path.join(d, "synth.catalog")
+    shuf = os.path.join(d, "synth.shuffles")
+    stats = os.path.join(d, "synth.stats")
+    steps = [("gs-synth", [os.path.join(BIN, "gs-synth"), "-o", syn, "--events", str(ne), "--t0", "0.01",
+                           "--duration-scatter", "0.3", "--seed", "1", "-q"]),
+             ("gs-shuffle", [os.path.join(BIN, "gs-shuffle"), "-i", syn, "-o", shuf, "-k", "100", "-q"]),
+             ("gs-stats", [os.path.join(BIN, "gs-stats"), "-i", syn, "--shuffles", shuf, "-o", stats,
+                           "--tables", os.path.join(d, "tables"), "-q"])]
+    st = {}
+    for name, cmd in steps:
+        _, _, wall, rss, _ = sh(cmd, env={"OMP_NUM_THREADS": "2"})
+        st[name] = {"wall_s": wall, "peak_rss_kb": rss}
+    st["shuffles_bytes"] = os.path.getsize(shuf)
+    st["total_wall_s"] = sum(st[n]["wall_s"] for n, _ in steps)
+    st["events"] = ne
+    out["stats_pipeline"] = st
+    for f in (shuf,):
+        os.remove(f)  # gigabytes; regenerated on each run
+    res["analysis"] = out
+
+
+def section_estimate(res):
+    """Wall time of the paper on this machine from the measured gs-shear speed."""
+    cfg = res["config"]
+    sh_ = res.get("shear", {})
+    p1 = sh_.get("threads_1", {}).get("particle_steps_per_s", {}).get("median")
+    p2 = sh_.get("threads_2", {}).get("particle_steps_per_s", {}).get("median")
+    if not p1:
+        P = res["paper"]
+        p1 = P["granseis_stable_paper_1"]["particle_steps_per_s"]["median"]
+        p2 = P["granseis_stable_paper_2"]["particle_steps_per_s"]["median"]
+    rate = cfg["avalanche_rate_per_s"]
+    sim_s = cfg["avalanches_base"] / rate
+    est = {"assumptions": {
+        "avalanches_base": cfg["avalanches_base"], "avalanche_rate_per_simulated_s": rate,
+        "simulated_s_base": sim_s, "dt_range_s": cfg["dt_range"], "grains": PAPER_N,
+        "robustness_runs": cfg["robustness_runs"],
+        "robustness_run_length": "each as long as the base case (upper bound); 10 % of it (lower bound)"},
+        "speed_1_thread": p1, "speed_2_threads": p2}
+    rows = []
+    for dt in cfg["dt_range"]:
+        pst = PAPER_N * sim_s / dt
+        one_run_2t = pst / p2 if p2 else None
+        # A batch of independent runs is best run two at a time on 1 thread each when
+        # 2 x (1-thread speed) beats the 2-thread speed.
+        batch_speed = max(2 * p1, p2 or 0)
+        rows.append({"dt": dt, "steps_base": sim_s / dt, "particle_steps_base": pst,
+                     "base_case_wall_s_2_threads": one_run_2t,
+                     "base_case_wall_s_1_thread": pst / p1,
+                     "robustness_wall_s_upper": cfg["robustness_runs"] * pst / batch_speed,
+                     "robustness_wall_s_lower": 0.1 * cfg["robustness_runs"] * pst / batch_speed,
+                     "paper_wall_s_upper": one_run_2t + cfg["robustness_runs"] * pst / batch_speed,
+                     "paper_wall_s_lower": one_run_2t + 0.1 * cfg["robustness_runs"] * pst / batch_speed,
+                     "lammps_base_case_wall_s": None})
+    Pl = res.get("paper", {}).get("lammps_reduced_2", {}).get("particle_steps_per_s")
+    if Pl:
+        for r in rows:
+            r["lammps_base_case_wall_s"] = r["particle_steps_base"] / Pl["median"]
+    est["rows"] = rows
+    res["estimate"] = est
+
+
+# --- report ----------------------------------------------------------------------------------
+
+def fmt_rate(s):
+    if not s:
+        return "n/a"
+    return "%.3g  (%.3g-%.3g, n=%d)" % (s["median"], s["min"], s["max"], s["n"])
+
+
+def fmt_ratio(r):
+    return "n/a" if not r else "%.2f  (%.2f-%.2f)" % (r["median"], r["min"], r["max"])
+
+
+def human_s(s):
+    if s is None:
+        return "n/a"
+    if s < 120:
+        return "%.0f s" % s
+    if s < 7200:
+        return "%.0f min" % (s / 60)
+    if s < 3 * 86400:
+        return "%.1f h" % (s / 3600)
+    return "%.1f days" % (s / 86400)
+
+
+def report(res):
+    L = []
+    m = res["machine"]
+    L.append("granseis benchmark (bench/bench.py%s)" % (" --quick" if res["config"]["quick"] else ""))
+    L.append("date %s   git %s   took %s" % (res["date_utc"], m.get("git_version"), human_s(res.get("elapsed_s"))))
+    L.append("machine: %s, %s CPUs (%s cores/socket, %s threads/core), %s GiB, %s; %s" % (
+        m.get("cpu_model"), m.get("cpus"), m.get("cores_per_socket"), m.get("threads_per_core"),
+        m.get("mem_total_gib"), m.get("hypervisor", "bare metal"), m.get("compiler")))
+    L.append("LAMMPS: %s" % m.get("lammps", "not available"))
+    L.append("load average (1/5/15 min) at start %s, at end %s; the machine is shared, so medians "
+             "of interleaved repetitions are quoted with their min-max" % (res["load_start"], res.get("load_end")))
+    L.append("")
+    cfg = res["config"]
+    P = res.get("paper")
+    if P:
+        r0 = P["granseis_stable_paper_1"]["runs"][0]
+        L.append("== Paper bed: %d disks + floor (slider dropped), from rest, zero contact history" % r0["n"])
+        L.append("   dt = %.4g s (the bed's 0.05/omega_n, stiffest contact), %d timed steps after %d warm-up steps" % (
+            r0["dt"], cfg["paper_steps"], r0["warmup"]))
+        L.append("   'reduced': the paper's substrate table with gamma_r = %g kg/s instead of 1e4 (LAMMPS is unstable "
+                 "with 1e4 at this dt)" % cfg["gamma_r_reduced"])
+        L.append("   particle-steps/s, median (min-max, n):")
+        names = [("granseis_exact_reduced_1", "granseis exact,  reduced, 1 thread "),
+                 ("granseis_exact_reduced_2", "granseis exact,  reduced, 2 threads"),
+                 ("lammps_reduced_1", "LAMMPS,          reduced, 1 core   "),
+                 ("lammps_reduced_2", "LAMMPS,          reduced, 2 ranks  "),
+                 ("granseis_stable_paper_1", "granseis stable, paper,   1 thread "),
+                 ("granseis_stable_paper_2", "granseis stable, paper,   2 threads")]
+        for k, label in names:
+            if k in P:
+                e = P[k]
+                extra = ""
+                if e.get("ok") and e["runs"]:
+                    r = e["runs"][0]
+                    extra = "   peak RSS %.0f MB, %d nbr builds, KE/grain end %.2g J" % (
+                        e["peak_rss_kb"] / 1024, r["neighbor_builds"], r["ke_per_grain"])
+                else:
+                    extra = "   FAILED: %s" % [r.get("error") for r in e["runs"] if not r.get("ok", True)][:1]
+                L.append("   %s  %s%s" % (label, fmt_rate(e.get("particle_steps_per_s")), extra))
+                if e.get("particle_steps_per_cpu_s"):
+                    L.append("   %s  %s  per CPU-second (all threads)" % (" " * len(label), fmt_rate(e["particle_steps_per_cpu_s"])))
+        R = res["ratios"]
+        L.append("   ratios (median, and the worst/best pairing of min and max):")
+        L.append("     granseis exact / LAMMPS, 1 core       %s   goal >= 3" % fmt_ratio(R["exact_vs_lammps_1"]))
+        L.append("     granseis exact / LAMMPS, 1 core, per CPU-second (insensitive to load)  %s" % fmt_ratio(R["exact_vs_lammps_1_per_cpu_s"]))
+        L.append("     granseis exact / LAMMPS, 2 cores      %s" % fmt_ratio(R["exact_vs_lammps_2"]))
+        L.append("     granseis stable(paper) / LAMMPS(red.), 1 core   %s" % fmt_ratio(R["stable_vs_lammps_1"]))
+        L.append("     granseis stable(paper) / LAMMPS(red.), 2 cores  %s" % fmt_ratio(R["stable_vs_lammps_2"]))
+        L.append("     granseis 2/1 threads: exact %s, stable %s   goal >= 1.8" % (
+            fmt_ratio(R["exact_2_vs_1_threads"]), fmt_ratio(R["stable_2_vs_1_threads"])))
+        L.append("     LAMMPS 2/1 ranks %s" % fmt_ratio(R["lammps_2_vs_1_ranks"]))
+        L.append("")
+    S = res.get("shear")
+    if S:
+        L.append("== gs-shear (the tool: relaxed state with slider + spring, series every 10 steps), %d steps, "
+                 "wall time of the whole process" % cfg["shear_steps"])
+        for k, label in (("threads_1", "--threads 1, OMP_NUM_THREADS=1"), ("threads_2", "--threads 2, OMP_NUM_THREADS=2"),
+                         ("threads_1_omp_unset", "--threads 1, OMP_NUM_THREADS unset")):
+            if k in S:
+                e = S[k]
+                rss = e.get("peak_rss_kb")
+                L.append("   %-36s %s  particle-steps/s%s" % (label, fmt_rate(e.get("particle_steps_per_s")),
+                                                             "   peak RSS %.0f MB" % (rss / 1024) if rss else ""))
+        L.append("")
+    W = res.get("sweep")
+    if W:
+        L.append("== Size sweep: the settled %d-disk tile repeated along x (26 layers deep, floor, no slider), "
+                 "stable mode, paper table" % cfg["tile_grains"])
+        L.append("   %9s %7s  %-36s %9s %8s %9s %8s  %-36s %s" % (
+            "disks", "steps", "granseis 1 thread [p-steps/s]", "ns/p-step", "vs med.", "CPU ns", "vs med.",
+            "granseis 2 threads", "LAMMPS 1 core (reduced)"))
+        for r in W:
+            g1 = r["granseis_1"]
+            g2 = r.get("granseis_2", {}).get("particle_steps_per_s")
+            l1 = r.get("lammps_1", {}).get("particle_steps_per_s")
+            L.append("   %9d %7d  %-36s %9.1f %8.2f %9.1f %8.2f  %-36s %s" % (
+                r["n"], r["steps"], fmt_rate(g1["particle_steps_per_s"]), g1["ns_per_particle_step"],
+                g1["cost_vs_median"], g1["cpu_ns_per_particle_step"], g1["cpu_cost_vs_median"],
+                fmt_rate(g2) if g2 else "", fmt_rate(l1) if l1 else ""))
+        L.append("   peak RSS granseis: " + ", ".join("%d disks %.0f MB" % (r["n"], r["granseis_1"]["peak_rss_kb"] / 1024) for r in W))
+        if any("lammps_1" in r and r["lammps_1"].get("peak_rss_kb") for r in W):
+            L.append("   peak RSS LAMMPS:   " + ", ".join("%d disks %.0f MB" % (r["n"], r["lammps_1"]["peak_rss_kb"] / 1024)
+                                                    for r in W if r.get("lammps_1", {}).get("peak_rss_kb")))
+        spread = [r["granseis_1"]["cost_vs_median"] for r in W]
+        cspread = [r["granseis_1"]["cpu_cost_vs_median"] for r in W]
+        L.append("   cost per particle-step over the sweep (1 thread): wall %.2f-%.2f x the median, CPU time %.2f-%.2f x   "
+                 "goal: within 0.8-1.2" % (min(spread), max(spread), min(cspread), max(cspread)))
+        if "memory" in res:
+            L.append("   memory: %.0f bytes/particle (System, largest bed); marginal %.0f bytes/particle" % (
+                res["memory"]["bytes_per_particle_largest"], res["memory"]["marginal_bytes_per_particle"]))
+        L.append("")
+    A = res.get("analysis")
+    if A:
+        e = A["gs_events"]
+        L.append("== Analysis")
+        L.append("   gs-events, %.0e samples (%.1f GB series, 11 columns, deflate 4): %s samples/s, wall %s s, peak RSS %.0f MB" % (
+            e["samples"], A["series_bytes"] / 1e9, fmt_rate(e["samples_per_s"]), fmt_rate(e["wall_s"]),
+            max(r["peak_rss_kb"] for r in e["runs"]) / 1024))
+        s = A["stats_pipeline"]
+        L.append("   %.0e-event catalog: gs-synth %.1f s, gs-shuffle (K = 100, %.1f GB) %.1f s, gs-stats %.1f s "
+                 "(peak RSS %.0f MB); total %.1f s" % (
+                     s["events"], s["gs-synth"]["wall_s"], s["shuffles_bytes"] / 1e9, s["gs-shuffle"]["wall_s"],
+                     s["gs-stats"]["wall_s"], s["gs-stats"]["peak_rss_kb"] / 1024, s["total_wall_s"]))
+        L.append("")
+    E = res.get("estimate")
+    if E:
+        a = E["assumptions"]
+        L.append("== Estimate: wall time of the paper on this machine")
+        L.append("   base case: %d avalanches at %.2f per simulated second (LAMMPS run of the small bed at 0.1 mm/s: "
+                 "~30 per 100 s) -> %.3g simulated s of the %d-disk bed" % (
+                     a["avalanches_base"], a["avalanche_rate_per_simulated_s"], a["simulated_s_base"], a["grains"]))
+        L.append("   measured gs-shear speed: %.3g particle-steps/s on 1 thread, %.3g on 2 threads" % (
+            E["speed_1_thread"], E["speed_2_threads"] or 0))
+        for r in E["rows"]:
+            L.append("   dt = %.2g s: %.3g steps, %.3g particle-steps; base case %s on 2 threads (%s on 1); "
+                     "+ %d robustness runs %s-%s; paper total %s-%s%s" % (
+                         r["dt"], r["steps_base"], r["particle_steps_base"], human_s(r["base_case_wall_s_2_threads"]),
+                         human_s(r["base_case_wall_s_1_thread"]), a["robustness_runs"],
+                         human_s(r["robustness_wall_s_lower"]), human_s(r["robustness_wall_s_upper"]),
+                         human_s(r["paper_wall_s_lower"]), human_s(r["paper_wall_s_upper"]),
+                         ("; LAMMPS (2 ranks, reduced gamma_r) base case %s" % human_s(r["lammps_base_case_wall_s"]))
+                         if r["lammps_base_case_wall_s"] else ""))
+        L.append("   robustness runs: between 10 % of the base case's length each (lower) and as long (upper); "
+                 "independent runs go two at a time on 1 thread each when that beats one 2-thread run")
+        L.append("")
+    return "\n".join(L) + "\n"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--quick", action="store_true", help="fewer repetitions, smaller sweep and analysis")
+    ap.add_argument("--out", default=os.path.join(ROOT, "bench", "results", "latest"), help="OUT.txt, OUT.json")
+    ap.add_argument("--reps", type=int, help="repetitions of each paper-bed run (default 3, quick 2)")
+    ap.add_argument("--steps", type=int, help="timed steps on the paper bed (default 4000, quick 1000)")
+    ap.add_argument("--gamma-r", type=float, default=1.0, help="reduced rolling damping for LAMMPS [kg/s]")
+    ap.add_argument("--skip", default="", help="comma list of sections to skip: paper,shear,sweep,analysis")
+    ap.add_argument("--sweep-max", type=int, help="largest sweep bed [disks] (default 1e6, quick 1e5)")
+    a = ap.parse_args()
+    skip = set(s for s in a.skip.split(",") if s)
+    q = a.quick
+    cfg = {"quick": q, "reps": a.reps or (2 if q else 3), "paper_steps": a.steps or (1000 if q else 4000),
+           "gamma_r_reduced": a.gamma_r, "shear_steps": 1000 if q else 4000, "shear_reps": 1 if q else 2,
+           "tile_grains": 1000, "sweep_tiles": [1, 10, 100, 1000], "sweep_threads": [1] if q else [1, 2],
+           "sweep_reps": 1 if q else 2, "sweep_work": 5e6 if q else 2e7, "sweep_min_steps": 10 if q else 20,
+           "sweep_max_steps": 5000, "sweep_lammps_max": 100000 if q else 1000000,
+           "series_samples": 10**7 if q else 10**8, "catalog_events": 10**5 if q else 10**6, "analysis_reps": 1,
+           "avalanches_base": 10000, "avalanche_rate_per_s": 0.30, "dt_range": [3.7e-5, 6.5e-5],
+           "robustness_runs": 20}
+    smax = a.sweep_max or (100000 if q else 1000000)
+    cfg["sweep_tiles"] = [k for k in cfg["sweep_tiles"] if cfg["tile_grains"] * k <= smax]
+    os.makedirs(CACHE, exist_ok=True)
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
+    t_start = time.monotonic()
+    res = {"schema": "granseis.bench", "schema_version": 1, "config": cfg,
+           "date_utc": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
+           "machine": machine(), "load_start": loadavg(), "beds": {}}
+    res["lammps_available"] = ensure_lammps()
+    res["machine"] = machine()
+    bed = paper_bed(res) if not {"paper", "shear"} <= skip else None
+    if "paper" not in skip:
+        section_paper(res, a, bed)
+        section_ratios(res)
+    if "shear" not in skip:
+        log("gs-shear runs (load %s)" % loadavg())
+        section_shear(res, a, bed)
+    if "sweep" not in skip:
+        tile = tile_bed(res, cfg["tile_grains"])
+        section_sweep(res, a, tile)
+    if "analysis" not in skip:
+        section_analysis(res, a)
+    if "paper" not in skip or "shear" not in skip:
+        section_estimate(res)
+    res["load_end"] = loadavg()
+    res["elapsed_s"] = time.monotonic() - t_start
+    text = report(res)
+    with open(a.out + ".json", "w") as f:
+        json.dump(res, f, indent=1, sort_keys=True)
+    with open(a.out + ".txt", "w") as f:
+        f.write(text)
+    sys.stdout.write(text)
+    log("wrote %s.txt and %s.json" % (a.out, a.out))
+
+
+if __name__ == "__main__":
+    main()
