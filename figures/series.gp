@@ -1,0 +1,2 @@
+# Force and slider speed of one study (its first replica): see transition.gp.
+load "figures/transition.gp"

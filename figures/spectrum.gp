@@ -1,0 +1,2 @@
+# Power spectrum of one study's force (first replica): see spectra.gp.
+load "figures/spectra.gp"
