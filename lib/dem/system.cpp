@@ -216,15 +216,21 @@ void System::validate() const {
 void System::update_wall_lab() {
   const std::size_t ne = walls_.size();
   wall_lab_.resize(ne);
+  body_cos_.resize(bodies_.size());
+  body_sin_.resize(bodies_.size());
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    body_cos_[b] = std::cos(bodies_[b].theta);
+    body_sin_[b] = std::sin(bodies_[b].theta);
+  }
   for (std::size_t e = 0; e < ne; ++e) {
     const WallElement& w = walls_.elements[e];
     double c = 1, s = 0, ox = 0, oy = 0;
     if (w.body >= 0) {
-      const RigidBody& b = bodies_[static_cast<std::size_t>(w.body)];
-      c = std::cos(b.theta);
-      s = std::sin(b.theta);
-      ox = b.x;
-      oy = b.y;
+      const std::size_t bi = static_cast<std::size_t>(w.body);
+      c = body_cos_[bi];
+      s = body_sin_[bi];
+      ox = bodies_[bi].x;
+      oy = bodies_[bi].y;
     }
     auto pt = [&](double x, double y, double& X, double& Y) {
       X = ox + (c * x - s * y);
@@ -262,9 +268,9 @@ void System::update_wall_lab() {
         break;
       case WallKind::arc: {
         pt(w.x0, w.y0, L.x0, L.y0);
-        const double mid = 0.5 * (w.theta_begin + w.theta_end);
-        dir(std::cos(mid), std::sin(mid), L.mx, L.my);
-        L.cos_half = std::cos(0.5 * (w.theta_end - w.theta_begin));
+        // Body-frame mid direction and half opening, fixed since set-up.
+        dir(arc_const_[3 * e], arc_const_[3 * e + 1], L.mx, L.my);
+        L.cos_half = arc_const_[3 * e + 2];
         L.refx = L.x0;
         L.refy = L.y0;
         L.reach = w.r;
@@ -280,6 +286,15 @@ void System::setup(bool compute_forces_now) {
   for (double r : p_.radius) rmax = std::max(rmax, r);
   const double skin = cfg_.skin > 0 ? cfg_.skin : 0.5 * rmax;
   nl_->configure(box_.x0, box_.length, box_.periodic_x, box_.y_lo, box_.y_hi, skin);
+  arc_const_.assign(3 * walls_.size(), 0.0);
+  for (std::size_t e = 0; e < walls_.size(); ++e) {
+    const WallElement& w = walls_.elements[e];
+    if (w.kind != WallKind::arc) continue;
+    const double mid = 0.5 * (w.theta_begin + w.theta_end);
+    arc_const_[3 * e] = std::cos(mid);
+    arc_const_[3 * e + 1] = std::sin(mid);
+    arc_const_[3 * e + 2] = std::cos(0.5 * (w.theta_end - w.theta_begin));
+  }
   if (box_.periodic_x) wrap_periodic_x(p_, box_.x0, box_.length);
   update_wall_lab();
   nl_->build(p_, bodies_, wall_lab_, walls_.elements);

@@ -153,6 +153,8 @@ class System {
   std::vector<ContactRecord> pending_history_;
   std::unique_ptr<NeighborList> nl_;
   std::vector<WallLab> wall_lab_;
+  std::vector<double> body_cos_, body_sin_;
+  std::vector<double> arc_const_;  // per element: cos, sin of the mid angle, cos(half opening)
   double max_overlap_ratio_ = 0;
   std::size_t built_walls_ = 0;
   double time_ = 0;
