@@ -33,7 +33,7 @@ struct BedSpec {
   dem::PairMaterial substrate = dem::PairMaterial::paper_substrate();
   dem::PairMaterial slider = dem::PairMaterial::paper_slider();
   dem::DampingMode damping = dem::DampingMode::stable;
-  double stable_safety = 4.0;
+  double stable_safety = dem::ContactLawOptions{}.stable_safety;  // the DEM's (12)
   dem::InertiaConvention inertia = dem::InertiaConvention::sphere;
   double dt_factor = 0.05;      // dt = dt_factor / omega_n
   double max_overlap_fraction = 0.5;

@@ -25,11 +25,15 @@ TEST(Relax, BedAndSliderAreAtRestAndTheFloorCarriesTheirWeight) {
   EXPECT_LT(0.5 * b.mass * (b.vx * b.vx + b.vy * b.vy), 1e-10);
   for (std::size_t i = 0; i < p.size(); ++i) {
     EXPECT_GT(p.y[i], 0.0) << "grain " << i << " below the floor";
-    // No grain under the slider got inside it: centres stay below its base + groove depth.
+    // No grain under the slider got inside it: in the body frame (the slider may tilt),
+    // centres stay below its base + groove depth.
     double dx = p.x[i] - b.x;
     dx -= sys.box().length * std::round(dx / sys.box().length);
-    if (std::fabs(dx) < 0.5 * s.info.slider.length) {
-      EXPECT_LT(p.y[i], b.y + s.info.slider.base_y() + s.info.slider.groove_depth()) << "grain " << i;
+    const double dy = p.y[i] - b.y;
+    const double bx = std::cos(b.theta) * dx + std::sin(b.theta) * dy;
+    const double by = -std::sin(b.theta) * dx + std::cos(b.theta) * dy;
+    if (std::fabs(bx) < 0.5 * s.info.slider.length) {
+      EXPECT_LT(by, s.info.slider.base_y() + s.info.slider.groove_depth()) << "grain " << i;
     }
   }
   // Tolerance 1%: the floor load is the elastic Hertz force of the floor contacts (damping
