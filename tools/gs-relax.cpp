@@ -1,4 +1,5 @@
 // gs-relax: pour the packed bed, drop the slider, attach the spring, relax to rest.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -41,10 +42,15 @@ int main(int argc, char** argv) {
     auto scene = gs::scene::load_state(in, threads);
     tool.provenance().set_seed(scene.info.seed);
     const char* shown = "";
+    auto last = std::chrono::steady_clock::now();
     const auto rep = gs::scene::relax(scene, o, [&](const char* phase, double t, double ke) {
-      if (std::string(phase) != shown) tool.note(std::string("phase ") + phase + " from t = " + std::to_string(t) + " s");
+      const auto now = std::chrono::steady_clock::now();
+      if (std::string(phase) == shown && now - last < std::chrono::seconds(30)) return;
+      char line[160];
+      std::snprintf(line, sizeof line, "%s: t = %.4g s, kinetic energy per grain %.3g J", phase, t, ke);
+      tool.note(line);
       shown = phase;
-      (void)ke;
+      last = now;
     });
     gs::scene::save_state(out, scene, tool.provenance());
     char line[256];

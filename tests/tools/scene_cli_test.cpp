@@ -77,6 +77,22 @@ TEST_F(SceneCli, SigintCheckpointsAndResumeIsBitIdentical) {
   EXPECT_EQ(a.attr_double("/run", "time"), b.attr_double("/run", "time"));
 }
 
+// Driving far beyond anything the contacts can follow: the DEM's overlap check stops the run
+// and the user sees its message (step and particles), exit 3, and no output is left.
+TEST_F(SceneCli, BlowUpIsExit3NamingTheStepAndParticle) {
+  pack_and_relax();
+  const auto r = run_tool("gs-shear", "-i " + path("relax.h5") + " -o " + path("out.h5") + " --state-out " +
+                                          path("end.h5") + " --speed 20 --duration 0.05 --threads 1",
+                          path(""));
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_TRUE(is_one_line_error(r, "gs-shear")) << r.err;
+  EXPECT_NE(r.err.find("step "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("particle "), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("out.h5")));
+  EXPECT_FALSE(fs::exists(path("out.h5.partial")));
+  EXPECT_FALSE(fs::exists(path("end.h5")));
+}
+
 // Bad input: one line naming the problem, the documented exit code, and no output file.
 struct BadRun {
   const char* name;
