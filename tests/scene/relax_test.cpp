@@ -2,6 +2,7 @@
 // step comes from the measured contacts, and a lost grain is an error naming it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -55,6 +56,28 @@ TEST(Relax, BedAndSliderAreAtRestAndTheFloorCarriesTheirWeight) {
   EXPECT_GT(ts.damping_ratio, 0.1);
   EXPECT_LT(ts.damping_ratio, 0.5);
   EXPECT_LT(ts.overlap_max, 0.5);
+}
+
+// The paper's table with the stable damping keeps a relaxed bed at rest: a quiet second
+// (spring attached, not pulled) stays below the relax threshold and nothing drifts.
+TEST(Relax, ARelaxedBedStaysAtRestForAQuietSecond) {
+  Scene s = load_state(relaxed_state(kSmall), 1);
+  auto& sys = s.system;
+  const auto x0 = sys.particles().x, y0 = sys.particles().y;
+  const double n = static_cast<double>(sys.particles().size());
+  const auto steps = static_cast<std::int64_t>(1.0 / sys.config().dt);
+  double ke_max = 0;
+  for (std::int64_t k = 0; k < steps; ++k) {
+    sys.step();
+    if (k % 100 == 0) ke_max = std::max(ke_max, sys.kinetic_energy() / n);
+  }
+  EXPECT_LT(ke_max, 1e-10);
+  const auto& p = sys.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    double dx = p.x[i] - x0[i];
+    dx -= sys.box().length * std::round(dx / sys.box().length);
+    EXPECT_LT(std::hypot(dx, p.y[i] - y0[i]), 0.01 * p.radius[i]) << "grain " << i;
+  }
 }
 
 TEST(Relax, PouredBedWithoutSliderWeighsOnTheFloor) {
