@@ -13,7 +13,10 @@ do for [fmt in formats] {
     do for [p = 1:2] {
       f = value("dir".k)."/".F[p]
       m = blocks(f, "class")
-      stats f index 0 using 1:4 nooutput; t0 = STATS_pos_max_y; y0 = STATS_max_y
+      # guide anchor: the start of the first class's fitted range (classes without a fit skipped)
+      kk = -1
+      do for [j = 0:m-1] { if (kk < 0 && hnum(f, j, "slope") == hnum(f, j, "slope")) { kk = j } }
+      t0 = (kk < 0 ? 1 : hnth(f, kk, "over", 1)); y0 = (kk < 0 ? 1 : 10**hnum(f, kk, "log10_prefactor") * t0**hnum(f, kk, "slope"))
       set label 99 sprintf("{/:Bold %s-%s)}  %s", substr("abcdefgh", k, k), NAME[p], value("lab".k)) at graph 0, graph 1.08 left
       set xlabel (k == n ? "t [s]" : ""); set ylabel "λ(t) / N̄_{as} [1/s]"
       plot for [j = 1:m] f index (j - 1) using 1:4 with linespoints pt 7 ps 0.3 lc rgb C[(j - 1) % 8 + 1] notitle, \

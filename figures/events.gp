@@ -14,6 +14,7 @@ do for [fmt in formats] {
   set label 99 "{/:Bold a)}" at graph -0.12, graph 1.07 left
   unset logscale x; set logscale y; set format x "%g"; set mxtics
   set xlabel "t [s]"; set ylabel "Udot [W]"
+  set yrange [udot / 100 : *]
   set key top left Left reverse
   plot zf using 1:($2 > 0 ? $2 : NaN) with lines lc rgb C[1] title "Udot = F·v (Udot > 0)", \
        udot with lines ls 100 title sprintf("Udot_c = %g W", udot)
@@ -21,7 +22,7 @@ do for [fmt in formats] {
   unset label 99; unset xlabel; unset ylabel; set format y ""; set format x "%g"; set xtics font ",8"
   set object 1 rectangle from graph 0, 0 to graph 1, 1 behind fc rgb "white" fs solid noborder
   plot sf using 1:($4 > 0 ? $4 : NaN) with lines lc rgb grey notitle, udot with lines ls 100 notitle
-  unset object 1; set xtics font ""; set format y "10^{%L}"
+  unset object 1; set xtics font ""; set format y "10^{%L}"; set yrange [*:*]
   set origin 0, 0; set size 1, 0.5; set lmargin 10; set rmargin 2; set tmargin 2.5; set bmargin 3.5
   set label 99 "{/:Bold b)}" at graph -0.12, graph 1.07 left
   unset logscale y; set format y "%g"; set mytics

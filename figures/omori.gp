@@ -18,7 +18,10 @@ do for [fmt in formats] {
     set label 99 sprintf("{/:Bold %s)} %s", p == 1 ? "a" : "b", NAME[p]) at graph -0.15, graph 1.07 left
     set xlabel "t [s]"; set ylabel "λ(t) / N̄_{as} [1/s]"
     set key bottom left Left reverse font ",9"
-    stats f index 0 using 1:4 nooutput; t0 = STATS_pos_max_y; y0 = STATS_max_y
+    # guide anchor: the start of the first class's fitted range (classes without a fit skipped)
+    kk = -1
+    do for [j = 0:m-1] { if (kk < 0 && hnum(f, j, "slope") == hnum(f, j, "slope")) { kk = j } }
+    t0 = (kk < 0 ? 1 : hnth(f, kk, "over", 1)); y0 = (kk < 0 ? 1 : 10**hnum(f, kk, "log10_prefactor") * t0**hnum(f, kk, "slope"))
     plot for [k = 1:m] f index (k - 1) using 1:4 with linespoints pt 7 ps 0.4 lc rgb C[(k - 1) % 8 + 1] \
            title sprintf("S_{ms} ∈ [%.0e, %.0e) J: p = %.2f", hnth(f, k - 1, "in", 1), hnth(f, k - 1, "in", 2), -hnum(f, k - 1, "slope")), \
          (x > t0 && x < t0 * 1e3 ? 3 * y0 * (x/t0)**(-guide) : 1/0) with lines ls 100 title sprintf("t^{-%.2f} (paper)", guide)

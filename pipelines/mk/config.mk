@@ -15,18 +15,23 @@ Q := $(if $(VERBOSE),,-q)
 # Rows of a plotted series after decimation (gs-export series, minmax).
 SERIES_ROWS ?= 20000
 
-# Stage configuration. A study's stage STAGE is configured by $(STUDY.dir)/STAGE.toml. A
-# study with a base (STUDY.base = another study) is an overlay: the base's STAGE.toml is the
-# --config file and the study's own STAGE.toml (a few keys) becomes command-line options,
-# which win over the config file; the tool still refuses unknown keys. Missing files mean
-# the tool's defaults.
+# Stage configuration. A study's stage STAGE is configured by $(STUDY.dir)/STAGE.toml; a
+# stage the study has no file for takes the analysis defaults $(STUDY.analysis)/STAGE.toml
+# (default configs/analysis: events, shuffle, stats, spectrum). A study with a base
+# (STUDY.base = another study) is an overlay: the base's STAGE.toml (else the analysis
+# default) is the --config file and the study's own STAGE.toml (a few keys) becomes
+# command-line options, which win over the config file; the tool still refuses unknown keys.
+# No file at all means the tool's defaults.
 #   $(call cfgdeps,STUDY,STAGE)  the files the stage depends on
 #   $(call cfgargs,STUDY,STAGE)  the options that pass them
+anacfg = $(wildcard $(or $($1.analysis),configs/analysis)/$2.toml)
 owncfg = $(wildcard $($1.dir)/$2.toml)
-basecfg = $(if $($1.base),$(wildcard $($($1.base).dir)/$2.toml))
-cfgdeps = $(owncfg) $(basecfg)
-cfgargs = $(if $($1.base),$(if $(basecfg),--config $(basecfg)) $(if $(owncfg),$(shell awk -f pipelines/toml-flags.awk $(owncfg))),$(if $(owncfg),--config $(owncfg)))
+basecfg = $(firstword $(if $($1.base),$(wildcard $($($1.base).dir)/$2.toml)) $(anacfg))
+cfgdeps = $(if $($1.base),$(owncfg) $(basecfg),$(firstword $(owncfg) $(anacfg)))
+cfgargs = $(if $($1.base),$(if $(basecfg),--config $(basecfg)) $(if $(owncfg),$(shell awk -f pipelines/toml-flags.awk $(owncfg))),$(if $(cfgdeps),--config $(cfgdeps)))
 # Replica numbers 1..R of study $1.
 replicas = $(shell seq 1 $(or $($1.R),1))
 # The study whose simulations study $1 analyses (itself unless it shares another's).
 simof = $(or $($1.sim),$1)
+# The events threshold Udot_c [W] a study's gs-events uses (for drawing it), default 1e-6.
+threshold_of = $(or $(shell cat $(if $($1.base),$(call basecfg,$1,events) $(call owncfg,$1,events),$(call cfgdeps,$1,events)) /dev/null | awk -F= '/^[ \t]*threshold[ \t]*=/ { v = $$2 } END { sub(/#.*/, "", v); gsub(/[ \t]/, "", v); print v }'),1e-6)

@@ -30,7 +30,7 @@ figs_of = $(if $(filter synthetic,$($1.kind)),$(ANALYSIS_FIGS),$(SIM_FIGS) $(ANA
 define STUDY_FIG
 $(RUNS)/$1/figures/$2.png $(RUNS)/$1/figures/$2.pdf &: figures/$2.gp $(FIGDEPS) $(call fig_tables.$2,$1)
 	@mkdir -p $$(@D)
-	$(GNUPLOT) -e "out='$(RUNS)/$1/figures/$2'; run='$(RUNS)/$(call simof,$1)/r1'; tables='$(RUNS)/$1/tables'; label='$($1.label)'" figures/$2.gp
+	$(GNUPLOT) -e "out='$(RUNS)/$1/figures/$2'; run='$(RUNS)/$(call simof,$1)/r1'; tables='$(RUNS)/$1/tables'; label='$($1.label)'; udot=$(call threshold_of,$1)" figures/$2.gp
 endef
 $(foreach s,$(STUDIES),$(foreach f,$(call figs_of,$s),$(eval $(call STUDY_FIG,$s,$f))))
 

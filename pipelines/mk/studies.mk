@@ -6,17 +6,25 @@
 #   STUDY.R      replicas (independent seeds; catalogs pooled by gs-events, one replica id each)
 #   STUDY.sim    analyse another study's simulations (a threshold study re-runs gs-events
 #                and what follows, never the simulation)
+#   STUDY.analysis  folder of the analysis defaults (events shuffle stats spectrum .toml) for
+#                stages the study has no file for (default configs/analysis)
 #   STUDY.kind   dem (default) | synthetic (catalog from gs-synth with synth.toml)
 #   STUDY.label  legend text
 #   STUDY.zoom   gs-export options of the zoomed power window of the events figure
 # Every study listed in STUDIES gets the stage rules of stages.mk.
 
 # --- small cases ------------------------------------------------------------------------------
-ci.dir := configs/ci
+# ci: the simulation configs of configs/ci (a 40-disk bed) overlaid by configs/ci-pipeline
+# (a longer, faster pull, so that there are events to analyse), analysed with small settings.
+ci-sim.dir := configs/ci
+ci.dir := configs/ci-pipeline
+ci.base := ci-sim
+ci.analysis := configs/analysis-ci
 ci.R := 2
 ci.label := ci
 
 demo.dir := configs/demo
+demo.analysis := configs/analysis-demo
 demo.R := 2
 demo.label := demo
 

@@ -13,11 +13,13 @@ demo: $(DEMO_FIGS:%=$(RUNS)/demo/figures/%.png) $(RUNS)/demo/exponents.txt
 # make ci-pipeline: the ci study (a few hundred grains, seconds) through every stage to every
 # figure; pipelines/check-ci.sh then checks the files, not just the exit codes.
 .PHONY: ci-pipeline test-pipeline synthetic-figures paper paper-estimate runs-clean
-ci-pipeline: $(call study_figs,ci) $(RUNS)/ci/exponents.txt $(RUNS)/ci/r1/sheared.txt
-	pipelines/check-ci.sh $(RUNS)/ci
+CI_FILES = $(call study_figs,ci) $(RUNS)/ci/exponents.txt $(RUNS)/ci/r1/sheared.txt
+ci-pipeline: $(CI_FILES)
+	@cat $(RUNS)/ci/exponents.txt
+	pipelines/check-ci.sh $(RUNS)/ci $(BIN)
 # The incremental-rebuild checks (make -q / -n) on top of a finished ci pipeline.
 test-pipeline: ci-pipeline
-	pipelines/check-incremental.sh $(RUNS) "$(MAKE)"
+	pipelines/check-incremental.sh "$(MAKE) --no-print-directory" $(CI_FILES)
 
 # Figures of the synthetic study (no simulation: seconds).
 synthetic-figures: $(call study_figs,synthetic) $(RUNS)/synthetic/exponents.txt
