@@ -93,6 +93,35 @@ TEST_F(SceneCli, BlowUpIsExit3NamingTheStepAndParticle) {
   EXPECT_FALSE(fs::exists(path("end.h5")));
 }
 
+// Every shipped config of the experiment (ci, demo, paper) parses (unknown or mistyped keys would exit 1): pack configs run for
+// real, relax/shear configs are given a missing input, which fails later (exit 2).
+TEST_F(SceneCli, ShippedConfigsParse) {
+  ASSERT_TRUE(fs::exists("configs")) << "run from the repository root";
+  int checked = 0;
+  for (const char* dir : {"configs/ci", "configs/demo", "configs/paper"}) {
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string name = e.path().filename().string(), file = e.path().string();
+      if (e.path().extension() != ".toml") continue;
+      ToolResult r;
+      if (name.rfind("pack", 0) == 0) {
+        r = run_tool("gs-pack", "-q --config " + file + " -o " + path("p.h5"), path(""));
+        EXPECT_EQ(r.exit_code, 0) << file << ": " << r.err;
+      } else if (name.rfind("relax", 0) == 0) {
+        r = run_tool("gs-relax", "-q --config " + file + " -i " + path("none.h5") + " -o " + path("r.h5"), path(""));
+        EXPECT_EQ(r.exit_code, 2) << file << ": " << r.err;
+      } else if (name.rfind("shear", 0) == 0) {
+        r = run_tool("gs-shear", "-q --config " + file + " -i " + path("none.h5") + " -o " + path("s.h5") +
+                                     " --state-out " + path("e.h5"), path(""));
+        EXPECT_EQ(r.exit_code, 2) << file << ": " << r.err;
+      } else {
+        continue;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 9);
+}
+
 // Bad input: one line naming the problem, the documented exit code, and no output file.
 struct BadRun {
   const char* name;
