@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <set>
 
+#include "core/error.hpp"
 #include "io/schema.hpp"
 
 namespace gs::io {
@@ -25,8 +27,28 @@ std::string attr_text(const File& f, const std::string& obj, const std::string& 
   return v;
 }
 
-void walk(const File& f, const std::string& group, std::ostream& out) {
+// The identity of an object, so that the walk below survives cycles: a hard link to an
+// ancestor group is legal HDF5 (and what a corrupt link often becomes).
+std::string object_key(const File& f, const std::string& path) {
+#if H5_VERSION_GE(1, 12, 0)
+  H5O_info2_t info;
+  if (H5Oget_info_by_name3(f.id(), path.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0)
+    throw InputError(f.path() + ": " + path + ": cannot identify object (corrupt file?)");
+  return std::string(reinterpret_cast<const char*>(&info.token), sizeof info.token);
+#else
+  H5O_info_t info;
+  if (H5Oget_info_by_name(f.id(), path.c_str(), &info, H5P_DEFAULT) < 0)
+    throw InputError(f.path() + ": " + path + ": cannot identify object (corrupt file?)");
+  return std::to_string(info.addr);
+#endif
+}
+
+void walk(const File& f, const std::string& group, std::ostream& out, std::set<std::string>& seen) {
   if (group == "/provenance") return;  // printed in full above
+  if (!seen.insert(object_key(f, group)).second) {
+    out << "  " << group << " (a link to a group listed above)\n";
+    return;
+  }
   for (const auto& a : f.attrs(group)) {
     if (a.size() > 5 && a.compare(a.size() - 5, 5, ".unit") == 0) continue;
     out << "  " << (group == "/" ? "" : group) << " @" << a << " = " << attr_text(f, group, a) << "\n";
@@ -42,7 +64,7 @@ void walk(const File& f, const std::string& group, std::ostream& out) {
       if (f.has_attr(path, "unit")) out << " [" << f.attr_string(path, "unit") << "]";
       out << "\n";
     } else {
-      walk(f, path, out);
+      walk(f, path, out, seen);
     }
   }
 }
@@ -101,7 +123,8 @@ void describe(const File& file, std::ostream& out) {
     }
   }
   out << "contents:\n";
-  walk(file, "/", out);
+  std::set<std::string> seen;
+  walk(file, "/", out, seen);
   summarise(file, out);
 }
 

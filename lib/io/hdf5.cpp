@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "core/error.hpp"
 
@@ -123,7 +124,8 @@ std::vector<std::string> File::attrs(const std::string& object) const {
   std::vector<std::string> names;
   for (hsize_t i = 0; i < info.num_attrs; ++i) {
     Handle a(H5Aopen_by_idx(o.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, H5P_DEFAULT, H5P_DEFAULT));
-    const ssize_t n = H5Aget_name(a.get(), 0, nullptr);
+    const ssize_t n = a.valid() ? H5Aget_name(a.get(), 0, nullptr) : -1;
+    if (n < 0) fail(object, "cannot read the name of attribute " + std::to_string(i) + " (corrupt file?)");
     std::string s(static_cast<std::size_t>(n), '\0');
     H5Aget_name(a.get(), s.size() + 1, s.data());
     names.push_back(s);
@@ -234,7 +236,30 @@ std::vector<hsize_t> File::checked_dims(const std::string& name, int rank, long 
     fail(name, "expected " + std::to_string(last) + (rank == 1 ? " elements" : " columns") +
                    ", found shape " + shape_text(dims));
   }
+  check_stored(name, open_dataset(name).get(), dims);
   return dims;
+}
+
+// Deflate's largest possible expansion (a stream of maximal matches): no chunk granseis
+// writes can decompress to more than this many times its stored size.
+constexpr double kMaxDeflateRatio = 1032;
+
+void File::check_stored(const std::string& name, hid_t dset, const std::vector<hsize_t>& dims) const {
+  // Checked before anything is allocated: a corrupt or hostile shape ("10^18 doubles" in a
+  // 2 KiB file) must be a bad input, not an out-of-memory abort or an endless read.
+  Handle type(H5Dget_type(dset));
+  double declared = type.valid() ? static_cast<double>(H5Tget_size(type.get())) : 0;
+  for (auto d : dims) declared *= static_cast<double>(d);
+  if (declared == 0) return;
+  Handle plist(H5Dget_create_plist(dset));
+  const bool chunked = plist.valid() && H5Pget_layout(plist.get()) == H5D_CHUNKED;
+  const double stored = static_cast<double>(H5Dget_storage_size(dset));
+  if (declared > stored * (chunked ? kMaxDeflateRatio : 1.0)) {
+    std::ostringstream m;
+    m << "shape " << shape_text(dims) << " needs " << declared << " bytes but the file stores "
+      << stored << " bytes of it (truncated or corrupt file?)";
+    fail(name, m.str());
+  }
 }
 
 void File::read_raw(const std::string& name, hid_t mem_type, H5T_class_t want, void* out) const {
@@ -415,6 +440,7 @@ std::vector<std::string> File::list(const std::string& group) const {
   for (hsize_t i = 0; i < info.nlinks; ++i) {
     const ssize_t n = H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0,
                                          H5P_DEFAULT);
+    if (n < 0) fail(group, "cannot read the name of member " + std::to_string(i) + " (corrupt file?)");
     std::string s(static_cast<std::size_t>(n), '\0');
     H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, s.data(), s.size() + 1,
                        H5P_DEFAULT);
@@ -516,6 +542,7 @@ ColumnReader::ColumnReader(const File& file, const std::string& dataset)
   if (s.size() != 1) file.fail(dataset, "expected a 1-D column");
   Handle type(H5Dget_type(dset_.get()));
   if (H5Tget_class(type.get()) != H5T_FLOAT) file.fail(dataset, "expected float data");
+  file.check_stored(dataset, dset_.get(), {s[0]});
   size_ = s[0];
 }
 

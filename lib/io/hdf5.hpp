@@ -114,6 +114,8 @@ class File {
                  const std::vector<hsize_t>& dims, const std::string& unit);
   void read_raw(const std::string& name, hid_t mem_type, H5T_class_t want, void* out) const;
   std::vector<hsize_t> checked_dims(const std::string& name, int rank, long long last) const;
+  // Refuses a shape the file cannot hold data for (before a reader allocates for it).
+  void check_stored(const std::string& name, hid_t dset, const std::vector<hsize_t>& dims) const;
 
   std::string path_;
   Mode mode_ = Mode::read;
