@@ -33,3 +33,27 @@ paper: $(PAPER_FIGS:%=$(RUNS)/paper/figures/%.png) $(foreach s,$(PAPER_STUDIES),
 # Remove the outputs of the pipelines (never the configs).
 runs-clean:
 	rm -rf $(RUNS)
+
+# make check-configs: every study's every stage config is read by its tool (unknown keys and
+# bad values are usage errors, exit 1). Inputs point at a missing file, so a tool that
+# accepted its options stops with exit 2 (bad input); gs-pack and gs-synth have no input and
+# run on 100 disks / 10 events instead.
+CHECK_TMP := build/check-configs
+define CHECK_STUDY
+.PHONY: check-config-$1
+check-config-$1: $(TOOLS)
+	@mkdir -p $(CHECK_TMP)
+	@$(if $(filter synthetic,$($1.kind)),\
+	  $(BIN)/gs-synth $(call cfgargs,$1,synth) --events 10 -q -o $(CHECK_TMP)/$1.h5,\
+	  $(BIN)/gs-pack $(call cfgargs,$1,pack) --grains 100 -q -o $(CHECK_TMP)/$1.h5; \
+	  pipelines/expect-exit.sh 2 $(BIN)/gs-relax $(call cfgargs,$1,relax) -q -i $(CHECK_TMP)/none.h5 -o $(CHECK_TMP)/x.h5; \
+	  pipelines/expect-exit.sh 2 $(BIN)/gs-shear $(call cfgargs,$1,shear) -q -i $(CHECK_TMP)/none.h5 -o $(CHECK_TMP)/x.h5 --state-out $(CHECK_TMP)/y.h5; \
+	  pipelines/expect-exit.sh 2 $(BIN)/gs-spectrum $(call cfgargs,$1,spectrum) -q -i $(CHECK_TMP)/none.h5 -o $(CHECK_TMP)/x.h5; \
+	  pipelines/expect-exit.sh 2 $(BIN)/gs-events $(call cfgargs,$1,events) -q -i $(CHECK_TMP)/none.h5 -o $(CHECK_TMP)/x.h5)
+	@pipelines/expect-exit.sh 2 $(BIN)/gs-shuffle $(call cfgargs,$1,shuffle) -q -i $(CHECK_TMP)/none.h5 -o $(CHECK_TMP)/x.h5
+	@pipelines/expect-exit.sh 2 $(BIN)/gs-stats $(call cfgargs,$1,stats) -q -i $(CHECK_TMP)/none.h5 -o $(CHECK_TMP)/x.h5
+	@echo "check-configs: $1 ok"
+endef
+$(foreach s,$(STUDIES),$(eval $(call CHECK_STUDY,$s)))
+.PHONY: check-configs
+check-configs: $(STUDIES:%=check-config-%)
