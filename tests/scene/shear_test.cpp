@@ -126,6 +126,20 @@ TEST_F(Shear, ResumeAfterACrashTruncatesTheSeriesToTheCheckpoint) {
   expect_same_state(path("ref.state.h5"), c.state_out);
 }
 
+// Writing checkpoints (here every 64 steps, the wall-clock path) never perturbs the run.
+TEST_F(Shear, FrequentCheckpointsDoNotChangeTheBits) {
+  reference();
+  ShearOptions o = options("often");
+  o.checkpoint_every_s = 1e-9;
+  Scene s = load_state(relaxed_state(kSmall), 1);
+  const auto r = run_shear(s, o, prov);
+  ASSERT_EQ(r.status, ShearStatus::finished);
+  EXPECT_GE(r.checkpoints, 40);
+  EXPECT_EQ(read_series(path("ref.h5")), read_series(o.out));
+  expect_same_state(path("ref.state.h5"), o.state_out);
+  EXPECT_FALSE(fs::exists(o.checkpoint_path()));
+}
+
 TEST_F(Shear, SeriesRowsAreTheSpringAndSlider) {
   ShearOptions o = options("rows");
   Scene s = load_state(relaxed_state(kSmall), 1);
