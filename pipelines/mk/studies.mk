@@ -23,10 +23,15 @@ ci.analysis := configs/analysis-ci
 ci.R := 2
 ci.label := ci
 
-demo.dir := configs/demo
+# demo: configs/demo (a 600-disk bed) overlaid by configs/demo-pipeline (40 s at 3 mm/s).
+demo-sim.dir := configs/demo
+demo.dir := configs/demo-pipeline
+demo.base := demo-sim
 demo.analysis := configs/analysis-demo
-demo.R := 2
-demo.label := demo
+DEMO_R ?= 2
+demo.R := $(DEMO_R)
+demo.label := demo: 600 disks, c = 3 mm/s
+demo.zoom := --t-min 10 --t-max 16
 
 # Analysis pipeline on catalogs with known answers (no simulation): develops and checks the
 # figures in seconds.
