@@ -35,16 +35,19 @@ void durable_rename(const std::string& from, const std::string& to) {
   }
 }
 
-static File create_partial(const std::string& final_path) {
+static File create_temp(const std::string& final_path, const std::string& temp_path) {
   make_parent_dirs(final_path);
-  return File::open(partial_path(final_path), Mode::write);
+  return File::open(temp_path, Mode::write);
 }
 
 AtomicOutput::AtomicOutput(std::string final_path, File f)
-    : final_path_(std::move(final_path)), file_(std::move(f)) {}
+    : final_path_(std::move(final_path)), temp_path_(f.path()), file_(std::move(f)) {}
 
 AtomicOutput::AtomicOutput(std::string final_path)
-    : AtomicOutput(final_path, create_partial(final_path)) {}
+    : AtomicOutput(final_path, create_temp(final_path, partial_path(final_path))) {}
+
+AtomicOutput::AtomicOutput(std::string final_path, const std::string& temp_path)
+    : AtomicOutput(final_path, create_temp(final_path, temp_path)) {}
 
 AtomicOutput AtomicOutput::reopen(std::string final_path) {
   const std::string partial = partial_path(final_path);
@@ -57,19 +60,23 @@ AtomicOutput AtomicOutput::reopen(std::string final_path) {
 }
 
 AtomicOutput::AtomicOutput(AtomicOutput&& o) noexcept
-    : final_path_(std::move(o.final_path_)), file_(std::move(o.file_)), done_(o.done_), keep_(o.keep_) {
+    : final_path_(std::move(o.final_path_)),
+      temp_path_(std::move(o.temp_path_)),
+      file_(std::move(o.file_)),
+      done_(o.done_),
+      keep_(o.keep_) {
   o.done_ = true;
 }
 
 AtomicOutput::~AtomicOutput() {
   if (done_) return;
   file_.close_quietly();
-  if (!keep_) std::remove(partial_path(final_path_).c_str());
+  if (!keep_) std::remove(temp_path_.c_str());
 }
 
 void AtomicOutput::commit() {
   file_.close();
-  durable_rename(partial_path(final_path_), final_path_);
+  durable_rename(temp_path_, final_path_);
   done_ = true;
 }
 

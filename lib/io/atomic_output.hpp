@@ -18,6 +18,9 @@ std::string partial_path(const std::string& final_path);
 class AtomicOutput {
  public:
   explicit AtomicOutput(std::string final_path);
+  // The same with an explicit temporary name (when <path>.partial is taken by something else,
+  // e.g. gs-shear's row log).
+  AtomicOutput(std::string final_path, const std::string& temp_path);
   // Re-opens an existing partial file for appending (resume).
   static AtomicOutput reopen(std::string final_path);
   AtomicOutput(const AtomicOutput&) = delete;
@@ -33,6 +36,7 @@ class AtomicOutput {
  private:
   AtomicOutput(std::string final_path, File f);
   std::string final_path_;
+  std::string temp_path_;
   File file_;
   bool done_ = false;
   bool keep_ = false;

@@ -10,6 +10,7 @@
 #include "core/interrupt.hpp"
 #include "io/atomic_output.hpp"
 #include "io/output.hpp"
+#include "io/row_log.hpp"
 #include "io/schemas.hpp"
 #include "scene/state_file.hpp"
 
@@ -45,19 +46,23 @@ struct Plan {
 
 class Shear {
  public:
-  Shear(Scene& s, const ShearOptions& o, const io::Provenance& prov, io::AtomicOutput out,
-        const Plan& plan, bool resumed, std::size_t rows)
-      : s_(s), o_(o), prov_(prov), out_(std::move(out)), plan_(plan),
-        table_(resumed ? io::AppendableTable::reopen(out_.file(), "/series", series_columns(), o.chunk_rows)
-                       : io::AppendableTable(out_.file(), "/series", series_columns(), o.chunk_rows)) {
-    if (resumed) {
-      if (table_.rows() < rows)
-        throw InputError(out_.file().path() + ": /series has " + std::to_string(table_.rows()) +
-                         " rows, fewer than the checkpoint's " + std::to_string(rows));
-      table_.truncate(rows);
-    } else {
-      row();
-    }
+  // Rows go to an append-only row log at <out>.partial while the run lasts (io/row_log.hpp:
+  // a kill can only cut its last row short); the HDF5 series is assembled from it at the end.
+  Shear(Scene& s, const ShearOptions& o, const io::Provenance& prov, const Plan& plan, bool resumed,
+        std::size_t rows)
+      : s_(s),
+        o_(o),
+        prov_(prov),
+        plan_(plan),
+        log_(resumed ? io::RowLog::resume(io::partial_path(o.out), io::kSeriesColumns.size(), rows)
+                     : io::RowLog::create(io::partial_path(o.out), io::kSeriesColumns.size())),
+        resumable_(resumed) {
+    if (!resumed) row();
+  }
+
+  ~Shear() {
+    // A run that failed before its first checkpoint cannot be resumed: leave nothing behind.
+    if (!resumable_ && !finished_) std::remove(log_.path().c_str());
   }
 
   ShearResult run(const std::function<void(const ShearProgress&)>& progress) {
@@ -70,7 +75,6 @@ class Shear {
       if (interrupt_requested()) {
         checkpoint();
         ++res.checkpoints;
-        out_.keep_partial();
         res.status = ShearStatus::interrupted;
         break;
       }
@@ -106,7 +110,7 @@ class Shear {
       if (progress) progress(report(first, t_start, Clock::now()));
       finish();
     }
-    res.rows = static_cast<std::int64_t>(table_.rows());
+    res.rows = static_cast<std::int64_t>(log_.rows());
     return res;
   }
 
@@ -149,18 +153,14 @@ class Shear {
     const double r[] = {t, f, b.x, b.y, b.vx, b.vy, b.theta, b.omega, f * b.vx,
                         sys.kinetic_energy(), sp.drive_x(t)};
     static_assert(sizeof r / sizeof r[0] == io::kSeriesColumns.size(), "one value per series column");
-    table_.append(r);
+    log_.append(r);
   }
 
-  void flush() {
-    table_.flush();
-    out_.file().flush();
-  }
+  void flush() { log_.flush(); }
 
   void checkpoint() {
-    flush();
-    out_.keep_partial();  // from now on the partial output is resumable
-    const auto rows = static_cast<std::int64_t>(table_.rows());
+    flush();  // every row the checkpoint counts is on disk before the checkpoint exists
+    const auto rows = static_cast<std::int64_t>(log_.rows());
     s_.info.stage = "checkpoint";
     io::write_output(o_.checkpoint_path(), io::kStateSchema, prov_, [&](io::File& f) {
       write_state(f, s_);
@@ -172,11 +172,27 @@ class Shear {
       f.set_attr("/checkpoint", "series", o_.out);
     });
     s_.info.stage = "shearing";
+    resumable_ = true;
   }
 
   void finish() {
-    table_.flush();
-    io::File& f = out_.file();
+    log_.flush();
+    const std::string log_path = log_.path();
+    io::AtomicOutput out(o_.out, o_.out + ".assembling");
+    io::File& f = out.file();
+    io::write_schema(f, io::kSeriesSchema);
+    {
+      io::AppendableTable table(f, "/series", series_columns(), o_.chunk_rows);
+      io::RowLog::read(log_path, io::kSeriesColumns.size(), o_.chunk_rows,
+                       [&](const double* rows, std::size_t n) {
+                         for (std::size_t k = 0; k < n; ++k) table.append(rows + k * io::kSeriesColumns.size());
+                       });
+      table.flush();
+      if (table.rows() != log_.rows()) {
+        throw IoError(log_path + ": row log holds " + std::to_string(table.rows()) + " rows, expected " +
+                      std::to_string(log_.rows()));
+      }
+    }
     const Spring& sp = s_.info.spring;
     f.set_attr("/series", "speed", sp.speed, "m/s");
     f.set_attr("/series", "spring_k", sp.k, "N/m");
@@ -190,16 +206,19 @@ class Shear {
     io::write_provenance(f, prov_);
     s_.info.stage = "sheared";
     save_state(o_.state_out, s_, prov_);
-    out_.commit();
+    out.commit();
+    finished_ = true;
+    std::remove(log_path.c_str());
     std::remove(o_.checkpoint_path().c_str());
   }
 
   Scene& s_;
   const ShearOptions& o_;
   const io::Provenance& prov_;
-  io::AtomicOutput out_;
   Plan plan_;
-  io::AppendableTable table_;
+  io::RowLog log_;
+  bool resumable_ = false;
+  bool finished_ = false;
 };
 
 }  // namespace
@@ -219,9 +238,8 @@ ShearResult run_shear(Scene& s, const ShearOptions& opt, const io::Provenance& p
   const double steps = opt.distance > 0 ? opt.distance / (opt.speed * dt) : opt.duration / dt;
   if (!(steps >= 1 && steps < 9e18)) throw UsageError("shear: the run is shorter than one step (or absurdly long)");
   plan.end_step = plan.start_step + static_cast<std::int64_t>(std::llround(steps));
-  io::AtomicOutput out(opt.out);
-  io::write_schema(out.file(), io::kSeriesSchema);
-  Shear run(s, opt, prov, std::move(out), plan, /*resumed=*/false, 0);
+  io::make_parent_dirs(opt.out);
+  Shear run(s, opt, prov, plan, /*resumed=*/false, 0);
   return run.run(progress);
 }
 
@@ -244,12 +262,9 @@ ShearRun resume_shear(const ShearOptions& opt, const io::Provenance& prov, int t
   scene->info.stage = "shearing";
   ShearOptions o = opt;
   o.sample_every = plan.sample_every;
-  io::AtomicOutput out = io::AtomicOutput::reopen(opt.out);
-  io::require_schema(out.file(), io::kSeriesSchema);
-  out.keep_partial();  // a failed resume must not destroy the resumable partial
   ShearResult res;
   {
-    Shear run(*scene, o, prov, std::move(out), plan, /*resumed=*/true, rows);
+    Shear run(*scene, o, prov, plan, /*resumed=*/true, rows);
     res = run.run(progress);
   }
   return ShearRun{std::move(*scene), res};
