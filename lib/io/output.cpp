@@ -1,5 +1,7 @@
 #include "io/output.hpp"
 
+#include "core/fault.hpp"
+
 namespace gs::io {
 
 void write_output(const std::string& path, const Schema& schema, const Provenance& provenance,
@@ -8,6 +10,7 @@ void write_output(const std::string& path, const Schema& schema, const Provenanc
   write_schema(out.file(), schema);
   fill(out.file());
   write_provenance(out.file(), provenance);
+  fault_point("output-commit");
   out.commit();
 }
 

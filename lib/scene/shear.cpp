@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/fault.hpp"
 #include "core/interrupt.hpp"
 #include "io/atomic_output.hpp"
 #include "io/output.hpp"
@@ -154,12 +155,14 @@ class Shear {
                         sys.kinetic_energy(), sp.drive_x(t)};
     static_assert(sizeof r / sizeof r[0] == io::kSeriesColumns.size(), "one value per series column");
     log_.append(r);
+    fault_point("shear-row");
   }
 
   void flush() { log_.flush(); }
 
   void checkpoint() {
     flush();  // every row the checkpoint counts is on disk before the checkpoint exists
+    fault_point("shear-checkpoint");
     const auto rows = static_cast<std::int64_t>(log_.rows());
     s_.info.stage = "checkpoint";
     io::write_output(o_.checkpoint_path(), io::kStateSchema, prov_, [&](io::File& f) {

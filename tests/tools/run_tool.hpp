@@ -22,11 +22,12 @@ inline std::string tool_path(const std::string& tool) {
   return std::string(bin ? bin : "bin") + "/" + tool;
 }
 
-// `args` is appended verbatim to the command line (the caller quotes).
-inline ToolResult run_tool(const std::string& tool, const std::string& args,
-                           const std::string& scratch) {
+// `args` is appended verbatim to the command line (the caller quotes); `env` ("NAME=value ")
+// is prefixed to it.
+inline ToolResult run_tool_env(const std::string& env, const std::string& tool, const std::string& args,
+                               const std::string& scratch) {
   const std::string out = scratch + "/.stdout", err = scratch + "/.stderr";
-  const std::string cmd = tool_path(tool) + " " + args + " >" + out + " 2>" + err + " </dev/null";
+  const std::string cmd = env + tool_path(tool) + " " + args + " >" + out + " 2>" + err + " </dev/null";
   const int status = std::system(cmd.c_str());
   ToolResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -36,6 +37,10 @@ inline ToolResult run_tool(const std::string& tool, const std::string& args,
   r.err = e.str();
   r.out = o.str();
   return r;
+}
+
+inline ToolResult run_tool(const std::string& tool, const std::string& args, const std::string& scratch) {
+  return run_tool_env("", tool, args, scratch);
 }
 
 // A diagnostic is one line naming the tool: "gs-x: error: ...\n".
