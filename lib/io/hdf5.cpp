@@ -38,6 +38,12 @@ std::string shape_text(const std::vector<hsize_t>& dims) {
   return s + ")";
 }
 
+// The single-value readers hand HDF5 a buffer for one element; a corrupt or foreign object
+// holding more would make HDF5 write past it.
+bool holds_one_value(hid_t space) {
+  return space >= 0 && H5Sget_simple_extent_npoints(space) == 1;
+}
+
 }  // namespace
 
 Handle& Handle::operator=(Handle&& o) noexcept {
@@ -319,6 +325,11 @@ std::string File::read_string(const std::string& name) const {
   Handle d = open_dataset(name);
   Handle ftype(H5Dget_type(d.get()));
   if (H5Tget_class(ftype.get()) != H5T_STRING) fail(name, "expected a string dataset");
+  Handle space(H5Dget_space(d.get()));
+  if (!holds_one_value(space.get())) {
+    fail(name, "expected a single string, found " +
+                   std::to_string(H5Sget_simple_extent_npoints(space.get())) + " values");
+  }
   Handle type(H5Tcopy(H5T_C_S1));
   H5Tset_size(type.get(), H5T_VARIABLE);
   H5Tset_cset(type.get(), H5T_CSET_UTF8);
@@ -387,7 +398,7 @@ bool File::has_attr(const std::string& object, const std::string& attr) const {
 
 double File::attr_double(const std::string& object, const std::string& attr) const {
   if (!has_attr(object, attr)) fail(object, "missing attribute " + attr);
-  Handle a(H5Aopen_by_name(file_.get(), object.c_str(), attr.c_str(), H5P_DEFAULT, H5P_DEFAULT));
+  Handle a = open_single_attr(object, attr);
   Handle type(H5Aget_type(a.get()));
   const auto cls = H5Tget_class(type.get());
   if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail(object, "attribute " + attr + " is not numeric");
@@ -398,7 +409,7 @@ double File::attr_double(const std::string& object, const std::string& attr) con
 
 std::int64_t File::attr_int(const std::string& object, const std::string& attr) const {
   if (!has_attr(object, attr)) fail(object, "missing attribute " + attr);
-  Handle a(H5Aopen_by_name(file_.get(), object.c_str(), attr.c_str(), H5P_DEFAULT, H5P_DEFAULT));
+  Handle a = open_single_attr(object, attr);
   Handle type(H5Aget_type(a.get()));
   if (H5Tget_class(type.get()) != H5T_INTEGER) fail(object, "attribute " + attr + " is not an integer");
   std::int64_t v = 0;
@@ -408,7 +419,7 @@ std::int64_t File::attr_int(const std::string& object, const std::string& attr) 
 
 std::string File::attr_string(const std::string& object, const std::string& attr) const {
   if (!has_attr(object, attr)) fail(object, "missing attribute " + attr);
-  Handle a(H5Aopen_by_name(file_.get(), object.c_str(), attr.c_str(), H5P_DEFAULT, H5P_DEFAULT));
+  Handle a = open_single_attr(object, attr);
   Handle ftype(H5Aget_type(a.get()));
   if (H5Tget_class(ftype.get()) != H5T_STRING) fail(object, "attribute " + attr + " is not a string");
   if (H5Tis_variable_str(ftype.get()) > 0) {
@@ -426,6 +437,17 @@ std::string File::attr_string(const std::string& object, const std::string& attr
   if (H5Aread(a.get(), ftype.get(), s.data()) < 0) fail(object, "cannot read attribute " + attr);
   s.erase(std::find(s.begin(), s.end(), '\0'), s.end());
   return s;
+}
+
+Handle File::open_single_attr(const std::string& object, const std::string& attr) const {
+  Handle a(H5Aopen_by_name(file_.get(), object.c_str(), attr.c_str(), H5P_DEFAULT, H5P_DEFAULT));
+  if (!a.valid()) fail(object, "cannot open attribute " + attr);
+  Handle space(H5Aget_space(a.get()));
+  if (!holds_one_value(space.get())) {
+    fail(object, "attribute " + attr + " holds " +
+                     std::to_string(H5Sget_simple_extent_npoints(space.get())) + " values, expected one");
+  }
+  return a;
 }
 
 std::string File::attr_unit(const std::string& object, const std::string& attr) const {

@@ -109,6 +109,7 @@ class File {
   [[noreturn]] void fail(const std::string& object, const std::string& what) const;
   Handle open_dataset(const std::string& name) const;
   Handle open_object(const std::string& object) const;
+  Handle open_single_attr(const std::string& object, const std::string& attr) const;
   void ensure_parent(const std::string& name);
   void write_raw(const std::string& name, hid_t mem_type, hid_t file_type, const void* data,
                  const std::vector<hsize_t>& dims, const std::string& unit);

@@ -134,6 +134,42 @@ TEST_F(CorruptFile, DescribeSurvivesAGroupCycle) {
   EXPECT_NE(out.str().find("/g/root (a link to a group listed above)"), std::string::npos) << out.str();
 }
 
+// Fuzz finding 4: the single-value readers (attr_double/attr_int/attr_string, read_string)
+// passed HDF5 a one-element buffer whatever the object's dataspace said; a 1-D attribute or
+// string dataset of many elements made HDF5 write past it (a slow unit in fuzz_hdf5: a
+// corrupt /provenance/inputs declaring millions of strings). Now refused first.
+TEST_F(CorruptFile, SingleValueReadersRefuseArrays) {
+  {
+    auto f = File::open(path("arr.h5"), Mode::write);
+    f.create_group("/g");
+    const hsize_t n = 1000;
+    gs::io::Handle space(H5Screate_simple(1, &n, nullptr));
+    const std::vector<double> values(n, 1.0);
+    gs::io::Handle a(H5Acreate2(f.id(), "count", H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT));
+    ASSERT_GE(H5Awrite(a.get(), H5T_NATIVE_DOUBLE, values.data()), 0);
+    gs::io::Handle type(H5Tcopy(H5T_C_S1));
+    H5Tset_size(type.get(), H5T_VARIABLE);
+    const std::vector<const char*> text(n, "x");
+    gs::io::Handle s(H5Acreate2(f.id(), "schema", type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
+    ASSERT_GE(H5Awrite(s.get(), type.get(), text.data()), 0);
+    gs::io::Handle d(H5Dcreate2(f.id(), "/note", type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    ASSERT_GE(H5Dwrite(d.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()), 0);
+    f.close();
+  }
+  const auto f = File::open(path("arr.h5"), Mode::read);
+  const std::string p = path("arr.h5");
+  EXPECT_TRUE(fails_cleanly([&] { f.attr_double("/", "count"); ADD_FAILURE(); }, p));
+  EXPECT_TRUE(fails_cleanly([&] { f.attr_int("/", "count"); ADD_FAILURE(); }, p));
+  EXPECT_TRUE(fails_cleanly([&] { f.attr_string("/", "schema"); ADD_FAILURE(); }, p));
+  EXPECT_TRUE(fails_cleanly([&] { f.read_string("/note"); ADD_FAILURE(); }, p));
+  try {
+    f.attr_double("/", "count");
+  } catch (const gs::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), p + ": /: attribute count holds 1000 values, expected one");
+  }
+  EXPECT_TRUE(fails_cleanly([&] { gs::io::require_schema(f, gs::io::kCatalogSchema); ADD_FAILURE(); }, p));
+}
+
 // A real file survives being read back: the storage check accepts what granseis writes,
 // including compressed, chunked columns of constant data (deflate's best case).
 TEST_F(CorruptFile, StorageCheckAcceptsCompressedConstantColumns) {
