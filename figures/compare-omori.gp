@@ -7,7 +7,7 @@ array F[2] = ["omori_actual.txt", "omori_shuffled.txt"]
 array NAME[2] = ["i: actual", "ii: shuffled"]
 do for [fmt in formats] {
   eval value("term_".fmt)
-  set multiplot layout n, 2 margins 0.09, 0.98, 0.07, 0.95 spacing 0.08, 0.1
+  set multiplot layout n, 2 margins 0.09, 0.98, 0.1, 0.95 spacing 0.08, 0.1
   set logscale xy
   do for [k = 1:n] {
     do for [p = 1:2] {

@@ -35,12 +35,13 @@ endef
 $(foreach s,$(STUDIES),$(foreach f,$(call figs_of,$s),$(eval $(call STUDY_FIG,$s,$f))))
 
 # --- multi-study figures ------------------------------------------------------------------
-# $(call MULTI_FIG,output name,script,studies,files per study (pattern with %=study))
+# $(call MULTI_FIG,output name,script,studies,files per study (pattern with %=study)[,figset])
+# draws $(RUNS)/FIGSET/figures/NAME.{png,pdf} (FIGSET default paper).
 # The script gets n, and dir1..dirN (tables folders), run1..runN (first replicas), lab1..labN.
 define MULTI_FIG
-$(RUNS)/paper/figures/$1.png $(RUNS)/paper/figures/$1.pdf &: figures/$2.gp $(FIGDEPS) $(foreach s,$3,$(subst %,$s,$4))
+$(RUNS)/$(or $5,paper)/figures/$1.png $(RUNS)/$(or $5,paper)/figures/$1.pdf &: figures/$2.gp $(FIGDEPS) $(foreach s,$3,$(subst %,$s,$4))
 	@mkdir -p $$(@D)
-	$(GNUPLOT) -e "out='$(RUNS)/paper/figures/$1'; n=$(words $3); $(foreach i,$(shell seq 1 $(words $3)),dir$i='$(RUNS)/$(word $i,$3)/tables'; run$i='$(RUNS)/$(call simof,$(word $i,$3))/r1'; lab$i='$($(word $i,$3).label)';)" figures/$2.gp
+	$(GNUPLOT) -e "out='$(RUNS)/$(or $5,paper)/figures/$1'; n=$(words $3); $(foreach i,$(shell seq 1 $(words $3)),dir$i='$(RUNS)/$(word $i,$3)/tables'; run$i='$(RUNS)/$(call simof,$(word $i,$3))/r1'; lab$i='$($(word $i,$3).label)';)" figures/$2.gp
 endef
 
 COMPARE_FILES := $(RUNS)/%/tables/duration.txt $(RUNS)/%/tables/sizes.txt
@@ -60,6 +61,16 @@ $(eval $(call MULTI_FIG,groove-correlation,compare-correlation,$(GROOVE_STUDIES)
 $(eval $(call MULTI_FIG,groove-productivity,compare-productivity,$(GROOVE_STUDIES),$(RUNS)/%/tables/productivity_actual.txt $(RUNS)/%/tables/productivity_shuffled.txt))
 $(eval $(call MULTI_FIG,groove-omori,compare-omori,paper-groove-06 paper-groove-04 paper-groove-02,$(RUNS)/%/tables/omori_actual.txt $(RUNS)/%/tables/omori_shuffled.txt))
 $(eval $(call MULTI_FIG,groove-bath,compare-bath,$(GROOVE_STUDIES),$(RUNS)/%/tables/bath_actual.txt $(RUNS)/%/tables/bath_shuffled.txt))
+
+# The comparison scripts on the synthetic pair (independent vs ETAS): seconds, no simulation.
+SYNTH_PAIR := synthetic synthetic-etas
+SYNTH_MULTI := compare-size compare-waiting compare-correlation compare-productivity compare-omori compare-bath
+$(eval $(call MULTI_FIG,compare-size,compare-size,$(SYNTH_PAIR),$(COMPARE_FILES),synthetic))
+$(eval $(call MULTI_FIG,compare-waiting,compare-waiting,$(SYNTH_PAIR),$(RUNS)/%/tables/interevent_tau.txt $(RUNS)/%/tables/interevent_tau_w.txt,synthetic))
+$(eval $(call MULTI_FIG,compare-correlation,compare-correlation,$(SYNTH_PAIR),$(RUNS)/%/tables/correlation.txt,synthetic))
+$(eval $(call MULTI_FIG,compare-productivity,compare-productivity,$(SYNTH_PAIR),$(RUNS)/%/tables/productivity_actual.txt $(RUNS)/%/tables/productivity_shuffled.txt,synthetic))
+$(eval $(call MULTI_FIG,compare-omori,compare-omori,$(SYNTH_PAIR),$(RUNS)/%/tables/omori_actual.txt $(RUNS)/%/tables/omori_shuffled.txt,synthetic))
+$(eval $(call MULTI_FIG,compare-bath,compare-bath,$(SYNTH_PAIR),$(RUNS)/%/tables/bath_actual.txt $(RUNS)/%/tables/bath_shuffled.txt,synthetic))
 
 # Paper figures drawn from the base study alone (runs/paper/figures/NAME.png).
 PAPER_SINGLE := setup events size-duration waiting ratio correlation productivity omori bath

@@ -39,6 +39,10 @@ synthetic.dir := configs/synthetic
 synthetic.kind := synthetic
 synthetic.R := 4
 synthetic.label := synthetic (independent events)
+synthetic-etas.dir := configs/synthetic-etas
+synthetic-etas.kind := synthetic
+synthetic-etas.R := 4
+synthetic-etas.label := synthetic ETAS (triggering)
 
 # --- the paper (full size: N = 7770, c = 0.1 mm/s) --------------------------------------------
 PAPER_R ?= 8
@@ -86,7 +90,7 @@ PAPER_STUDIES := paper paper-fast paper-mu-1-1 paper-mu-01-01 paper-mu-slider-05
   paper-damp-half paper-damp-double paper-mono paper-poly-35-55 paper-poly-30-70 \
   paper-groove-06 paper-groove-04 paper-groove-02 paper-udot-1e-7 paper-udot-1e-5 \
   paper-sc-1e-5 paper-sc-1e-4
-STUDIES := ci demo synthetic $(PAPER_STUDIES)
+STUDIES := ci demo synthetic synthetic-etas $(PAPER_STUDIES)
 
 # Primary size threshold S_c [J] of the scatter tables (gs-export catalog); the S_c studies
 # set their own (their stats.toml sets gs-stats' --s-c to match).

@@ -22,8 +22,9 @@ test-pipeline: ci-pipeline
 	pipelines/check-incremental.sh "$(MAKE) --no-print-directory" $(CI_FILES)
 
 # Figures of the synthetic study (no simulation: seconds).
-synthetic-figures: $(call study_figs,synthetic) $(RUNS)/synthetic/exponents.txt
-	@cat $(RUNS)/synthetic/exponents.txt
+synthetic-figures: $(call study_figs,synthetic) $(call study_figs,synthetic-etas) \
+  $(SYNTH_MULTI:%=$(RUNS)/synthetic/figures/%.png) $(RUNS)/synthetic/exponents.txt $(RUNS)/synthetic-etas/exponents.txt
+	@cat $(RUNS)/synthetic/exponents.txt $(RUNS)/synthetic-etas/exponents.txt
 
 # make paper: every figure of the paper at full size (see README for the expected cost).
 paper: $(PAPER_FIGS:%=$(RUNS)/paper/figures/%.png) $(foreach s,$(PAPER_STUDIES),$(RUNS)/$s/exponents.txt)
