@@ -130,27 +130,47 @@ inline void project_history(double& hx, double& hy, double nx, double ny, double
   }
 }
 
+// The stable cap 1/(safety · dt · w) of a damping coefficient (inv_mass = w > 0) and its
+// application; stable_eta is both together (callers that know w in advance precompute the cap).
+inline double stable_cap(double inv_mass, const ContactStep& s) {
+  return 1.0 / (s.stable_safety * s.dt * inv_mass);
+}
+inline double apply_cap(double eta, double cap) { return eta < cap ? eta : cap; }
+
 inline double stable_eta(double eta, double inv_mass, const ContactStep& s) {
   if (s.damping_mode != DampingMode::stable || inv_mass <= 0) return eta;
-  const double cap = 1.0 / (s.stable_safety * s.dt * inv_mass);
-  return eta < cap ? eta : cap;
+  return apply_cap(eta, stable_cap(inv_mass, s));
 }
 }  // namespace detail
 
-// Evaluates one contact (delta > 0 assumed; the caller tests contact and zeroes history).
-inline ContactForce evaluate_contact(const ContactGeometry& g, const ContactKinematics& k,
-                                     const PairMaterial& p, const ContactHistory& h,
-                                     const ContactStep& s) {
+// The damping coefficients of one contact, resolved before the law proper:
+//   a       = sqrt(R_eff delta)
+//   eta_n   = eta_n0 · a · m_eff           (capped in DampingMode::stable)
+//   eta_t   = x_gammat · eta_n0 · a · m_eff (capped; the cap uses the uncapped eta_n)
+//   gamma_r                                 (capped; 0 without rolling)
+// evaluate_contact computes them from ContactKinematics; the System's pair loop computes the
+// same expressions from per-pair constants it keeps between neighbour builds.
+struct ContactDamping {
+  double a = 0, eta_n = 0, eta_t = 0, gamma_r = 0;
+};
+
+// The law with its damping coefficients resolved (ContactDamping); k.m_eff and k.inv_mass_*
+// are not read. Forced inline: the pair loop keeps only the outputs it uses.
+[[gnu::always_inline]] inline ContactForce evaluate_contact(const ContactGeometry& g,
+                                                            const ContactKinematics& k,
+                                                            const PairMaterial& p,
+                                                            const ContactDamping& d,
+                                                            const ContactHistory& h,
+                                                            const ContactStep& s) {
   ContactForce out;
   ContactHistory hist = h;
   const double nx = g.nx, ny = g.ny;
 
   // Normal.
   const double vnn = k.vx * nx + k.vy * ny;
-  const double a = std::sqrt(g.delta * g.r_eff);
+  const double a = d.a;
   const double fne = p.k_n * g.delta * a;
-  const double eta_n_exact = p.eta_n0 * (a * k.m_eff);
-  const double eta_n = detail::stable_eta(eta_n_exact, k.inv_mass_n, s);
+  const double eta_n = d.eta_n;
   const double fntot = fne + (-eta_n * vnn);
   const double fncrit = std::fabs(fntot);
 
@@ -160,7 +180,7 @@ inline ContactForce evaluate_contact(const ContactGeometry& g, const ContactKine
   const double vtrx = vtx + ny * k.wsum;  // v_t - W (e_z x n)
   const double vtry = vty - nx * k.wsum;
   const double fscrit = p.mu_t * fncrit;
-  const double eta_t = detail::stable_eta(p.x_gammat * eta_n_exact, k.inv_mass_t, s);
+  const double eta_t = d.eta_t;
   if (s.update_history) {
     detail::project_history(hist.xt, hist.yt, nx, ny, p.k_t, fscrit);
     hist.xt += vtrx * s.dt;
@@ -188,7 +208,7 @@ inline ContactForce evaluate_contact(const ContactGeometry& g, const ContactKine
     const double vrlx = -g.r_eff * (k.wrel * ny);
     const double vrly = g.r_eff * (k.wrel * nx);
     const double frcrit = p.mu_r * fncrit;
-    const double gamma_r = detail::stable_eta(p.gamma_r, k.inv_mass_r, s);
+    const double gamma_r = d.gamma_r;
     if (s.update_history) {
       detail::project_history(hist.xr, hist.yr, nx, ny, p.k_r, frcrit);
       hist.xr += vrlx * s.dt;
@@ -224,6 +244,25 @@ inline ContactForce evaluate_contact(const ContactGeometry& g, const ContactKine
   out.fr_y = fry;
   out.history = hist;
   return out;
+}
+
+// Damping coefficients from the kinematics (DampingMode::stable caps with k.inv_mass_*).
+inline ContactDamping contact_damping(const ContactGeometry& g, const ContactKinematics& k,
+                                      const PairMaterial& p, const ContactStep& s) {
+  ContactDamping d;
+  d.a = std::sqrt(g.delta * g.r_eff);
+  const double eta_n_exact = p.eta_n0 * (d.a * k.m_eff);
+  d.eta_n = detail::stable_eta(eta_n_exact, k.inv_mass_n, s);
+  d.eta_t = detail::stable_eta(p.x_gammat * eta_n_exact, k.inv_mass_t, s);
+  d.gamma_r = p.has_rolling() ? detail::stable_eta(p.gamma_r, k.inv_mass_r, s) : 0.0;
+  return d;
+}
+
+// Evaluates one contact (delta > 0 assumed; the caller tests contact and zeroes history).
+inline ContactForce evaluate_contact(const ContactGeometry& g, const ContactKinematics& k,
+                                     const PairMaterial& p, const ContactHistory& h,
+                                     const ContactStep& s) {
+  return evaluate_contact(g, k, p, contact_damping(g, k, p, s), h, s);
 }
 
 }  // namespace gs::dem

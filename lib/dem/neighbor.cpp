@@ -176,11 +176,7 @@ void NeighborList::build(const Particles& p, const std::vector<RigidBody>& bodie
       }
     }
   }
-  L.fx.assign(np, 0.0);
-  L.fy.assign(np, 0.0);
-  L.ti.assign(np, 0.0);
-  L.tj.assign(np, 0.0);
-  L.overlap_ratio.assign(np, 0.0);
+  L.force.assign(np, PairForce{});
   // Incidence CSR (filling in pair order gives ascending partner order, see header).
   count_.assign(n + 1, 0);
   for (std::size_t k = 0; k < np; ++k) {
@@ -189,15 +185,13 @@ void NeighborList::build(const Particles& p, const std::vector<RigidBody>& bodie
   }
   L.inc_offset.assign(n + 1, 0);
   for (std::size_t q = 0; q < n; ++q) L.inc_offset[q + 1] = L.inc_offset[q] + count_[q + 1];
-  L.inc_pair.assign(2 * np, 0);
-  L.inc_first.assign(2 * np, 0);
+  L.inc_code.assign(2 * np, 0);
   for (std::size_t q = 0; q < n; ++q) count_[q] = L.inc_offset[q];
   for (std::size_t k = 0; k < np; ++k) {
     const std::size_t a = static_cast<std::size_t>(L.i[k]), b = static_cast<std::size_t>(L.j[k]);
-    L.inc_pair[static_cast<std::size_t>(count_[a])] = static_cast<std::int32_t>(k);
-    L.inc_first[static_cast<std::size_t>(count_[a]++)] = 1;
-    L.inc_pair[static_cast<std::size_t>(count_[b])] = static_cast<std::int32_t>(k);
-    L.inc_first[static_cast<std::size_t>(count_[b]++)] = 0;
+    const std::int32_t code = static_cast<std::int32_t>(2 * k);
+    L.inc_code[static_cast<std::size_t>(count_[a]++)] = code + 1;
+    L.inc_code[static_cast<std::size_t>(count_[b]++)] = code;
   }
 
   // --- wall candidates ---
@@ -278,7 +272,7 @@ void NeighborList::build(const Particles& p, const std::vector<RigidBody>& bodie
       }
     }
   }
-  for (auto* v : {&W.fx, &W.fy, &W.t, &W.bfx, &W.bfy, &W.bt, &W.overlap_ratio}) v->assign(nw, 0.0);
+  for (auto* v : {&W.fx, &W.fy, &W.t, &W.bfx, &W.bfy, &W.bt}) v->assign(nw, 0.0);
   W.offset.assign(n + 1, 0);
   for (std::size_t k = 0; k < nw; ++k) ++W.offset[static_cast<std::size_t>(W.particle[k]) + 1];
   for (std::size_t q = 0; q < n; ++q) W.offset[q + 1] += W.offset[q];

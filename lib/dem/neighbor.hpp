@@ -34,16 +34,20 @@ struct WallLab {
   double reach = 0;                     // max distance of the element's points from ref
 };
 
+// Result of one pair at the last evaluation: force on i (j gets the opposite) and the torques
+// on i and j; all +0.0 while the pair is apart, so the per-particle sum may include it.
+struct PairForce {
+  double fx = 0, fy = 0, ti = 0, tj = 0;
+};
+
 struct PairList {
   std::vector<std::int32_t> i, j;           // i < j
   std::vector<ContactHistory> history;
   std::vector<std::uint8_t> touch;          // in contact at the last evaluation
-  std::vector<double> fx, fy, ti, tj;       // per-pair results of the last evaluation
-  std::vector<double> overlap_ratio;        // delta / min(R_i, R_j), 0 if apart
-  // CSR over particles: pairs of particle p are inc_pair[inc_offset[p] .. inc_offset[p+1]),
-  // sorted by partner index; inc_first[k] = 1 if p is the pair's i.
-  std::vector<std::int32_t> inc_offset, inc_pair;
-  std::vector<std::uint8_t> inc_first;
+  std::vector<PairForce> force;             // per-pair results of the last evaluation
+  // CSR over particles: the pairs of particle p are inc_code[inc_offset[p] .. inc_offset[p+1]),
+  // sorted by partner index, each coded 2 k + 1 if p is pair k's i, 2 k if it is its j.
+  std::vector<std::int32_t> inc_offset, inc_code;
   std::size_t size() const { return i.size(); }
 };
 
@@ -53,7 +57,6 @@ struct WallList {
   std::vector<std::uint8_t> touch;
   std::vector<double> fx, fy, t;                // force/torque on the particle
   std::vector<double> bfx, bfy, bt;             // reaction on the element's body
-  std::vector<double> overlap_ratio;
   std::vector<std::int32_t> offset;             // CSR over particles into the entries
   std::size_t size() const { return particle.size(); }
 };

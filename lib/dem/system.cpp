@@ -298,6 +298,7 @@ void System::setup(bool compute_forces_now) {
   if (box_.periodic_x) wrap_periodic_x(p_, box_.x0, box_.length);
   update_wall_lab();
   nl_->build(p_, bodies_, wall_lab_, walls_.elements);
+  coef_builds_ = -1;  // a new list (configure() restarts the build count)
   apply_pending_history();
   built_walls_ = walls_.size();
   ready_ = true;
@@ -357,6 +358,31 @@ std::vector<ContactRecord> System::contact_history() const {
   return out;
 }
 
+void System::update_pair_coefficients(const ContactStep& cs) {
+  const PairList& P = nl_->pairs;
+  const std::size_t np = P.size();
+  pair_coef_.resize(np);
+  const double* rad = p_.radius.data();
+  const double* m = p_.mass.data();
+  const double* inert = p_.inertia.data();
+  for (std::size_t k = 0; k < np; ++k) {
+    const std::size_t i = static_cast<std::size_t>(P.i[k]), j = static_cast<std::size_t>(P.j[k]);
+    PairCoefficients& c = pair_coef_[k];
+    const double radsum = rad[i] + rad[j];
+    c.r_eff = rad[i] * rad[j] / radsum;
+    c.m_eff = m[i] * m[j] / (m[i] + m[j]);
+    c.inv_mass_n = 1.0 / m[i] + 1.0 / m[j];
+    c.cap_n = c.inv_mass_n > 0 ? detail::stable_cap(c.inv_mass_n, cs)
+                               : std::numeric_limits<double>::infinity();
+    c.material = type_material_[static_cast<std::size_t>(p_.type[i] * ntypes_ + p_.type[j])];
+    const PairMaterial& mat = materials_[static_cast<std::size_t>(c.material)];
+    const double inv_mass_r = c.r_eff * c.r_eff * (1.0 / inert[i] + 1.0 / inert[j]);
+    c.gamma_r = mat.has_rolling() ? detail::stable_eta(mat.gamma_r, inv_mass_r, cs) : 0.0;
+  }
+  coef_builds_ = nl_->builds;
+  coef_dt_ = cs.dt;
+}
+
 void System::compute_forces(bool update_history) {
   const int nt = cfg_.threads > 0 ? cfg_.threads : omp_get_max_threads();
   ContactStep cs;
@@ -364,6 +390,8 @@ void System::compute_forces(bool update_history) {
   cs.update_history = update_history;
   cs.damping_mode = cfg_.law.damping_mode;
   cs.stable_safety = cfg_.law.stable_safety;
+  if (coef_builds_ != nl_->builds || coef_dt_ != cs.dt) update_pair_coefficients(cs);
+  const bool stable = cs.damping_mode == DampingMode::stable;
 
   const double* x = p_.x.data();
   const double* y = p_.y.data();
@@ -373,32 +401,39 @@ void System::compute_forces(bool update_history) {
   const double* rad = p_.radius.data();
   const double* m = p_.mass.data();
   const double* inert = p_.inertia.data();
-  const std::int32_t* type = p_.type.data();
   const PairMaterial* mats = materials_.data();
-  const int* tm = type_material_.data();
-  const int ntypes = ntypes_;
   const NeighborList& nl = *nl_;
 
   // --- pairs: one independent result per pair ---
+  // max delta/min(R) without a division per contact: the ratio is only formed where it can
+  // exceed the running maximum (the filter is conservative by far more than the rounding).
   PairList& P = nl_->pairs;
   const long np = static_cast<long>(P.size());
+  const std::int32_t* pi = P.i.data();
+  const std::int32_t* pj = P.j.data();
+  const PairCoefficients* coef = pair_coef_.data();
+  ContactHistory* hist = P.history.data();
+  std::uint8_t* touch = P.touch.data();
+  PairForce* pforce = P.force.data();
   double max_ratio = 0;
 #pragma omp parallel for schedule(static) num_threads(nt) reduction(max : max_ratio) if (np >= kParallelMin)
   for (long k = 0; k < np; ++k) {
-    const std::size_t i = static_cast<std::size_t>(P.i[static_cast<std::size_t>(k)]);
-    const std::size_t j = static_cast<std::size_t>(P.j[static_cast<std::size_t>(k)]);
     const std::size_t sk = static_cast<std::size_t>(k);
+    const std::size_t i = static_cast<std::size_t>(pi[sk]);
+    const std::size_t j = static_cast<std::size_t>(pj[sk]);
     const double delx = nl.dx(x[i], x[j]);
     const double dely = y[i] - y[j];
     const double rsq = delx * delx + dely * dely;
     const double radsum = rad[i] + rad[j];
     if (!(rsq < radsum * radsum)) {
-      P.touch[sk] = 0;
-      P.history[sk] = ContactHistory{};
-      P.fx[sk] = P.fy[sk] = P.ti[sk] = P.tj[sk] = 0;
-      P.overlap_ratio[sk] = 0;
+      if (touch[sk]) {  // history and force are already zero for a pair that was apart
+        touch[sk] = 0;
+        hist[sk] = ContactHistory{};
+        pforce[sk] = PairForce{};
+      }
       continue;
     }
+    const PairCoefficients& c = coef[sk];
     const double r = std::sqrt(rsq);
     const double rinv = 1.0 / r;
     ContactGeometry g;
@@ -407,28 +442,36 @@ void System::compute_forces(bool update_history) {
     g.delta = radsum - r;
     g.r_i = rad[i];
     g.r_j = rad[j];
-    g.r_eff = rad[i] * rad[j] / radsum;
+    g.r_eff = c.r_eff;
     ContactKinematics kin;
     kin.vx = vx[i] - vx[j];
     kin.vy = vy[i] - vy[j];
     kin.wsum = rad[i] * w[i] + rad[j] * w[j];
     kin.wrel = w[i] - w[j];
-    kin.m_eff = m[i] * m[j] / (m[i] + m[j]);
-    kin.inv_mass_n = 1.0 / m[i] + 1.0 / m[j];
-    kin.inv_mass_t = kin.inv_mass_n + rad[i] * (rad[i] - 0.5 * g.delta) / inert[i] +
-                     rad[j] * (rad[j] - 0.5 * g.delta) / inert[j];
-    kin.inv_mass_r = g.r_eff * g.r_eff * (1.0 / inert[i] + 1.0 / inert[j]);
-    const PairMaterial& mat = mats[tm[type[i] * ntypes + type[j]]];
-    const ContactForce f = evaluate_contact(g, kin, mat, P.history[sk], cs);
-    P.history[sk] = f.history;
-    P.touch[sk] = 1;
-    P.fx[sk] = f.fx;
-    P.fy[sk] = f.fy;
-    P.ti[sk] = f.torque_i();
-    P.tj[sk] = f.torque_j();
-    const double ratio = g.delta / std::min(rad[i], rad[j]);
-    P.overlap_ratio[sk] = ratio;
-    if (ratio > max_ratio) max_ratio = ratio;
+    const PairMaterial& mat = mats[c.material];
+    // contact_damping() with the per-pair constants (same expressions).
+    ContactDamping d;
+    d.a = std::sqrt(g.delta * g.r_eff);
+    const double eta_n_exact = mat.eta_n0 * (d.a * c.m_eff);
+    if (stable) {
+      d.eta_n = detail::apply_cap(eta_n_exact, c.cap_n);
+      const double inv_mass_t = c.inv_mass_n + rad[i] * (rad[i] - 0.5 * g.delta) / inert[i] +
+                                rad[j] * (rad[j] - 0.5 * g.delta) / inert[j];
+      d.eta_t = detail::stable_eta(mat.x_gammat * eta_n_exact, inv_mass_t, cs);
+    } else {
+      d.eta_n = eta_n_exact;
+      d.eta_t = mat.x_gammat * eta_n_exact;
+    }
+    d.gamma_r = c.gamma_r;
+    const ContactForce f = evaluate_contact(g, kin, mat, d, hist[sk], cs);
+    hist[sk] = f.history;
+    touch[sk] = 1;
+    pforce[sk] = PairForce{f.fx, f.fy, f.torque_i(), f.torque_j()};
+    const double rmin = std::min(rad[i], rad[j]);
+    if (g.delta > max_ratio * rmin * (1 - 1e-12)) {
+      const double ratio = g.delta / rmin;
+      if (ratio > max_ratio) max_ratio = ratio;
+    }
   }
 
   // --- walls ---
@@ -450,7 +493,6 @@ void System::compute_forces(bool update_history) {
       W.touch[sk] = 0;
       W.history[sk] = ContactHistory{};
       W.fx[sk] = W.fy[sk] = W.t[sk] = W.bfx[sk] = W.bfy[sk] = W.bt[sk] = 0;
-      W.overlap_ratio[sk] = 0;
       continue;
     }
     g.r_i = rad[i];
@@ -493,9 +535,10 @@ void System::compute_forces(bool update_history) {
     } else {
       W.bt[sk] = 0;
     }
-    const double ratio = g.delta / rad[i];
-    W.overlap_ratio[sk] = ratio;
-    if (ratio > max_ratio) max_ratio = ratio;
+    if (g.delta > max_ratio * rad[i] * (1 - 1e-12)) {
+      const double ratio = g.delta / rad[i];
+      if (ratio > max_ratio) max_ratio = ratio;
+    }
   }
   max_overlap_ratio_ = max_ratio;
 
@@ -505,22 +548,22 @@ void System::compute_forces(bool update_history) {
   double* tq = p_.torque.data();
   const long n = static_cast<long>(p_.size());
   const double gx = cfg_.gravity_x, gy = cfg_.gravity_y;
+  const std::int32_t* inc_offset = P.inc_offset.data();
+  const std::int32_t* inc_code = P.inc_code.data();
 #pragma omp parallel for schedule(static) num_threads(nt) if (n >= kParallelMin)
   for (long q = 0; q < n; ++q) {
     const std::size_t sq_ = static_cast<std::size_t>(q);
     double sfx = 0, sfy = 0, st = 0;
-    for (std::int32_t c = P.inc_offset[sq_]; c < P.inc_offset[sq_ + 1]; ++c) {
-      const std::size_t k = static_cast<std::size_t>(P.inc_pair[static_cast<std::size_t>(c)]);
-      if (!P.touch[k]) continue;
-      if (P.inc_first[static_cast<std::size_t>(c)]) {
-        sfx += P.fx[k];
-        sfy += P.fy[k];
-        st += P.ti[k];
-      } else {
-        sfx -= P.fx[k];
-        sfy -= P.fy[k];
-        st += P.tj[k];
-      }
+    // Pairs apart contribute +0.0, which leaves every partial sum's bits unchanged (a sum
+    // started at +0.0 is never -0.0), so no test of touch is needed.
+    for (std::int32_t c = inc_offset[sq_]; c < inc_offset[sq_ + 1]; ++c) {
+      const std::int32_t code = inc_code[static_cast<std::size_t>(c)];
+      const PairForce& f = pforce[static_cast<std::size_t>(code >> 1)];
+      const bool first = (code & 1) != 0;
+      const double sign = first ? 1.0 : -1.0;  // x + (-1 · y) is x - y exactly
+      sfx += sign * f.fx;
+      sfy += sign * f.fy;
+      st += first ? f.ti : f.tj;
     }
     for (std::int32_t c = W.offset[sq_]; c < W.offset[sq_ + 1]; ++c) {
       const std::size_t k = static_cast<std::size_t>(c);
@@ -559,26 +602,50 @@ void System::compute_forces(bool update_history) {
     rb.torque = rb.lock_rotation ? 0.0 : rb.contact_torque + ext.torque;
   }
 
-  if (max_overlap_ratio_ > cfg_.max_overlap_fraction) {
-    // Rare path: find the first offending contact for the message.
-    for (std::size_t k = 0; k < P.size(); ++k)
-      if (P.overlap_ratio[k] > cfg_.max_overlap_fraction) {
-        std::ostringstream os;
-        os << "dem: step " << step_ << ": overlap " << P.overlap_ratio[k]
-           << " x min radius between " << describe_particle(p_, static_cast<std::size_t>(P.i[k]))
-           << " and " << describe_particle(p_, static_cast<std::size_t>(P.j[k]))
-           << " exceeds max_overlap_fraction " << cfg_.max_overlap_fraction;
-        throw NumericalError(os.str());
-      }
-    for (std::size_t k = 0; k < W.size(); ++k)
-      if (W.overlap_ratio[k] > cfg_.max_overlap_fraction) {
-        std::ostringstream os;
-        os << "dem: step " << step_ << ": overlap " << W.overlap_ratio[k] << " x radius of "
-           << describe_particle(p_, static_cast<std::size_t>(W.particle[k])) << " with wall element "
-           << W.element[k] << " exceeds max_overlap_fraction " << cfg_.max_overlap_fraction;
-        throw NumericalError(os.str());
-      }
+  if (max_overlap_ratio_ > cfg_.max_overlap_fraction) throw_overlap();
+}
+
+// Rare path: the first offending contact, its ratio formed as the loops form it.
+void System::throw_overlap() const {
+  const PairList& P = nl_->pairs;
+  const NeighborList& nl = *nl_;
+  const Particles& p = p_;
+  for (std::size_t k = 0; k < P.size(); ++k) {
+    const std::size_t i = static_cast<std::size_t>(P.i[k]), j = static_cast<std::size_t>(P.j[k]);
+    const double delx = nl.dx(p.x[i], p.x[j]);
+    const double dely = p.y[i] - p.y[j];
+    const double rsq = delx * delx + dely * dely;
+    const double radsum = p.radius[i] + p.radius[j];
+    if (!(rsq < radsum * radsum)) continue;
+    const double ratio = (radsum - std::sqrt(rsq)) / std::min(p.radius[i], p.radius[j]);
+    if (ratio > cfg_.max_overlap_fraction) {
+      std::ostringstream os;
+      os << "dem: step " << step_ << ": overlap " << ratio << " x min radius between "
+         << describe_particle(p, i) << " and " << describe_particle(p, j)
+         << " exceeds max_overlap_fraction " << cfg_.max_overlap_fraction;
+      throw NumericalError(os.str());
+    }
   }
+  const WallList& W = nl_->walls;
+  for (std::size_t k = 0; k < W.size(); ++k) {
+    const std::size_t i = static_cast<std::size_t>(W.particle[k]);
+    const WallLab& L = wall_lab_[static_cast<std::size_t>(W.element[k])];
+    const double px = L.kind == WallKind::line ? p.x[i] : L.refx + nl.dx(p.x[i], L.refx);
+    double nx = 0, ny = 0, delta = 0;
+    if (!wall_contact(L, px, p.y[i], p.radius[i], nx, ny, delta)) continue;
+    const double ratio = delta / p.radius[i];
+    if (ratio > cfg_.max_overlap_fraction) {
+      std::ostringstream os;
+      os << "dem: step " << step_ << ": overlap " << ratio << " x radius of "
+         << describe_particle(p, i) << " with wall element " << W.element[k]
+         << " exceeds max_overlap_fraction " << cfg_.max_overlap_fraction;
+      throw NumericalError(os.str());
+    }
+  }
+  std::ostringstream os;
+  os << "dem: step " << step_ << ": overlap " << max_overlap_ratio_
+     << " x min radius exceeds max_overlap_fraction " << cfg_.max_overlap_fraction;
+  throw NumericalError(os.str());
 }
 
 void System::check_state() const {

@@ -136,7 +136,19 @@ class System {
   double max_overlap_ratio() const;   // max delta/min(R) at the last force evaluation
 
  private:
+  // Per-pair constants of the contact law, valid between neighbour builds (and for one dt):
+  // the same expressions evaluate_contact would compute from the particles every step.
+  struct PairCoefficients {
+    double r_eff = 0;       // R_i R_j / (R_i + R_j)
+    double m_eff = 0;       // m_i m_j / (m_i + m_j)
+    double inv_mass_n = 0;  // 1/m_i + 1/m_j
+    double cap_n = 0;       // stable cap of eta_n, 1/(safety dt inv_mass_n)
+    double gamma_r = 0;     // gamma_r after its stable cap (0 without rolling)
+    std::int32_t material = 0;
+  };
+  void update_pair_coefficients(const ContactStep& cs);
   void compute_forces(bool update_history);
+  [[noreturn]] void throw_overlap() const;
   void update_wall_lab();
   void check_state() const;
   void validate() const;
@@ -155,6 +167,9 @@ class System {
   std::vector<WallLab> wall_lab_;
   std::vector<double> body_cos_, body_sin_;
   std::vector<double> arc_const_;  // per element: cos, sin of the mid angle, cos(half opening)
+  std::vector<PairCoefficients> pair_coef_;
+  std::int64_t coef_builds_ = -1;  // neighbour build and dt the coefficients were made for
+  double coef_dt_ = 0;
   double max_overlap_ratio_ = 0;
   std::size_t built_walls_ = 0;
   double time_ = 0;
