@@ -21,7 +21,7 @@ do for [fmt in formats] {
     set xlabel "S_{ms} [J]"; set ylabel "S_{ms} / S_{as}^{max}"
     set key top left Left reverse font ",9"
     set yrange [1 : *]
-    plot ev using ($11 == 0 && $9 > 0 ? $3 : NaN):($3 / $10) with points pt 7 ps 0.15 lc rgb "#c6dbef" title "sequences", \
+    plot ev using ($11 == 0 && $9 > 0 ? $3 : NaN):($3 / $10) with points pt 7 ps 0.3 lc rgb "#9ecae1" title "sequences", \
          ba using 1:2:3 with yerrorbars pt 7 ps 0.6 lc rgb C[1] title "geometric mean", \
          ba using 1:2 with lines lc rgb C[1] notitle, \
          ba using 1:4 with lines lc rgb C[3] lw 1.5 title "median", \

@@ -7,6 +7,7 @@ W = 6.0; H = 6.0
 load "figures/common.gp"
 if (!exists("udot")) udot = 1e-6
 zf = run."/zoom.txt"; sf = run."/series.txt"; ev = tables."/events.txt"
+stats zf using 2 nooutput; pmax = STATS_max
 do for [fmt in formats] {
   eval value("term_".fmt)
   set multiplot
@@ -14,11 +15,11 @@ do for [fmt in formats] {
   set label 99 "{/:Bold a)}" at graph -0.12, graph 1.07 left
   unset logscale x; set logscale y; set format x "%g"; set mxtics
   set xlabel "t [s]"; set ylabel "Udot [W]"
-  set yrange [udot / 100 : *]
+  set yrange [udot / 100 : pmax * 300]  # room above the curve for the inset
   set key top left Left reverse
   plot zf using 1:($2 > 0 ? $2 : NaN) with lines lc rgb C[1] title "Udot = F·v (Udot > 0)", \
        udot with lines ls 100 title sprintf("Udot_c = %g W", udot)
-  set origin 0.55, 0.72; set size 0.4, 0.18; set lmargin 0; set rmargin 0; set tmargin 0; set bmargin 0
+  set origin 0.45, 0.8; set size 0.5, 0.13; set lmargin 0; set rmargin 0; set tmargin 0; set bmargin 0
   unset label 99; unset xlabel; unset ylabel; set format y ""; set format x "%g"; set xtics font ",8"
   set object 1 rectangle from graph 0, 0 to graph 1, 1 behind fc rgb "white" fs solid noborder
   plot sf using 1:($4 > 0 ? $4 : NaN) with lines lc rgb grey notitle, udot with lines ls 100 notitle

@@ -17,18 +17,20 @@ do for [fmt in formats] {
     pr = PR[p]
     al = hnum(pr, 0, "slope"); ale = hnth(pr, 0, "slope", 3); pf = hnum(pr, 0, "log10_prefactor")
     lo = hnth(pr, 0, "over", 1); hi = hnth(pr, 0, "over", 2)
-    stats pr using 1 nooutput; smin = STATS_min
+    # slope guides over 1.5 decades around the fit range's centre: alpha below the data,
+    # beta - 1 above it (as the paper draws them)
+    xc = sqrt(lo * hi); yc = 10**pf * xc**al
     set logscale xy
     set label 99 sprintf("{/:Bold %s)} %s", p == 1 ? "a" : "b", NAME[p]) at graph -0.12, graph 1.07 left
     set xlabel "S_{ms} [J]"; set ylabel "N_{as}"
     set yrange [0.3 : *]
     set key top left Left reverse
-    plot EV[p] using ($11 == 0 ? $3 : NaN):($9 > 0 ? $9 : 0.4) with points pt 7 ps 0.15 lc rgb "#c6dbef" title "mainshocks (N_{as} = 0 at the base)", \
+    plot EV[p] using ($11 == 0 ? $3 : NaN):($9 > 0 ? $9 : 0.4) with points pt 7 ps 0.3 lc rgb "#9ecae1" title "mainshocks (N_{as} = 0 at the base)", \
          pr using 1:2:3 with yerrorbars pt 7 ps 0.6 lc rgb C[1] title "N̄_{as}", \
          pr using 1:2 with lines lc rgb C[1] notitle, \
          pr using 1:5 with lines lc rgb C[2] lw 1.5 title "F/(1 - F)", \
-         (x >= lo && x <= hi ? 0.5 * 10**pf * x**al : 1/0) with lines ls 100 dt 2 title sprintf("S^{α}, α = %.2f ± %.2g (paper 0.7)", al, ale), \
-         (x >= lo && x <= hi ? 2 * 10**pf * smin**(al - bm1) * x**bm1 : 1/0) with lines ls 100 dt 4 title sprintf("S^{β-1}, β - 1 = %.2f", bm1)
+         (x >= xc / 10**0.75 && x <= xc * 10**0.75 ? 0.5 * yc * (x/xc)**al : 1/0) with lines ls 100 dt 2 title sprintf("S^{α}, α = %.2f ± %.2g (paper 0.7)", al, ale), \
+         (x >= xc / 10**0.75 && x <= xc * 10**0.75 ? 2 * yc * (x/xc)**bm1 : 1/0) with lines ls 100 dt 4 title sprintf("S^{β-1}, β - 1 = %.2f", bm1)
     set yrange [*:*]
   }
   unset multiplot

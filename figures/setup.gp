@@ -32,8 +32,8 @@ do for [fmt in formats] {
   # b) close-up: speed and force chains
   unset label 98
   set label 98 "{/:Bold b)} under the slider: speed, and force chains (line width by normal force)" at graph 0, graph 1.05 left
-  dx = (sx1 - sx0) * 0.35
-  set xrange [sx0 - 0.01 : sx0 + dx]; set yrange [sy0 - 0.3*dx : sy1 + 0.01]
+  dx = (sx1 - sx0 < 0.08 ? sx1 - sx0 : 0.08)  # the left end of the slider, at most 8 cm
+  set xrange [sx0 - 0.1*dx : sx0 + dx]; set yrange [(sy0 - 0.4*dx > -0.002 ? sy0 - 0.4*dx : -0.002) : sy1 + 0.05*dx]
   set palette defined (0 "#fff5eb", 0.5 "#fd8d3c", 1 "#7f2704")
   set cbrange [*:*]; set cblabel "speed [m/s]"; set cbtics auto
   set format cb "%.1e"

@@ -20,7 +20,7 @@ do for [fmt in formats] {
   set label 99 "{/:Bold a)}" at graph -0.15, graph 1.07 left
   set xlabel "S [J]"; set ylabel "T [s]"
   set key top left Left reverse
-  plot ev using 3:2 with points pt 7 ps 0.15 lc rgb "#c6dbef" title "events", \
+  plot ev using 3:2 with points pt 7 ps 0.3 lc rgb "#9ecae1" title "events", \
        du using 1:2:3 with yerrorbars pt 7 ps 0.7 lc rgb C[1] title "mean T per S bin", \
        (x >= glo && x <= ghi ? 10**pref * x**slope : 1/0) with lines ls 100 \
          title sprintf("T ∝ S^{1/γ}, γ = %.2f ± %.2g (paper 1.2)", gamma, gerr)
@@ -32,11 +32,11 @@ do for [fmt in formats] {
        (x >= xmin ? p0 * (x/s0)**(-beta) : 1/0) with lines ls 100 \
          title sprintf("S^{-β}, β = %.2f ± %.2g (paper 1.5)", beta, berr)
   # inset: S^beta P(S)
-  set origin 0.77, 0.56; set size 0.21, 0.36; set lmargin 0; set rmargin 0; set tmargin 0; set bmargin 0
-  unset label 99; unset xlabel; unset ylabel; set label 98 "S^β P(S)" at graph 0.05, graph 0.9 left; set format y "%g"; set ytics 10
+  set origin 0.8, 0.62; set size 0.18, 0.3; set lmargin 0; set rmargin 0; set tmargin 0; set bmargin 0
+  unset label 99; unset xlabel; unset ylabel; set label 98 "S^β P(S)" at graph 0.05, graph 0.9 left; set format y ""
   set object 1 rectangle from graph 0, 0 to graph 1, 1 behind fc rgb "white" fs solid noborder
   plot sz using 1:($2 * $1**beta) with linespoints pt 7 ps 0.4 lc rgb C[1]
-  unset object 1; unset label 98; set format y "10^{%L}"; set ytics autofreq
+  unset object 1; unset label 98; set format y "10^{%L}"
   unset multiplot
   set output
 }
