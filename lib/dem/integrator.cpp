@@ -6,10 +6,10 @@ namespace gs::dem {
 
 // LAMMPS FixNVESphere: dtf = 0.5 dt (ftm2v = 1 in SI), dtfrotate = dtf / inertia_factor,
 // dtfm = dtf / m, dtirotate = dtfrotate / (R^2 m). Same grouping here.
-void initial_integrate(Particles& p, double dt, double inertia_factor) {
+void initial_integrate(Particles& p, double dt, double inertia_factor, std::size_t begin,
+                       std::size_t end) {
   const double dtf = 0.5 * dt;
   const double dtfrotate = dtf / inertia_factor;
-  const long n = static_cast<long>(p.size());
   double* x = p.x.data();
   double* y = p.y.data();
   double* vx = p.vx.data();
@@ -20,8 +20,7 @@ void initial_integrate(Particles& p, double dt, double inertia_factor) {
   const double* t = p.torque.data();
   const double* m = p.mass.data();
   const double* r = p.radius.data();
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (long i = 0; i < n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     const double dtfm = dtf / m[i];
     vx[i] += dtfm * fx[i];
     vy[i] += dtfm * fy[i];
@@ -32,10 +31,10 @@ void initial_integrate(Particles& p, double dt, double inertia_factor) {
   }
 }
 
-void final_integrate(Particles& p, double dt, double inertia_factor) {
+void final_integrate(Particles& p, double dt, double inertia_factor, std::size_t begin,
+                     std::size_t end) {
   const double dtf = 0.5 * dt;
   const double dtfrotate = dtf / inertia_factor;
-  const long n = static_cast<long>(p.size());
   double* vx = p.vx.data();
   double* vy = p.vy.data();
   double* w = p.omega.data();
@@ -44,8 +43,7 @@ void final_integrate(Particles& p, double dt, double inertia_factor) {
   const double* t = p.torque.data();
   const double* m = p.mass.data();
   const double* r = p.radius.data();
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (long i = 0; i < n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     const double dtfm = dtf / m[i];
     vx[i] += dtfm * fx[i];
     vy[i] += dtfm * fy[i];
@@ -73,12 +71,11 @@ void final_integrate(RigidBody& b, double dt) {
   else b.omega += dtf / b.inertia * b.torque;
 }
 
-void wrap_periodic_x(Particles& p, double x0, double length) {
-  const long n = static_cast<long>(p.size());
+void wrap_periodic_x(Particles& p, double x0, double length, std::size_t begin,
+                     std::size_t end) {
   double* x = p.x.data();
   const double x1 = x0 + length;
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (long i = 0; i < n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     // As LAMMPS Domain::remap: one image shift (particles move far less than L per step);
     // non-finite values are left for the System's NaN check.
     double xi = x[i];
@@ -87,6 +84,18 @@ void wrap_periodic_x(Particles& p, double x0, double length) {
     if (xi < x0) xi = x0;
     x[i] = xi;
   }
+}
+
+void initial_integrate(Particles& p, double dt, double inertia_factor) {
+  initial_integrate(p, dt, inertia_factor, 0, p.size());
+}
+
+void final_integrate(Particles& p, double dt, double inertia_factor) {
+  final_integrate(p, dt, inertia_factor, 0, p.size());
+}
+
+void wrap_periodic_x(Particles& p, double x0, double length) {
+  wrap_periodic_x(p, x0, length, 0, p.size());
 }
 
 }  // namespace gs::dem

@@ -10,17 +10,28 @@
 // Kernels: no allocation, no I/O, no throwing; NaN and escapes are detected by the System.
 #pragma once
 
+#include <cstddef>
+
 #include "dem/state.hpp"
 #include "dem/walls.hpp"
 
 namespace gs::dem {
 
+// Particles [begin, end): the System splits the particles between its threads (one parallel
+// region per phase of a step) and calls these on each thread's share.
+void initial_integrate(Particles& p, double dt, double inertia_factor, std::size_t begin,
+                       std::size_t end);
+void final_integrate(Particles& p, double dt, double inertia_factor, std::size_t begin,
+                     std::size_t end);
+// Maps x into [x0, x0 + L) (periodic seam).
+void wrap_periodic_x(Particles& p, double x0, double length, std::size_t begin, std::size_t end);
+
+// All particles, on the calling thread.
 void initial_integrate(Particles& p, double dt, double inertia_factor);
 void final_integrate(Particles& p, double dt, double inertia_factor);
+void wrap_periodic_x(Particles& p, double x0, double length);
+
 void initial_integrate(RigidBody& b, double dt);
 void final_integrate(RigidBody& b, double dt);
-
-// Maps every x into [x0, x0 + L) (periodic seam).
-void wrap_periodic_x(Particles& p, double x0, double length);
 
 }  // namespace gs::dem

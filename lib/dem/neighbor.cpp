@@ -60,27 +60,36 @@ int NeighborList::cell_y(double y) const {
   return std::min(ncy_ - 1, std::max(0, c));
 }
 
-bool NeighborList::needs_rebuild(const Particles& p, const std::vector<RigidBody>& bodies) const {
-  const std::size_t n = p.size();
-  if (xb_.size() != n || body_xb_.size() != bodies.size()) return true;
+bool NeighborList::needs_rebuild_bodies(const Particles& p,
+                                        const std::vector<RigidBody>& bodies) const {
+  if (xb_.size() != p.size() || body_xb_.size() != bodies.size()) return true;
   const double lim = 0.5 * skin_;
-  const double lim2 = lim * lim;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const double dth = std::fabs(bodies[b].theta - body_tb_[b]);
     const double d = std::sqrt(sq(bodies[b].x - body_xb_[b]) + sq(bodies[b].y - body_yb_[b])) +
                      (dth > 0 ? dth * body_extent_[b] : 0.0);
     if (!(d <= lim)) return true;
   }
+  return false;
+}
+
+bool NeighborList::moved(const Particles& p, std::size_t begin, std::size_t end) const {
+  const double lim = 0.5 * skin_;
+  const double lim2 = lim * lim;
   const double* x = p.x.data();
   const double* y = p.y.data();
-  const long nl = static_cast<long>(n);
-  int moved = 0;
-#pragma omp parallel for schedule(static) reduction(| : moved) if (nl >= kParallelMin)
-  for (long i = 0; i < nl; ++i) {
-    const double d2 = sq(dx(x[i], xb_[i])) + sq(y[i] - yb_[i]);
-    if (!(d2 <= lim2)) moved = 1;  // NaN counts as moved
+  const double* xb = xb_.data();
+  const double* yb = yb_.data();
+  bool any = false;
+  for (std::size_t i = begin; i < end; ++i) {
+    const double d2 = sq(dx(x[i], xb[i])) + sq(y[i] - yb[i]);
+    any |= !(d2 <= lim2);  // NaN counts as moved
   }
-  return moved != 0;
+  return any;
+}
+
+bool NeighborList::needs_rebuild(const Particles& p, const std::vector<RigidBody>& bodies) const {
+  return needs_rebuild_bodies(p, bodies) || moved(p, 0, p.size());
 }
 
 void NeighborList::build(const Particles& p, const std::vector<RigidBody>& bodies,

@@ -70,6 +70,11 @@ class NeighborList {
 
   // True if a rebuild is needed before the next force evaluation.
   bool needs_rebuild(const Particles& p, const std::vector<RigidBody>& bodies) const;
+  // Its two parts: the particle count changed or some body's walls moved too far ...
+  bool needs_rebuild_bodies(const Particles& p, const std::vector<RigidBody>& bodies) const;
+  // ... or some particle of [begin, end) moved more than skin/2 (NaN counts as moved); only
+  // valid where needs_rebuild_bodies() is false (same particle count as the last build).
+  bool moved(const Particles& p, std::size_t begin, std::size_t end) const;
   // Rebuilds both lists; history of contacts in touch is carried over.
   void build(const Particles& p, const std::vector<RigidBody>& bodies,
              const std::vector<WallLab>& walls, const std::vector<WallElement>& elems);

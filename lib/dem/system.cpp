@@ -76,6 +76,14 @@ bool wall_contact(const WallLab& w, double px, double py, double R, double& nx, 
   return false;
 }
 
+// The calling thread's static share [begin, end) of n items (the whole range outside a
+// parallel region). Work is split by index only, so no result depends on the thread count.
+std::pair<std::size_t, std::size_t> thread_share(std::size_t n) {
+  const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+  const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+  return {n * t / nt, n * (t + 1) / nt};
+}
+
 }  // namespace
 
 System::System(const Box& box, const SystemConfig& cfg)
@@ -302,7 +310,7 @@ void System::setup(bool compute_forces_now) {
   apply_pending_history();
   built_walls_ = walls_.size();
   ready_ = true;
-  if (compute_forces_now) compute_forces(/*update_history=*/false);
+  if (compute_forces_now) compute_forces(/*update_history=*/false, /*kick=*/false);
 }
 
 void System::apply_pending_history() {
@@ -383,8 +391,10 @@ void System::update_pair_coefficients(const ContactStep& cs) {
   coef_dt_ = cs.dt;
 }
 
-void System::compute_forces(bool update_history) {
-  const int nt = cfg_.threads > 0 ? cfg_.threads : omp_get_max_threads();
+int System::threads() const { return cfg_.threads > 0 ? cfg_.threads : omp_get_max_threads(); }
+
+void System::compute_forces(bool update_history, bool kick) {
+  const int nt = threads();
   ContactStep cs;
   cs.dt = cfg_.dt;
   cs.update_history = update_history;
@@ -415,167 +425,174 @@ void System::compute_forces(bool update_history) {
   ContactHistory* hist = P.history.data();
   std::uint8_t* touch = P.touch.data();
   PairForce* pforce = P.force.data();
-  double max_ratio = 0;
-#pragma omp parallel for schedule(static) num_threads(nt) reduction(max : max_ratio) if (np >= kParallelMin)
-  for (long k = 0; k < np; ++k) {
-    const std::size_t sk = static_cast<std::size_t>(k);
-    const std::size_t i = static_cast<std::size_t>(pi[sk]);
-    const std::size_t j = static_cast<std::size_t>(pj[sk]);
-    const double delx = nl.dx(x[i], x[j]);
-    const double dely = y[i] - y[j];
-    const double rsq = delx * delx + dely * dely;
-    const double radsum = rad[i] + rad[j];
-    if (!(rsq < radsum * radsum)) {
-      if (touch[sk]) {  // history and force are already zero for a pair that was apart
-        touch[sk] = 0;
-        hist[sk] = ContactHistory{};
-        pforce[sk] = PairForce{};
-      }
-      continue;
-    }
-    const PairCoefficients& c = coef[sk];
-    const double r = std::sqrt(rsq);
-    const double rinv = 1.0 / r;
-    ContactGeometry g;
-    g.nx = delx * rinv;
-    g.ny = dely * rinv;
-    g.delta = radsum - r;
-    g.r_i = rad[i];
-    g.r_j = rad[j];
-    g.r_eff = c.r_eff;
-    ContactKinematics kin;
-    kin.vx = vx[i] - vx[j];
-    kin.vy = vy[i] - vy[j];
-    kin.wsum = rad[i] * w[i] + rad[j] * w[j];
-    kin.wrel = w[i] - w[j];
-    const PairMaterial& mat = mats[c.material];
-    // contact_damping() with the per-pair constants (same expressions).
-    ContactDamping d;
-    d.a = std::sqrt(g.delta * g.r_eff);
-    const double eta_n_exact = mat.eta_n0 * (d.a * c.m_eff);
-    if (stable) {
-      d.eta_n = detail::apply_cap(eta_n_exact, c.cap_n);
-      const double inv_mass_t = c.inv_mass_n + rad[i] * (rad[i] - 0.5 * g.delta) / inert[i] +
-                                rad[j] * (rad[j] - 0.5 * g.delta) / inert[j];
-      d.eta_t = detail::stable_eta(mat.x_gammat * eta_n_exact, inv_mass_t, cs);
-    } else {
-      d.eta_n = eta_n_exact;
-      d.eta_t = mat.x_gammat * eta_n_exact;
-    }
-    d.gamma_r = c.gamma_r;
-    const ContactForce f = evaluate_contact(g, kin, mat, d, hist[sk], cs);
-    hist[sk] = f.history;
-    touch[sk] = 1;
-    pforce[sk] = PairForce{f.fx, f.fy, f.torque_i(), f.torque_j()};
-    const double rmin = std::min(rad[i], rad[j]);
-    if (g.delta > max_ratio * rmin * (1 - 1e-12)) {
-      const double ratio = g.delta / rmin;
-      if (ratio > max_ratio) max_ratio = ratio;
-    }
-  }
-
-  // --- walls ---
   WallList& W = nl_->walls;
   const long nw = static_cast<long>(W.size());
   const WallLab* lab = wall_lab_.data();
   const WallElement* el = walls_.elements.data();
   const RigidBody* bod = bodies_.data();
-#pragma omp parallel for schedule(static) num_threads(nt) reduction(max : max_ratio) if (nw >= kParallelMin)
-  for (long k = 0; k < nw; ++k) {
-    const std::size_t sk = static_cast<std::size_t>(k);
-    const std::size_t i = static_cast<std::size_t>(W.particle[sk]);
-    const std::size_t e = static_cast<std::size_t>(W.element[sk]);
-    const WallLab& L = lab[e];
-    const double px = L.kind == WallKind::line ? x[i] : L.refx + nl.dx(x[i], L.refx);
-    const double py = y[i];
-    ContactGeometry g;
-    if (!wall_contact(L, px, py, rad[i], g.nx, g.ny, g.delta)) {
-      W.touch[sk] = 0;
-      W.history[sk] = ContactHistory{};
-      W.fx[sk] = W.fy[sk] = W.t[sk] = W.bfx[sk] = W.bfy[sk] = W.bt[sk] = 0;
-      continue;
-    }
-    g.r_i = rad[i];
-    g.r_j = 0;
-    g.r_eff = rad[i];
-    g.wall = true;
-    // The tangential force acts at the disk's surface point x_i - R_i n (lever arm R_i, as
-    // in fix wall/gran); the body's reaction acts there too, conserving angular momentum.
-    const double arm = rad[i];
-    const double pcx = px - arm * g.nx, pcy = py - arm * g.ny;  // contact point
-    double wvx = 0, wvy = 0, wom = 0, inv_mb = 0;
-    const int b = el[e].body;
-    if (b >= 0) {
-      const RigidBody& rb = bod[b];
-      wvx = rb.vx - rb.omega * (pcy - rb.y);
-      wvy = rb.vy + rb.omega * (pcx - rb.x);
-      wom = rb.omega;
-      inv_mb = 1.0 / rb.mass;
-    }
-    ContactKinematics kin;
-    kin.vx = vx[i] - wvx;
-    kin.vy = vy[i] - wvy;
-    kin.wsum = rad[i] * w[i];
-    kin.wrel = w[i] - wom;
-    kin.m_eff = m[i];
-    kin.inv_mass_n = 1.0 / m[i] + inv_mb;
-    kin.inv_mass_t = kin.inv_mass_n + rad[i] * arm / inert[i];
-    kin.inv_mass_r = rad[i] * rad[i] / inert[i];
-    const ContactForce f = evaluate_contact(g, kin, mats[el[e].material], W.history[sk], cs);
-    W.history[sk] = f.history;
-    W.touch[sk] = 1;
-    W.fx[sk] = f.fx;
-    W.fy[sk] = f.fy;
-    W.t[sk] = f.torque_i();
-    W.bfx[sk] = -f.fx;
-    W.bfy[sk] = -f.fy;
-    if (b >= 0) {
-      const RigidBody& rb = bod[b];
-      W.bt[sk] = -((pcx - rb.x) * f.fy - (pcy - rb.y) * f.fx) - f.torque_roll;
-    } else {
-      W.bt[sk] = 0;
-    }
-    if (g.delta > max_ratio * rad[i] * (1 - 1e-12)) {
-      const double ratio = g.delta / rad[i];
-      if (ratio > max_ratio) max_ratio = ratio;
-    }
-  }
-  max_overlap_ratio_ = max_ratio;
-
-  // --- gather per particle in a fixed order: pairs by partner index, walls, gravity ---
   double* fx = p_.fx.data();
   double* fy = p_.fy.data();
   double* tq = p_.torque.data();
-  const long n = static_cast<long>(p_.size());
+  const std::size_t n = p_.size();
   const double gx = cfg_.gravity_x, gy = cfg_.gravity_y;
   const std::int32_t* inc_offset = P.inc_offset.data();
   const std::int32_t* inc_code = P.inc_code.data();
-#pragma omp parallel for schedule(static) num_threads(nt) if (n >= kParallelMin)
-  for (long q = 0; q < n; ++q) {
-    const std::size_t sq_ = static_cast<std::size_t>(q);
-    double sfx = 0, sfy = 0, st = 0;
-    // Pairs apart contribute +0.0, which leaves every partial sum's bits unchanged (a sum
-    // started at +0.0 is never -0.0), so no test of touch is needed.
-    for (std::int32_t c = inc_offset[sq_]; c < inc_offset[sq_ + 1]; ++c) {
-      const std::int32_t code = inc_code[static_cast<std::size_t>(c)];
-      const PairForce& f = pforce[static_cast<std::size_t>(code >> 1)];
-      const bool first = (code & 1) != 0;
-      const double sign = first ? 1.0 : -1.0;  // x + (-1 · y) is x - y exactly
-      sfx += sign * f.fx;
-      sfy += sign * f.fy;
-      st += first ? f.ti : f.tj;
+  const double dt = cfg_.dt;
+  const double inertia_c = inertia_factor(cfg_.inertia);
+
+  // One parallel region: pairs and walls (independent results per contact), then on each
+  // thread's share of the particles the gather in a fixed order and, in a step, the kick.
+  double max_ratio = 0;
+#pragma omp parallel num_threads(nt) reduction(max : max_ratio) if (static_cast<long>(n) >= kParallelMin)
+  {
+#pragma omp for schedule(static) nowait
+    for (long k = 0; k < np; ++k) {
+      const std::size_t sk = static_cast<std::size_t>(k);
+      const std::size_t i = static_cast<std::size_t>(pi[sk]);
+      const std::size_t j = static_cast<std::size_t>(pj[sk]);
+      const double delx = nl.dx(x[i], x[j]);
+      const double dely = y[i] - y[j];
+      const double rsq = delx * delx + dely * dely;
+      const double radsum = rad[i] + rad[j];
+      if (!(rsq < radsum * radsum)) {
+        if (touch[sk]) {  // history and force are already zero for a pair that was apart
+          touch[sk] = 0;
+          hist[sk] = ContactHistory{};
+          pforce[sk] = PairForce{};
+        }
+        continue;
+      }
+      const PairCoefficients& c = coef[sk];
+      const double r = std::sqrt(rsq);
+      const double rinv = 1.0 / r;
+      ContactGeometry g;
+      g.nx = delx * rinv;
+      g.ny = dely * rinv;
+      g.delta = radsum - r;
+      g.r_i = rad[i];
+      g.r_j = rad[j];
+      g.r_eff = c.r_eff;
+      ContactKinematics kin;
+      kin.vx = vx[i] - vx[j];
+      kin.vy = vy[i] - vy[j];
+      kin.wsum = rad[i] * w[i] + rad[j] * w[j];
+      kin.wrel = w[i] - w[j];
+      const PairMaterial& mat = mats[c.material];
+      // contact_damping() with the per-pair constants (same expressions).
+      ContactDamping d;
+      d.a = std::sqrt(g.delta * g.r_eff);
+      const double eta_n_exact = mat.eta_n0 * (d.a * c.m_eff);
+      if (stable) {
+        d.eta_n = detail::apply_cap(eta_n_exact, c.cap_n);
+        const double inv_mass_t = c.inv_mass_n + rad[i] * (rad[i] - 0.5 * g.delta) / inert[i] +
+                                  rad[j] * (rad[j] - 0.5 * g.delta) / inert[j];
+        d.eta_t = detail::stable_eta(mat.x_gammat * eta_n_exact, inv_mass_t, cs);
+      } else {
+        d.eta_n = eta_n_exact;
+        d.eta_t = mat.x_gammat * eta_n_exact;
+      }
+      d.gamma_r = c.gamma_r;
+      const ContactForce f = evaluate_contact(g, kin, mat, d, hist[sk], cs);
+      hist[sk] = f.history;
+      touch[sk] = 1;
+      pforce[sk] = PairForce{f.fx, f.fy, f.torque_i(), f.torque_j()};
+      const double rmin = std::min(rad[i], rad[j]);
+      if (g.delta > max_ratio * rmin * (1 - 1e-12)) {
+        const double ratio = g.delta / rmin;
+        if (ratio > max_ratio) max_ratio = ratio;
+      }
     }
-    for (std::int32_t c = W.offset[sq_]; c < W.offset[sq_ + 1]; ++c) {
-      const std::size_t k = static_cast<std::size_t>(c);
-      if (!W.touch[k]) continue;
-      sfx += W.fx[k];
-      sfy += W.fy[k];
-      st += W.t[k];
+
+    // --- walls ---
+#pragma omp for schedule(static)
+    for (long k = 0; k < nw; ++k) {
+      const std::size_t sk = static_cast<std::size_t>(k);
+      const std::size_t i = static_cast<std::size_t>(W.particle[sk]);
+      const std::size_t e = static_cast<std::size_t>(W.element[sk]);
+      const WallLab& L = lab[e];
+      const double px = L.kind == WallKind::line ? x[i] : L.refx + nl.dx(x[i], L.refx);
+      const double py = y[i];
+      ContactGeometry g;
+      if (!wall_contact(L, px, py, rad[i], g.nx, g.ny, g.delta)) {
+        W.touch[sk] = 0;
+        W.history[sk] = ContactHistory{};
+        W.fx[sk] = W.fy[sk] = W.t[sk] = W.bfx[sk] = W.bfy[sk] = W.bt[sk] = 0;
+        continue;
+      }
+      g.r_i = rad[i];
+      g.r_j = 0;
+      g.r_eff = rad[i];
+      g.wall = true;
+      // The tangential force acts at the disk's surface point x_i - R_i n (lever arm R_i, as
+      // in fix wall/gran); the body's reaction acts there too, conserving angular momentum.
+      const double arm = rad[i];
+      const double pcx = px - arm * g.nx, pcy = py - arm * g.ny;  // contact point
+      double wvx = 0, wvy = 0, wom = 0, inv_mb = 0;
+      const int b = el[e].body;
+      if (b >= 0) {
+        const RigidBody& rb = bod[b];
+        wvx = rb.vx - rb.omega * (pcy - rb.y);
+        wvy = rb.vy + rb.omega * (pcx - rb.x);
+        wom = rb.omega;
+        inv_mb = 1.0 / rb.mass;
+      }
+      ContactKinematics kin;
+      kin.vx = vx[i] - wvx;
+      kin.vy = vy[i] - wvy;
+      kin.wsum = rad[i] * w[i];
+      kin.wrel = w[i] - wom;
+      kin.m_eff = m[i];
+      kin.inv_mass_n = 1.0 / m[i] + inv_mb;
+      kin.inv_mass_t = kin.inv_mass_n + rad[i] * arm / inert[i];
+      kin.inv_mass_r = rad[i] * rad[i] / inert[i];
+      const ContactForce f = evaluate_contact(g, kin, mats[el[e].material], W.history[sk], cs);
+      W.history[sk] = f.history;
+      W.touch[sk] = 1;
+      W.fx[sk] = f.fx;
+      W.fy[sk] = f.fy;
+      W.t[sk] = f.torque_i();
+      W.bfx[sk] = -f.fx;
+      W.bfy[sk] = -f.fy;
+      if (b >= 0) {
+        const RigidBody& rb = bod[b];
+        W.bt[sk] = -((pcx - rb.x) * f.fy - (pcy - rb.y) * f.fx) - f.torque_roll;
+      } else {
+        W.bt[sk] = 0;
+      }
+      if (g.delta > max_ratio * rad[i] * (1 - 1e-12)) {
+        const double ratio = g.delta / rad[i];
+        if (ratio > max_ratio) max_ratio = ratio;
+      }
     }
-    fx[sq_] = sfx + m[sq_] * gx;
-    fy[sq_] = sfy + m[sq_] * gy;
-    tq[sq_] = st;
-  }
+    // --- gather per particle in a fixed order: pairs by partner index, walls, gravity ---
+    const auto share = thread_share(n);
+    for (std::size_t q = share.first; q < share.second; ++q) {
+      double sfx = 0, sfy = 0, st = 0;
+      // Pairs apart contribute +0.0, which leaves every partial sum's bits unchanged (a sum
+      // started at +0.0 is never -0.0), so no test of touch is needed.
+      for (std::int32_t c = inc_offset[q]; c < inc_offset[q + 1]; ++c) {
+        const std::int32_t code = inc_code[static_cast<std::size_t>(c)];
+        const PairForce& f = pforce[static_cast<std::size_t>(code >> 1)];
+        const bool first = (code & 1) != 0;
+        const double sign = first ? 1.0 : -1.0;  // x + (-1 · y) is x - y exactly
+        sfx += sign * f.fx;
+        sfy += sign * f.fy;
+        st += first ? f.ti : f.tj;
+      }
+      for (std::int32_t c = W.offset[q]; c < W.offset[q + 1]; ++c) {
+        const std::size_t k = static_cast<std::size_t>(c);
+        if (!W.touch[k]) continue;
+        sfx += W.fx[k];
+        sfy += W.fy[k];
+        st += W.t[k];
+      }
+      fx[q] = sfx + m[q] * gx;
+      fy[q] = sfy + m[q] * gy;
+      tq[q] = st;
+    }
+    if (kick) final_integrate(p_, dt, inertia_c, share.first, share.second);
+  }  // omp parallel
+  max_overlap_ratio_ = max_ratio;
 
   // --- bodies: reactions in entry order (sorted by particle, element), then gravity and
   // the external wrench at the current pose ---
@@ -648,8 +665,7 @@ void System::throw_overlap() const {
   throw NumericalError(os.str());
 }
 
-void System::check_state() const {
-  const long n = static_cast<long>(p_.size());
+std::size_t System::first_bad_particle(std::size_t begin, std::size_t end) const {
   const double* x = p_.x.data();
   const double* y = p_.y.data();
   const double* vx = p_.vx.data();
@@ -658,25 +674,29 @@ void System::check_state() const {
   const double ylo = box_.y_lo, yhi = box_.y_hi;
   const double xlo = box_.x0, xhi = box_.x0 + box_.length;
   const bool px = box_.periodic_x;
-  long bad = std::numeric_limits<long>::max();
-#pragma omp parallel for schedule(static) reduction(min : bad) if (n >= kParallelMin)
-  for (long i = 0; i < n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     const bool finite = std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(vx[i]) &&
                         std::isfinite(vy[i]) && std::isfinite(w[i]);
     const bool inside = y[i] >= ylo && y[i] <= yhi && (px || (x[i] >= xlo && x[i] <= xhi));
-    if (!(finite && inside) && i < bad) bad = i;
+    if (!(finite && inside)) return i;
   }
-  if (bad != std::numeric_limits<long>::max()) {
-    const std::size_t i = static_cast<std::size_t>(bad);
-    std::ostringstream os;
-    os << "dem: step " << step_ << ": " << describe_particle(p_, i);
-    if (!(std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(vx[i]) &&
-          std::isfinite(vy[i]) && std::isfinite(w[i])))
-      os << " has a non-finite position or velocity (NaN/inf)";
-    else
-      os << " left the box at (" << x[i] << ", " << y[i] << ") m";
-    throw NumericalError(os.str());
-  }
+  return end;
+}
+
+void System::throw_bad_particle(std::size_t i) const {
+  const double* x = p_.x.data();
+  const double* y = p_.y.data();
+  std::ostringstream os;
+  os << "dem: step " << step_ << ": " << describe_particle(p_, i);
+  if (!(std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(p_.vx[i]) &&
+        std::isfinite(p_.vy[i]) && std::isfinite(p_.omega[i])))
+    os << " has a non-finite position or velocity (NaN/inf)";
+  else
+    os << " left the box at (" << x[i] << ", " << y[i] << ") m";
+  throw NumericalError(os.str());
+}
+
+void System::check_bodies() const {
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     const RigidBody& rb = bodies_[b];
     if (!(std::isfinite(rb.x) && std::isfinite(rb.y) && std::isfinite(rb.theta) &&
@@ -692,16 +712,34 @@ void System::step() {
     throw UsageError("dem: walls were added after setup(); call setup() again");
   const double dt = cfg_.dt;
   const double c = inertia_factor(cfg_.inertia);
-  initial_integrate(p_, dt, c);
   for (RigidBody& b : bodies_) initial_integrate(b, dt);
   time_ += dt;
   ++step_;
-  check_state();
-  if (box_.periodic_x) wrap_periodic_x(p_, box_.x0, box_.length);
+  // One pass over each thread's share of the particles: kick + drift, the state check, the
+  // periodic wrap and the displacement test for the neighbour list (a share holding a bad
+  // particle is left unwrapped: the error names the particle where it went).
+  const std::size_t n = p_.size();
+  const bool periodic = box_.periodic_x;
+  std::size_t bad = n;
+  int moved = 0;
+#pragma omp parallel num_threads(threads()) reduction(min : bad) reduction(| : moved) if (static_cast<long>(n) >= kParallelMin)
+  {
+    const auto share = thread_share(n);
+    initial_integrate(p_, dt, c, share.first, share.second);
+    const std::size_t b = first_bad_particle(share.first, share.second);
+    if (b < share.second) {
+      bad = b;
+    } else {
+      if (periodic) wrap_periodic_x(p_, box_.x0, box_.length, share.first, share.second);
+      if (nl_->moved(p_, share.first, share.second)) moved = 1;
+    }
+  }
+  if (bad < n) throw_bad_particle(bad);
+  check_bodies();
   update_wall_lab();
-  if (nl_->needs_rebuild(p_, bodies_)) nl_->build(p_, bodies_, wall_lab_, walls_.elements);
-  compute_forces(/*update_history=*/true);
-  final_integrate(p_, dt, c);
+  if (moved || nl_->needs_rebuild_bodies(p_, bodies_))
+    nl_->build(p_, bodies_, wall_lab_, walls_.elements);
+  compute_forces(/*update_history=*/true, /*kick=*/true);
   for (RigidBody& b : bodies_) final_integrate(b, dt);
 }
 

@@ -147,10 +147,14 @@ class System {
     std::int32_t material = 0;
   };
   void update_pair_coefficients(const ContactStep& cs);
-  void compute_forces(bool update_history);
+  // Contact forces, gravity, body wrenches; with kick, also the particles' second half kick.
+  void compute_forces(bool update_history, bool kick);
   [[noreturn]] void throw_overlap() const;
   void update_wall_lab();
-  void check_state() const;
+  int threads() const;
+  std::size_t first_bad_particle(std::size_t begin, std::size_t end) const;  // end if none
+  [[noreturn]] void throw_bad_particle(std::size_t i) const;
+  void check_bodies() const;
   void validate() const;
   void apply_pending_history();
 
