@@ -37,7 +37,14 @@ void durable_rename(const std::string& from, const std::string& to) {
 
 static File create_temp(const std::string& final_path, const std::string& temp_path) {
   make_parent_dirs(final_path);
-  return File::open(temp_path, Mode::write);
+  try {
+    return File::open(temp_path, Mode::write);
+  } catch (const IoError&) {
+    // H5Fcreate can fail after open(2) created the file (no space left for the superblock);
+    // no AtomicOutput exists yet to clean up, so do it here.
+    std::remove(temp_path.c_str());
+    throw;
+  }
 }
 
 AtomicOutput::AtomicOutput(std::string final_path, File f)

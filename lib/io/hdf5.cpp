@@ -3,7 +3,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -12,8 +14,15 @@ namespace gs::io {
 namespace {
 
 // HDF5 prints its error stack to stderr by default; granseis reports one line of its own.
+// And no atexit clean-up: a file whose close failed (disk full) stays registered, and
+// libhdf5 1.10's exit-time H5F__close_cb then segfaults on it, turning "exit 4 with one
+// line" into a SIGSEGV. Every file we keep is closed explicitly (File::close, commit); one
+// still open at exit is a failed partial output that is being discarded anyway.
 struct SilenceHdf5 {
-  SilenceHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  SilenceHdf5() {
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
 };
 const SilenceHdf5 silence_hdf5_once;
 
@@ -80,8 +89,12 @@ File File::open(const std::string& path, Mode mode) {
     if (!h.valid()) throw InputError(path + ": cannot open HDF5 file for reading");
     return File(path, mode, std::move(h));
   }
+  errno = 0;
   Handle h(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
-  if (!h.valid()) throw IoError(path + ": cannot create HDF5 file");
+  if (!h.valid()) {
+    // errno is open(2)'s reason (read-only file system, permission denied, ...), if any.
+    throw IoError(path + ": cannot create HDF5 file" + (errno ? std::string(": ") + std::strerror(errno) : ""));
+  }
   return File(path, mode, std::move(h));
 }
 
