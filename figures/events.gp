@@ -8,6 +8,19 @@ load "figures/common.gp"
 if (!exists("udot")) udot = 1e-6
 zf = run."/zoom.txt"; sf = run."/series.txt"; ev = tables."/events.txt"
 stats zf using 2 nooutput; pmax = STATS_max
+stats zf using 1 nooutput; tz0 = STATS_min; tz1 = STATS_max
+# The largest first-replica event inside the window whose predecessor is there too: its
+# T, tau and tau_w are marked (onset, duration, size, replica, tau, tau_w = columns 1-7).
+inwin(t, tau) = (t - tau >= tz0 && t <= tz1)
+undefine STATS_*
+stats ev using (($5 == 0 && $6 == $6 && inwin($1, $6) && $1 + $2 <= tz1) ? $3 : NaN) nooutput
+mark = exists("STATS_max")
+if (mark) { smark = STATS_max
+  stats ev using (($5 == 0 && $3 == smark) ? $1 : NaN) nooutput; t1 = STATS_min
+  stats ev using (($5 == 0 && $3 == smark) ? $2 : NaN) nooutput; T1 = STATS_min
+  stats ev using (($5 == 0 && $3 == smark) ? $6 : NaN) nooutput; tau1 = STATS_min
+  stats ev using (($5 == 0 && $3 == smark) ? $7 : NaN) nooutput; tw1 = STATS_min
+}
 do for [fmt in formats] {
   eval value("term_".fmt)
   set multiplot
@@ -17,8 +30,19 @@ do for [fmt in formats] {
   set xlabel "t [s]"; set ylabel "Udot [W]"
   set yrange [udot / 100 : pmax * 300]  # room above the curve for the inset
   set key top left Left reverse
-  plot zf using 1:($2 > 0 ? $2 : NaN) with lines lc rgb C[1] title "Udot = F·v (Udot > 0)", \
+  if (mark) {
+    set arrow 1 from t1, udot * 0.3 to t1 + T1, udot * 0.3 heads size graph 0.01, 90 lc rgb C[2] lw 1.5 front
+    set label 1 "T" at t1 + T1 / 2, udot * 0.2 center tc rgb C[2] front
+    set arrow 2 from t1 - tau1, udot * 0.06 to t1, udot * 0.06 heads size graph 0.01, 90 lc rgb C[3] lw 1.5 front
+    set label 2 "τ" at t1 - tau1 / 2, udot * 0.04 center tc rgb C[3] front
+    set arrow 3 from t1 - tw1, udot * 0.015 to t1, udot * 0.015 heads size graph 0.01, 90 lc rgb C[4] lw 1.5 front
+    set label 3 "τ_w" at t1 - tw1 / 2, udot * 0.01 center tc rgb C[4] front
+    set label 4 sprintf(" S = %.2g J (shaded)", smark) at t1 + T1, udot * 0.3 left tc rgb C[2] front
+  }
+  plot (mark ? zf : NaN) using 1:(($1 >= t1 && $1 <= t1 + T1 && $2 > udot) ? $2 : udot):(udot) with filledcurves fc rgb "#f4a6a6" fs solid 0.6 notitle, \
+       zf using 1:($2 > 0 ? $2 : NaN) with lines lc rgb C[1] title "Udot = F·v (Udot > 0)", \
        udot with lines ls 100 title sprintf("Udot_c = %g W", udot)
+  unset arrow; unset label 1; unset label 2; unset label 3; unset label 4
   set origin 0.45, 0.8; set size 0.5, 0.13; set lmargin 0; set rmargin 0; set tmargin 0; set bmargin 0
   unset label 99; unset xlabel; unset ylabel; set format y ""; set format x "%g"; set xtics font ",8"
   set object 1 rectangle from graph 0, 0 to graph 1, 1 behind fc rgb "white" fs solid noborder
