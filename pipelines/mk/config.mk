@@ -28,10 +28,14 @@ anacfg = $(wildcard $(or $($1.analysis),configs/analysis)/$2.toml)
 owncfg = $(wildcard $($1.dir)/$2.toml)
 basecfg = $(firstword $(if $($1.base),$(wildcard $($($1.base).dir)/$2.toml)) $(anacfg))
 cfgdeps = $(if $($1.base),$(owncfg) $(basecfg),$(firstword $(owncfg) $(anacfg)))
-cfgargs = $(if $($1.base),$(if $(basecfg),--config $(basecfg)) $(if $(owncfg),$(shell awk -f pipelines/toml-flags.awk $(owncfg))),$(if $(cfgdeps),--config $(cfgdeps)))
-# Replica numbers 1..R of study $1.
-replicas = $(shell seq 1 $(or $($1.R),1))
+cfgargs = $(if $($1.base),$(if $(basecfg),--config $(basecfg)) $(if $(owncfg),$(call overlayflags,$(owncfg))),$(if $(cfgdeps),--config $(cfgdeps)))
+# The options of an overlay file, read once per make run (cached: every $(shell) costs).
+overlayflags = $(if $(__flags_$1),,$(eval __flags_$1 := $(shell awk -f pipelines/toml-flags.awk $1)))$(__flags_$1)
+# Replica numbers 1..R of study $1 (R <= 10000), without a shell per call.
+NUMBERS := $(shell seq 1 10000)
+replicas = $(wordlist 1,$(or $($1.R),1),$(NUMBERS))
 # The study whose simulations study $1 analyses (itself unless it shares another's).
 simof = $(or $($1.sim),$1)
 # The events threshold Udot_c [W] a study's gs-events uses (for drawing it), default 1e-6.
-threshold_of = $(or $(shell cat $(if $($1.base),$(call basecfg,$1,events) $(call owncfg,$1,events),$(call cfgdeps,$1,events)) /dev/null | awk -F= '/^[ \t]*threshold[ \t]*=/ { v = $$2 } END { sub(/#.*/, "", v); gsub(/[ \t]/, "", v); print v }'),1e-6)
+threshold_of = $(if $(__udot_$1),,$(eval __udot_$1 := $(call threshold_read,$1)))$(__udot_$1)
+threshold_read = $(or $(shell cat $(if $($1.base),$(call basecfg,$1,events) $(call owncfg,$1,events),$(call cfgdeps,$1,events)) /dev/null | awk -F= '/^[ \t]*threshold[ \t]*=/ { v = $$2 } END { sub(/#.*/, "", v); gsub(/[ \t]/, "", v); print v }'),1e-6)

@@ -41,7 +41,7 @@ $(foreach s,$(STUDIES),$(foreach f,$(call figs_of,$s),$(eval $(call STUDY_FIG,$s
 define MULTI_FIG
 $(RUNS)/$(or $5,paper)/figures/$1.png $(RUNS)/$(or $5,paper)/figures/$1.pdf &: figures/$2.gp $(FIGDEPS) $(foreach s,$3,$(subst %,$s,$4))
 	@mkdir -p $$(@D)
-	$(GNUPLOT) -e "out='$(RUNS)/$(or $5,paper)/figures/$1'; n=$(words $3); $(foreach i,$(shell seq 1 $(words $3)),dir$i='$(RUNS)/$(word $i,$3)/tables'; run$i='$(RUNS)/$(call simof,$(word $i,$3))/r1'; lab$i='$($(word $i,$3).label)';)" figures/$2.gp
+	$(GNUPLOT) -e "out='$(RUNS)/$(or $5,paper)/figures/$1'; n=$(words $3); $(foreach i,$(wordlist 1,$(words $3),$(NUMBERS)),dir$i='$(RUNS)/$(word $i,$3)/tables'; run$i='$(RUNS)/$(call simof,$(word $i,$3))/r1'; lab$i='$($(word $i,$3).label)';)" figures/$2.gp
 endef
 
 COMPARE_FILES := $(RUNS)/%/tables/duration.txt $(RUNS)/%/tables/sizes.txt
