@@ -44,7 +44,7 @@ $(RUNS)/$(or $5,paper)/figures/$1.png $(RUNS)/$(or $5,paper)/figures/$1.pdf &: f
 	$(GNUPLOT) -e "out='$(RUNS)/$(or $5,paper)/figures/$1'; n=$(words $3); $(foreach i,$(wordlist 1,$(words $3),$(NUMBERS)),dir$i='$(RUNS)/$(word $i,$3)/tables'; run$i='$(RUNS)/$(call simof,$(word $i,$3))/r1'; lab$i='$($(word $i,$3).label)';)" figures/$2.gp
 endef
 
-COMPARE_FILES := $(RUNS)/%/tables/duration.txt $(RUNS)/%/tables/sizes.txt
+COMPARE_FILES := $(RUNS)/%/tables/duration.txt $(RUNS)/%/tables/sizes.txt $(RUNS)/%/tables/summary.txt
 GROOVE_STUDIES := paper paper-groove-06 paper-groove-04 paper-groove-02
 # name | script | studies | per-study files
 PAPER_MULTI := transition spectra friction damping thresholds polydispersity groove \
