@@ -7,7 +7,10 @@
 // at the terminal velocity g·tau_drag (default tau_drag = 5 ms: 5 cm/s, an impact overlap of
 // ~1e-2 R). Phases, each ending when the bed is "at rest" — kinetic energy per grain below
 // ke_threshold (paper: 1e-10 J) at `quiet_checks` consecutive checks `check_every` steps
-// apart — and each failing with gs::NumericalError if it takes longer than max_phase_time:
+// apart (default 25 x 200 steps, ~0.2 s: with 5 checks, ~0.04 s, a 600-grain bed passed the
+// test during a lull and then crept by 0.7 R in a quiet 2 s, KE/N peaking at 2e-10 J; with 25
+// it moves < 0.03 R, KE/N < 1e-13 J) — and each failing with gs::NumericalError if it takes
+// longer than max_phase_time:
 //   1 pour     drag on, grains fall from the packing and settle;
 //   2 settle   drag off, the bed relaxes; omega_n is measured on its contacts and
 //              dt = dt_factor/omega_n (stiffest contact by default) replaces the estimate;
@@ -36,7 +39,7 @@ struct RelaxOptions {
   double drag_time = 5e-3;         // tau_drag [s]
   double ke_threshold = 1e-10;     // per grain [J]
   int check_every = 200;           // steps between rest checks
-  int quiet_checks = 5;            // consecutive checks below threshold
+  int quiet_checks = 25;           // consecutive checks below threshold (~0.2 s)
   double max_phase_time = 60.0;    // simulated seconds per phase before giving up
   double drop_gap = 1e-3;          // slider base above the highest grain [m]
   std::string omega_basis = "stiffest";  // stiffest | median
