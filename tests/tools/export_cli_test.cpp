@@ -115,6 +115,35 @@ TEST_F(ExportCli, StatePositionsRoundTripIntoXyzDumpAndTable) {
   EXPECT_FALSE(read_block(path("t.txt"), 2).empty());
 }
 
+// The contacts of a bed at rest carry its weight: the Hertz normal forces of the floor
+// contacts add up to (sum of grain masses + slider mass) g, and every grain-grain contact
+// joins two disks that overlap.
+TEST_F(ExportCli, ContactForcesOfARelaxedBedCarryItsWeight) {
+  ASSERT_EQ(run_tool("gs-pack", "-q --grains 40 --length 0.06 --fill-fraction 0.8 --seed 3 -o " + path("p.h5"), path("")).exit_code, 0);
+  ASSERT_EQ(run_tool("gs-relax", "-q --slider-length 0.03 --threads 1 -i " + path("p.h5") + " -o " + path("r.h5"), path("")).exit_code, 0);
+  const auto r = run_tool("gs-export", "state -q -i " + path("r.h5") + " -o " + path("t.txt"), path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto scene = gs::scene::load_state(path("r.h5"), 1);
+  const auto& p = scene.system.particles();
+  double weight = scene.info.slider.mass, rmin = 1;
+  for (std::size_t i = 0; i < p.size(); ++i) weight += p.mass[i], rmin = std::min(rmin, p.radius[i]);
+  weight *= 10.0;  // g of gs-pack's default
+  double floor_load = 0;
+  std::size_t pairs = 0;
+  for (const auto& c : read_block(path("t.txt"), 1)) {
+    ASSERT_EQ(c.size(), 5u);
+    EXPECT_GT(c[4], 0.0);
+    if (c[3] < 0.5 * rmin && c[1] < 2 * rmin) floor_load += c[4];  // contact point at the floor
+    const double d = std::hypot(c[2] - c[0], c[3] - c[1]);
+    if (d > 1.5 * rmin) {  // a grain pair: centres closer than R_i + R_j
+      ++pairs;
+      EXPECT_LT(d, 2 * 2.5e-3);
+    }
+  }
+  EXPECT_GT(pairs, p.size() / 2);
+  EXPECT_NEAR(floor_load, weight, 0.03 * weight);
+}
+
 TEST_F(ExportCli, MinmaxDecimationKeepsEveryExtremeAndTheRowBudget) {
   const int n = 200000, i_hi = 123457, i_lo = 5003, i_p = 177777;
   write_series(path("s.h5"), n, i_hi, i_lo, i_p);
