@@ -114,19 +114,40 @@ def newer(target, *deps):
     return all(not os.path.exists(d) or os.path.getmtime(d) <= t for d in deps)
 
 
+PAPER_CFG = os.path.join(ROOT, "configs", "paper")
+
+
+def paper_safety():
+    """stable-safety of the paper's config (configs/paper/pack.toml), else lib/dem's default 12."""
+    try:
+        m = re.search(r"^stable-safety\s*=\s*([0-9.eE+-]+)", open(os.path.join(PAPER_CFG, "pack.toml")).read(), re.M)
+        return float(m.group(1)) if m else 12.0
+    except OSError:
+        return 12.0
+
+
 def paper_bed(res):
-    """build/bench/paper7770.state: gs-pack (seed 1, the paper's defaults) + gs-relax."""
+    """build/bench/paper7770.relaxed.state: gs-pack + gs-relax with configs/paper/{pack,relax}.toml
+    (the tools' defaults where the configs are missing)."""
     pack = os.path.join(CACHE, "paper7770.pack.state")
     relaxed = os.path.join(CACHE, "paper7770.relaxed.state")
     info = {"path": os.path.relpath(relaxed, ROOT), "cached": True}
-    if not os.path.exists(relaxed):  # delete it to rebuild (takes ~5-10 min)
+    cfg = lambda f: ["--config", os.path.join(PAPER_CFG, f)] if os.path.exists(os.path.join(PAPER_CFG, f)) else []
+    info["configs"] = cfg("pack.toml")[1:] + cfg("relax.toml")[1:]
+    if not os.path.exists(relaxed):  # delete it to rebuild (~10 min on 2 cores)
         info["cached"] = False
         log("paper bed: gs-pack + gs-relax (7770 disks; once, then cached)")
-        sh([os.path.join(BIN, "gs-pack"), "-o", pack, "--seed", "1", "-q"])
-        _, err, wall, _, _ = sh([os.path.join(BIN, "gs-relax"), "-i", pack, "-o", relaxed, "--threads", "2"],
-                                env={"OMP_NUM_THREADS": "2"})
+        sh([os.path.join(BIN, "gs-pack"), "-o", pack, "-q"] + cfg("pack.toml"))
+        _, err, wall, _, _ = sh([os.path.join(BIN, "gs-relax"), "-i", pack, "-o", relaxed, "--threads", "2"]
+                                + cfg("relax.toml"), env={"OMP_NUM_THREADS": "2"})
         info["build_wall_s"] = wall
-        info["relax_log"] = err.strip().splitlines()[-12:]
+        with open(relaxed.replace(".state", ".log"), "w") as f:
+            f.write(err)
+    logf = relaxed.replace(".state", ".log")
+    if os.path.exists(logf):
+        lines = open(logf).read().splitlines()
+        info["relax_log"] = [l for l in lines if l.startswith("gs-relax:") and ": t = " not in l][-8:]
+        info["relax_time_v"] = [l.strip() for l in lines if "Elapsed" in l or "User time" in l]
     res["beds"]["paper"] = info
     return relaxed
 
@@ -147,9 +168,12 @@ def tile_bed(res, grains):
 
 # --- engines ---------------------------------------------------------------------------------
 
-def granseis_run(state, steps, threads, mode="state", gamma_r=None, tile=1, warmup=50, keep_history=False):
+def granseis_run(state, steps, threads, mode="state", gamma_r=None, tile=1, warmup=50, keep_history=False,
+                 safety=None, order="state"):
     cmd = [os.path.join(DRV, "dem_bench"), "run", "--state", state, "--steps", str(steps), "--warmup",
-           str(warmup), "--threads", str(threads), "--mode", mode, "--tile", str(tile)]
+           str(warmup), "--threads", str(threads), "--mode", mode, "--tile", str(tile), "--order", order]
+    if safety:
+        cmd += ["--safety", repr(safety)]
     if gamma_r is not None:
         cmd += ["--gamma-r", repr(gamma_r)]
     if keep_history:
@@ -253,7 +277,7 @@ def section_paper(res, a, bed):
             if name == "granseis_exact_reduced":
                 r = granseis_run(bed, steps, t, mode="exact", gamma_r=gr)
             elif name == "granseis_stable_paper":
-                r = granseis_run(bed, steps, t, mode="stable")
+                r = granseis_run(bed, steps, t, mode="stable", safety=cfg["stable_safety"])
             else:
                 r = lammps_run(bed, steps, t, gr)
             runs.setdefault("%s_%d" % (name, t), []).append(r)
@@ -312,6 +336,10 @@ def section_shear(res, a, bed):
 
 
 def section_sweep(res, a, tile):
+    """The settled tile repeated along x. granseis in two particle orders: `random` (a seeded
+    permutation: what gs-pack gives for a bed of any size, since it places grains in shuffled
+    order) and `sorted` (column-major over 2 R_max cells: what a spatial sort would give);
+    LAMMPS sorts its atoms itself (atom_modify sort, default every 1000 steps)."""
     cfg = res["config"]
     out = []
     for k in cfg["sweep_tiles"]:
@@ -319,17 +347,18 @@ def section_sweep(res, a, tile):
         steps = int(max(cfg["sweep_min_steps"], min(cfg["sweep_max_steps"], cfg["sweep_work"] / n)))
         warm = max(5, min(50, steps // 10))
         log("sweep: %d disks, %d steps (load %s)" % (n, steps, loadavg()))
-        row = {"n": n, "tiles": k, "steps": steps}
-        for t in cfg["sweep_threads"]:
-            rs = [granseis_run(tile, steps, t, mode="stable", tile=k, warmup=warm, keep_history=True)
-                  for _ in range(cfg["sweep_reps"])]
-            row["granseis_%d" % t] = {"particle_steps_per_s": summary([r["particle_steps_per_s"] for r in rs]),
-                                      "ns_per_particle_step": 1e9 / statistics.median([r["particle_steps_per_s"] for r in rs]),
-                                      "cpu_ns_per_particle_step": 1e9 / statistics.median([r["particle_steps_per_cpu_s"] for r in rs]),
-                                      "peak_rss_kb": max(r["time_v_max_rss_kb"] for r in rs),
-                                      "bytes_per_particle": rs[0]["bytes_per_particle"],
-                                      "contacts_per_particle": rs[0]["contacts"] / n,
-                                      "neighbor_builds": [r["neighbor_builds"] for r in rs], "runs": rs}
+        row = {"n": n, "tiles": k, "steps": steps, "warmup": warm}
+        for order, t in cfg["sweep_variants"]:
+            rs = [granseis_run(tile, steps, t, mode="stable", tile=k, warmup=warm, keep_history=True,
+                               safety=cfg["stable_safety"], order=order) for _ in range(cfg["sweep_reps"])]
+            row["granseis_%s_%d" % (order, t)] = {
+                "particle_steps_per_s": summary([r["particle_steps_per_s"] for r in rs]),
+                "particle_steps_per_cpu_s": summary([r["particle_steps_per_cpu_s"] for r in rs]),
+                "ns_per_particle_step": 1e9 / statistics.median([r["particle_steps_per_s"] for r in rs]),
+                "cpu_ns_per_particle_step": 1e9 / statistics.median([r["particle_steps_per_cpu_s"] for r in rs]),
+                "peak_rss_kb": max(r["time_v_max_rss_kb"] for r in rs),
+                "bytes_per_particle": rs[0]["bytes_per_particle"], "contacts_per_particle": rs[0]["contacts"] / n,
+                "neighbor_builds": [r["neighbor_builds"] for r in rs], "runs": rs}
         if res["lammps_available"] and n <= cfg["sweep_lammps_max"]:
             rs = [lammps_run(tile, steps, 1, cfg["gamma_r_reduced"], tile=k, warmup=warm)
                   for _ in range(cfg["sweep_reps"])]
@@ -337,18 +366,25 @@ def section_sweep(res, a, tile):
             row["lammps_1"] = {"runs": rs}
             if ok:
                 row["lammps_1"].update({"particle_steps_per_s": summary([r["particle_steps_per_s"] for r in ok]),
+                                        "ns_per_particle_step": 1e9 / statistics.median([r["particle_steps_per_s"] for r in ok]),
                                         "peak_rss_kb": max(r["time_v_max_rss_kb"] or 0 for r in ok)})
+                if all(r.get("particle_steps_per_cpu_s") for r in ok):
+                    row["lammps_1"]["cpu_ns_per_particle_step"] = 1e9 / statistics.median(
+                        [r["particle_steps_per_cpu_s"] for r in ok])
         out.append(row)
-    for key in ("ns_per_particle_step", "cpu_ns_per_particle_step"):
-        ref = statistics.median([r["granseis_1"][key] for r in out])
-        for r in out:
-            r["granseis_1"][key.replace("ns_per_particle_step", "cost_vs_median")] = r["granseis_1"][key] / ref
+    keys = ["granseis_%s_%d" % v for v in cfg["sweep_variants"]]
+    for vk in keys:
+        for key in ("ns_per_particle_step", "cpu_ns_per_particle_step"):
+            ref = statistics.median([r[vk][key] for r in out])
+            for r in out:
+                r[vk][key.replace("ns_per_particle_step", "cost_vs_median")] = r[vk][key] / ref
     res["sweep"] = out
     if len(out) >= 2:
-        big, small = out[-1]["granseis_1"]["runs"][0], out[0]["granseis_1"]["runs"][0]
+        big, small = out[-1][keys[0]]["runs"][0], out[0][keys[0]]["runs"][0]
         res["memory"] = {
             "bytes_per_particle_largest": big["bytes_per_particle"],
             "marginal_bytes_per_particle": (big["rss_run_kb"] - small["rss_run_kb"]) * 1024.0 / (big["n"] - small["n"]),
+            "peak_rss_kb_largest": big["time_v_max_rss_kb"], "n_largest": big["n"],
             "note": "RSS of the System after set-up and warm-up minus RSS with the state loaded, per particle; "
                     "marginal: between the largest and the smallest sweep bed"}
 
@@ -397,43 +433,60 @@ def section_analysis(res, a):
     res["analysis"] = out
 
 
-def section_estimate(res):
-    """Wall time of the paper on this machine from the measured gs-shear speed."""
+def section_estimate(res, bed):
+    """Wall time of the paper on this machine from the measured gs-shear speed.
+
+    Two readings of "the paper": (A) issue 6's: a base case with >= 1e4 avalanches at the
+    measured avalanche rate, plus ~20 robustness runs (each between 10 % of and as long as the
+    base case); (B) `make paper` as pipelines/mk/studies.mk configures it now: PAPER_R = 8
+    replicas x 0.05 m at 0.1 mm/s (500 s) for the base and each of the 10 simulated
+    variants, plus the fast case (5 s), plus a relax per replica (~20 simulated s each).
+    Independent runs (replicas, variants) go two at a time on 1 thread each when that beats
+    one 2-thread run."""
     cfg = res["config"]
     sh_ = res.get("shear", {})
     p1 = sh_.get("threads_1", {}).get("particle_steps_per_s", {}).get("median")
     p2 = sh_.get("threads_2", {}).get("particle_steps_per_s", {}).get("median")
+    src = "gs-shear"
     if not p1:
         P = res["paper"]
         p1 = P["granseis_stable_paper_1"]["particle_steps_per_s"]["median"]
         p2 = P["granseis_stable_paper_2"]["particle_steps_per_s"]["median"]
+        src = "dem_bench (bed only)"
+    p2 = p2 or 0
+    single = max(p1, p2)
+    batch = max(2 * p1, p2)
+    bed_dt = float(lammps_data(bed)[1]["dt"])
+    dts = [bed_dt, cfg["dt_range"][1]]
     rate = cfg["avalanche_rate_per_s"]
-    sim_s = cfg["avalanches_base"] / rate
-    est = {"assumptions": {
-        "avalanches_base": cfg["avalanches_base"], "avalanche_rate_per_simulated_s": rate,
-        "simulated_s_base": sim_s, "dt_range_s": cfg["dt_range"], "grains": PAPER_N,
-        "robustness_runs": cfg["robustness_runs"],
-        "robustness_run_length": "each as long as the base case (upper bound); 10 % of it (lower bound)"},
-        "speed_1_thread": p1, "speed_2_threads": p2}
+    sim_base = cfg["avalanches_base"] / rate
+    sim_make_paper = 11 * 8 * 500.0 + 5.0 + 89 * 20.0
+    est = {"source": src, "speed_1_thread": p1, "speed_2_threads": p2, "single_run_speed": single,
+           "batch_speed": batch, "assumptions": {
+               "avalanches_base": cfg["avalanches_base"], "avalanche_rate_per_simulated_s": rate,
+               "simulated_s_base": sim_base, "robustness_runs": cfg["robustness_runs"], "grains": PAPER_N,
+               "dts": dts, "dt_note": "the bed's measured 0.05/omega_n (stiffest contact) and the issue's "
+                                      "median-contact value", "simulated_s_make_paper": sim_make_paper}}
     rows = []
-    for dt in cfg["dt_range"]:
-        pst = PAPER_N * sim_s / dt
-        one_run_2t = pst / p2 if p2 else None
-        # A batch of independent runs is best run two at a time on 1 thread each when
-        # 2 x (1-thread speed) beats the 2-thread speed.
-        batch_speed = max(2 * p1, p2 or 0)
-        rows.append({"dt": dt, "steps_base": sim_s / dt, "particle_steps_base": pst,
-                     "base_case_wall_s_2_threads": one_run_2t,
-                     "base_case_wall_s_1_thread": pst / p1,
-                     "robustness_wall_s_upper": cfg["robustness_runs"] * pst / batch_speed,
-                     "robustness_wall_s_lower": 0.1 * cfg["robustness_runs"] * pst / batch_speed,
-                     "paper_wall_s_upper": one_run_2t + cfg["robustness_runs"] * pst / batch_speed,
-                     "paper_wall_s_lower": one_run_2t + 0.1 * cfg["robustness_runs"] * pst / batch_speed,
-                     "lammps_base_case_wall_s": None})
+    for dt in dts:
+        per_sim_s = PAPER_N / dt  # particle-steps per simulated second
+        base = sim_base * per_sim_s
+        rows.append({
+            "dt": dt, "steps_base": sim_base / dt, "particle_steps_base": base,
+            "A_base_one_run_s": base / single, "A_base_replicas_s": base / batch,
+            "A_robustness_lower_s": 0.1 * cfg["robustness_runs"] * base / batch,
+            "A_robustness_upper_s": cfg["robustness_runs"] * base / batch,
+            "A_total_lower_s": base / batch + 0.1 * cfg["robustness_runs"] * base / batch,
+            "A_total_upper_s": base / batch + cfg["robustness_runs"] * base / batch,
+            "B_make_paper_s": sim_make_paper * per_sim_s / batch,
+            "one_simulated_second_s": per_sim_s / single})
     Pl = res.get("paper", {}).get("lammps_reduced_2", {}).get("particle_steps_per_s")
-    if Pl:
+    Pl1 = res.get("paper", {}).get("lammps_reduced_1", {}).get("particle_steps_per_s")
+    if Pl and Pl1:
+        lb = max(2 * Pl1["median"], Pl["median"])
         for r in rows:
-            r["lammps_base_case_wall_s"] = r["particle_steps_base"] / Pl["median"]
+            r["lammps_A_total_upper_s"] = r["A_total_upper_s"] * batch / lb
+            r["lammps_B_make_paper_s"] = r["B_make_paper_s"] * batch / lb
     est["rows"] = rows
     res["estimate"] = est
 
@@ -473,6 +526,12 @@ def report(res):
     L.append("LAMMPS: %s" % m.get("lammps", "not available"))
     L.append("load average (1/5/15 min) at start %s, at end %s; the machine is shared, so medians "
              "of interleaved repetitions are quoted with their min-max" % (res["load_start"], res.get("load_end")))
+    B = res.get("beds", {}).get("paper")
+    if B:
+        L.append("paper bed: %s (%s%s)" % (B["path"], "cached" if B.get("cached") else "built now",
+                                          ", configs " + " ".join(B["configs"]) if B.get("configs") else ""))
+        for l in B.get("relax_log", [])[:3] + B.get("relax_time_v", []):
+            L.append("   " + l)
     L.append("")
     cfg = res["config"]
     P = res.get("paper")
@@ -528,30 +587,42 @@ def report(res):
         L.append("")
     W = res.get("sweep")
     if W:
-        L.append("== Size sweep: the settled %d-disk tile repeated along x (26 layers deep, floor, no slider), "
-                 "stable mode, paper table" % cfg["tile_grains"])
-        L.append("   %9s %7s  %-36s %9s %8s %9s %8s  %-36s %s" % (
-            "disks", "steps", "granseis 1 thread [p-steps/s]", "ns/p-step", "vs med.", "CPU ns", "vs med.",
-            "granseis 2 threads", "LAMMPS 1 core (reduced)"))
+        L.append("== Size sweep: the settled %d-disk tile (%.3g m wide, bed ~0.1 m deep, floor, no slider) repeated "
+                 "along x; stable mode, paper table, 1 thread unless said" % (cfg["tile_grains"], 1.5 * cfg["tile_grains"] / PAPER_N))
+        L.append("   granseis particle order: random = as gs-pack makes beds (shuffled placement order); sorted = "
+                 "column-major over 2 R_max cells (a spatial sort); LAMMPS sorts its atoms itself")
+        L.append("   %9s %6s  %-34s %7s %6s %7s  %-34s %7s %6s  %-34s  %-34s %7s" % (
+            "disks", "steps", "granseis random [p-steps/s]", "ns/p-s", "vs med", "CPU ns", "granseis sorted", "ns/p-s",
+            "vs med", "granseis random, 2 threads", "LAMMPS 1 core", "ns/p-s"))
         for r in W:
-            g1 = r["granseis_1"]
-            g2 = r.get("granseis_2", {}).get("particle_steps_per_s")
-            l1 = r.get("lammps_1", {}).get("particle_steps_per_s")
-            L.append("   %9d %7d  %-36s %9.1f %8.2f %9.1f %8.2f  %-36s %s" % (
-                r["n"], r["steps"], fmt_rate(g1["particle_steps_per_s"]), g1["ns_per_particle_step"],
-                g1["cost_vs_median"], g1["cpu_ns_per_particle_step"], g1["cpu_cost_vs_median"],
-                fmt_rate(g2) if g2 else "", fmt_rate(l1) if l1 else ""))
-        L.append("   peak RSS granseis: " + ", ".join("%d disks %.0f MB" % (r["n"], r["granseis_1"]["peak_rss_kb"] / 1024) for r in W))
-        if any("lammps_1" in r and r["lammps_1"].get("peak_rss_kb") for r in W):
+            g = r.get("granseis_random_1")
+            so = r.get("granseis_sorted_1")
+            g2 = r.get("granseis_random_2")
+            l1 = r.get("lammps_1", {})
+            L.append("   %9d %6d  %-34s %7.0f %6.2f %7.0f  %-34s %7s %6s  %-34s  %-34s %7s" % (
+                r["n"], r["steps"], fmt_rate(g["particle_steps_per_s"]), g["ns_per_particle_step"], g["cost_vs_median"],
+                g["cpu_ns_per_particle_step"], fmt_rate(so["particle_steps_per_s"]) if so else "",
+                "%.0f" % so["ns_per_particle_step"] if so else "", "%.2f" % so["cost_vs_median"] if so else "",
+                fmt_rate(g2["particle_steps_per_s"]) if g2 else "",
+                fmt_rate(l1.get("particle_steps_per_s")) if l1.get("particle_steps_per_s") else "",
+                "%.0f" % l1["ns_per_particle_step"] if l1.get("ns_per_particle_step") else ""))
+        L.append("   contacts per disk: %s" % ", ".join("%.2f" % r["granseis_random_1"]["contacts_per_particle"] for r in W))
+        L.append("   peak RSS granseis: " + ", ".join("%d disks %.0f MB" % (r["n"], r["granseis_random_1"]["peak_rss_kb"] / 1024) for r in W))
+        if any(r.get("lammps_1", {}).get("peak_rss_kb") for r in W):
             L.append("   peak RSS LAMMPS:   " + ", ".join("%d disks %.0f MB" % (r["n"], r["lammps_1"]["peak_rss_kb"] / 1024)
                                                     for r in W if r.get("lammps_1", {}).get("peak_rss_kb")))
-        spread = [r["granseis_1"]["cost_vs_median"] for r in W]
-        cspread = [r["granseis_1"]["cpu_cost_vs_median"] for r in W]
-        L.append("   cost per particle-step over the sweep (1 thread): wall %.2f-%.2f x the median, CPU time %.2f-%.2f x   "
-                 "goal: within 0.8-1.2" % (min(spread), max(spread), min(cspread), max(cspread)))
+        for vk, label in (("granseis_random_1", "random order"), ("granseis_sorted_1", "sorted order")):
+            if vk in W[0]:
+                sp = [r[vk]["cost_vs_median"] for r in W]
+                cs = [r[vk]["cpu_cost_vs_median"] for r in W]
+                L.append("   cost per particle-step over the sweep, %s: wall %.2f-%.2f x the median, CPU time %.2f-%.2f x   "
+                         "goal: within 0.8-1.2" % (label, min(sp), max(sp), min(cs), max(cs)))
         if "memory" in res:
-            L.append("   memory: %.0f bytes/particle (System, largest bed); marginal %.0f bytes/particle" % (
-                res["memory"]["bytes_per_particle_largest"], res["memory"]["marginal_bytes_per_particle"]))
+            M = res["memory"]
+            L.append("   memory: %.0f bytes/particle (System after set-up, %d disks); marginal %.0f bytes/particle; "
+                     "peak RSS %.0f MB at %d disks" % (M["bytes_per_particle_largest"], M["n_largest"],
+                                                      M["marginal_bytes_per_particle"], M["peak_rss_kb_largest"] / 1024,
+                                                      M["n_largest"]))
         L.append("")
     A = res.get("analysis")
     if A:
@@ -570,22 +641,25 @@ def report(res):
     if E:
         a = E["assumptions"]
         L.append("== Estimate: wall time of the paper on this machine")
-        L.append("   base case: %d avalanches at %.2f per simulated second (LAMMPS run of the small bed at 0.1 mm/s: "
-                 "~30 per 100 s) -> %.3g simulated s of the %d-disk bed" % (
-                     a["avalanches_base"], a["avalanche_rate_per_simulated_s"], a["simulated_s_base"], a["grains"]))
-        L.append("   measured gs-shear speed: %.3g particle-steps/s on 1 thread, %.3g on 2 threads" % (
-            E["speed_1_thread"], E["speed_2_threads"] or 0))
+        L.append("   speed (%s, stable mode, paper table): %.3g particle-steps/s on 1 thread, %.3g on 2 threads; "
+                 "one run at %.3g, independent runs two at a time at %.3g in all" % (
+                     E["source"], E["speed_1_thread"], E["speed_2_threads"], E["single_run_speed"], E["batch_speed"]))
+        L.append("   (A) issue 6: base case >= %d avalanches at %.2f per simulated s (LAMMPS, small bed, 0.1 mm/s: "
+                 "~30 per 100 s) = %.3g simulated s of the %d-disk bed, + %d robustness runs each 10 %%-100 %% as long" % (
+                     a["avalanches_base"], a["avalanche_rate_per_simulated_s"], a["simulated_s_base"], a["grains"],
+                     a["robustness_runs"]))
+        L.append("   (B) `make paper` as configured (pipelines/mk/studies.mk): 8 replicas x 500 s for the base and 10 "
+                 "variants, fast case, relaxes = %.3g simulated s" % a["simulated_s_make_paper"])
         for r in E["rows"]:
-            L.append("   dt = %.2g s: %.3g steps, %.3g particle-steps; base case %s on 2 threads (%s on 1); "
-                     "+ %d robustness runs %s-%s; paper total %s-%s%s" % (
-                         r["dt"], r["steps_base"], r["particle_steps_base"], human_s(r["base_case_wall_s_2_threads"]),
-                         human_s(r["base_case_wall_s_1_thread"]), a["robustness_runs"],
-                         human_s(r["robustness_wall_s_lower"]), human_s(r["robustness_wall_s_upper"]),
-                         human_s(r["paper_wall_s_lower"]), human_s(r["paper_wall_s_upper"]),
-                         ("; LAMMPS (2 ranks, reduced gamma_r) base case %s" % human_s(r["lammps_base_case_wall_s"]))
-                         if r["lammps_base_case_wall_s"] else ""))
-        L.append("   robustness runs: between 10 % of the base case's length each (lower) and as long (upper); "
-                 "independent runs go two at a time on 1 thread each when that beats one 2-thread run")
+            L.append("   dt = %.3g s: one simulated second = %s of wall time; (A) base case %s as one run, %s as "
+                     "replicas; with robustness %s-%s; (B) %s%s" % (
+                         r["dt"], human_s(r["one_simulated_second_s"]), human_s(r["A_base_one_run_s"]),
+                         human_s(r["A_base_replicas_s"]), human_s(r["A_total_lower_s"]), human_s(r["A_total_upper_s"]),
+                         human_s(r["B_make_paper_s"]),
+                         ("; LAMMPS (reduced gamma_r, same dt): (A) upper %s, (B) %s" % (
+                             human_s(r["lammps_A_total_upper_s"]), human_s(r["lammps_B_make_paper_s"])))
+                         if "lammps_A_total_upper_s" in r else ""))
+        L.append("   LAMMPS with the paper's gamma_r = 1e4 needs dt <~ 3e-7 s (tests/lammps/README.md): ~100x the steps.")
         L.append("")
     return "\n".join(L) + "\n"
 
@@ -595,21 +669,22 @@ def main():
     ap.add_argument("--quick", action="store_true", help="fewer repetitions, smaller sweep and analysis")
     ap.add_argument("--out", default=os.path.join(ROOT, "bench", "results", "latest"), help="OUT.txt, OUT.json")
     ap.add_argument("--reps", type=int, help="repetitions of each paper-bed run (default 3, quick 2)")
-    ap.add_argument("--steps", type=int, help="timed steps on the paper bed (default 4000, quick 1000)")
+    ap.add_argument("--steps", type=int, help="timed steps on the paper bed (default 2000, quick 500)")
     ap.add_argument("--gamma-r", type=float, default=1.0, help="reduced rolling damping for LAMMPS [kg/s]")
     ap.add_argument("--skip", default="", help="comma list of sections to skip: paper,shear,sweep,analysis")
+    ap.add_argument("--bed", help="use this granseis.state as the paper bed instead of the cached one")
     ap.add_argument("--sweep-max", type=int, help="largest sweep bed [disks] (default 1e6, quick 1e5)")
     a = ap.parse_args()
     skip = set(s for s in a.skip.split(",") if s)
     q = a.quick
-    cfg = {"quick": q, "reps": a.reps or (2 if q else 3), "paper_steps": a.steps or (1000 if q else 4000),
-           "gamma_r_reduced": a.gamma_r, "shear_steps": 1000 if q else 4000, "shear_reps": 1 if q else 2,
-           "tile_grains": 1000, "sweep_tiles": [1, 10, 100, 1000], "sweep_threads": [1] if q else [1, 2],
-           "sweep_reps": 1 if q else 2, "sweep_work": 5e6 if q else 2e7, "sweep_min_steps": 10 if q else 20,
+    cfg = {"quick": q, "reps": a.reps or (2 if q else 3), "paper_steps": a.steps or (500 if q else 2000),
+           "gamma_r_reduced": a.gamma_r, "shear_steps": 500 if q else 2000, "shear_reps": 1 if q else 2,
+           "tile_grains": 1000, "sweep_tiles": [1, 10, 100, 1000], "sweep_variants": [("random", 1), ("sorted", 1)] + ([] if q else [("random", 2)]),
+           "sweep_reps": 1 if q else 2, "sweep_work": 2.5e6 if q else 1e7, "sweep_min_steps": 10 if q else 20,
            "sweep_max_steps": 5000, "sweep_lammps_max": 100000 if q else 1000000,
            "series_samples": 10**7 if q else 10**8, "catalog_events": 10**5 if q else 10**6, "analysis_reps": 1,
            "avalanches_base": 10000, "avalanche_rate_per_s": 0.30, "dt_range": [3.7e-5, 6.5e-5],
-           "robustness_runs": 20}
+           "robustness_runs": 20, "stable_safety": paper_safety()}
     smax = a.sweep_max or (100000 if q else 1000000)
     cfg["sweep_tiles"] = [k for k in cfg["sweep_tiles"] if cfg["tile_grains"] * k <= smax]
     os.makedirs(CACHE, exist_ok=True)
@@ -620,7 +695,11 @@ def main():
            "machine": machine(), "load_start": loadavg(), "beds": {}}
     res["lammps_available"] = ensure_lammps()
     res["machine"] = machine()
-    bed = paper_bed(res) if not {"paper", "shear"} <= skip else None
+    if a.bed:
+        bed = os.path.abspath(a.bed)
+        res["beds"]["paper"] = {"path": os.path.relpath(bed, ROOT), "cached": True, "given": True}
+    else:
+        bed = paper_bed(res) if not {"paper", "shear"} <= skip else None
     if "paper" not in skip:
         section_paper(res, a, bed)
         section_ratios(res)
@@ -633,7 +712,7 @@ def main():
     if "analysis" not in skip:
         section_analysis(res, a)
     if "paper" not in skip or "shear" not in skip:
-        section_estimate(res)
+        section_estimate(res, bed)
     res["load_end"] = loadavg()
     res["elapsed_s"] = time.monotonic() - t_start
     text = report(res)

@@ -6,10 +6,12 @@
 //       of width N/7770 · 1.5 m filled to the paper's 0.45 m, with scene::relax (drag-limited
 //       pour, settle, no slider) -> granseis.state. The size sweep tiles this bed.
 //   dem_bench run   --state F [--tile K] [--steps S] [--warmup W] [--threads T]
-//                   [--mode stable|exact|state] [--gamma-r G] [--keep-history]
+//                   [--mode stable|exact|state] [--gamma-r G] [--safety S] [--keep-history]
+//                   [--order state|random|sorted]
 //       Builds a System from the grains of a state (slider dropped; floor kept), repeated K
 //       times along x (box K·L, still periodic; seam pairs map onto the neighbouring copy),
-//       runs W untimed and S timed steps at the state's dt, prints one JSON line.
+//       runs W untimed and S timed steps at the state's dt, prints one JSON line. --gamma-r
+//       and --safety override the substrate's rolling damping and the stable-mode safety.
 //   dem_bench lammps-data --state F [--tile K] --out F.data
 //       The same bed as a LAMMPS data file (atom_style sphere; diameter, density with
 //       mass = 4/3 pi R^3 rho; velocities and spins).
@@ -23,11 +25,13 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <algorithm>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/random.hpp"
 #include "dem/system.hpp"
 #include "io/provenance.hpp"
 #include "scene/bed.hpp"
@@ -90,25 +94,64 @@ double cpu_seconds() {
          static_cast<double>(ru.ru_stime.tv_sec) + 1e-6 * static_cast<double>(ru.ru_stime.tv_usec);
 }
 
+// Particle order of the built System. `state`: as in the file, copy after copy (gs-pack
+// places grains in a shuffled order, so a paper bed has no spatial locality in its
+// indices; a tiled bed keeps each copy's grains contiguous). `random`: a seeded permutation
+// of all grains, what gs-pack would give for a bed of that size. `sorted`: column-major over
+// a grid of 2 R_max cells (x column, then y), so neighbours are close in memory — what a
+// spatial sort in lib/dem would give (LAMMPS sorts atoms spatially every 1000 steps).
+enum class Order { state, random, sorted };
+
+Order order_from_string(const std::string& o) {
+  if (o == "state") return Order::state;
+  if (o == "random") return Order::random;
+  if (o == "sorted") return Order::sorted;
+  throw gs::UsageError("--order: state | random | sorted, not " + o);
+}
+
 // The grains of `src` (slider and its walls dropped), K copies along x, floor line wall.
 System tiled_system(const gs::scene::Scene& src, int tiles, gs::dem::DampingMode mode,
-                    bool override_mode, double gamma_r, int threads, bool keep_history) {
+                    bool override_mode, double gamma_r, double safety, int threads,
+                    bool keep_history, Order order) {
   const System& s = src.system;
   const auto& p = s.particles();
   const std::size_t n = p.size();
+  const std::size_t total = n * static_cast<std::size_t>(tiles);
   const double L = s.box().length;
   gs::dem::Box box = s.box();
   box.length = L * tiles;
   gs::dem::SystemConfig cfg = s.config();
   cfg.threads = threads;
   if (override_mode) cfg.law.damping_mode = mode;
+  if (safety > 0) cfg.law.stable_safety = safety;
   gs::dem::PairMaterial sub = s.materials().at(gs::scene::kSubstrateMaterial);
   if (gamma_r >= 0) sub.gamma_r = gamma_r;
   System out = gs::scene::make_system(box, cfg, sub, s.materials().at(gs::scene::kSliderMaterial));
-  for (int t = 0; t < tiles; ++t)
-    for (std::size_t i = 0; i < n; ++i)
-      out.add_particle_with_mass(p.x[i] - box.x0 + s.box().x0 + t * L, p.y[i], p.radius[i],
-                                 p.mass[i], p.type[i], p.vx[i], p.vy[i], p.omega[i]);
+  // Source grain k = t·n + i (copy t of grain i) becomes particle slot[k] of the new System.
+  auto src_x = [&](std::size_t k) { return p.x[k % n] + static_cast<double>(k / n) * L; };
+  std::vector<std::size_t> by_slot(total);
+  for (std::size_t k = 0; k < total; ++k) by_slot[k] = k;
+  if (order == Order::random) {
+    gs::Rng rng(12345);
+    for (std::size_t k = total - 1; k > 0; --k) std::swap(by_slot[k], by_slot[rng.below(k + 1)]);
+  } else if (order == Order::sorted) {
+    double rmax = 0;
+    for (double r : p.radius) rmax = std::max(rmax, r);
+    const double h = 2 * rmax;
+    auto key = [&](std::size_t k) {
+      return std::make_pair(static_cast<long>(std::floor((src_x(k) - box.x0) / h)),
+                            static_cast<long>(std::floor((p.y[k % n] - box.y_lo) / h)));
+    };
+    std::stable_sort(by_slot.begin(), by_slot.end(),
+                     [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  }
+  std::vector<std::int64_t> slot(total);
+  for (std::size_t q = 0; q < total; ++q) slot[by_slot[q]] = static_cast<std::int64_t>(q);
+  for (std::size_t q = 0; q < total; ++q) {
+    const std::size_t k = by_slot[q], i = k % n;
+    out.add_particle_with_mass(src_x(k), p.y[i], p.radius[i], p.mass[i], p.type[i], p.vx[i],
+                               p.vy[i], p.omega[i]);
+  }
   out.walls().add_line(0.0, 0.0, 0.0, 1.0, gs::scene::kSubstrateMaterial);
   if (keep_history) {
     std::vector<gs::dem::ContactRecord> rec;
@@ -117,7 +160,7 @@ System tiled_system(const gs::scene::Scene& src, int tiles, gs::dem::DampingMode
         if (r.b != 0) continue;  // slider walls are gone; element 0 is the floor
         for (int t = 0; t < tiles; ++t) {
           auto c = r;
-          c.a = r.a + static_cast<std::int64_t>(t) * n;
+          c.a = slot[static_cast<std::size_t>(r.a) + static_cast<std::size_t>(t) * n];
           rec.push_back(c);
         }
         continue;
@@ -128,8 +171,8 @@ System tiled_system(const gs::scene::Scene& src, int tiles, gs::dem::DampingMode
       for (int t = 0; t < tiles; ++t) {
         const int tb = ((t + shift) % tiles + tiles) % tiles;
         auto c = r;
-        c.a = r.a + static_cast<std::int64_t>(t) * n;
-        c.b = r.b + static_cast<std::int64_t>(tb) * n;
+        c.a = slot[static_cast<std::size_t>(r.a) + static_cast<std::size_t>(t) * n];
+        c.b = slot[static_cast<std::size_t>(r.b) + static_cast<std::size_t>(tb) * n];
         if (c.a > c.b) {  // order flipped: the tangential history changes sign, rolling not
           std::swap(c.a, c.b);
           c.history.xt = -c.history.xt;
@@ -182,8 +225,9 @@ int cmd_run(const Args& a) {
                                   : scene.system.config().law.damping_mode;
   if (tiles < 1 || steps < 1 || warmup < 0 || threads < 1) throw gs::UsageError("run: bad counts");
   const double rss1 = proc_status_kb("VmRSS:");
-  System sys = tiled_system(scene, tiles, mode, override_mode, a.num("gamma-r", -1), threads,
-                            a.has("keep-history"));
+  System sys = tiled_system(scene, tiles, mode, override_mode, a.num("gamma-r", -1),
+                            a.num("safety", 0), threads, a.has("keep-history"),
+                            order_from_string(a.str("order", "state")));
   sys.setup();
   const double rss2 = proc_status_kb("VmRSS:");
   sys.run(warmup);
@@ -201,13 +245,13 @@ int cmd_run(const Args& a) {
   const auto& m = sys.materials().at(gs::scene::kSubstrateMaterial);
   std::printf(
       "{\"engine\": \"granseis\", \"n\": %.0f, \"tiles\": %d, \"threads\": %d, \"mode\": \"%s\", "
-      "\"gamma_r\": %g, \"stable_safety\": %g, \"dt\": %.6g, \"steps\": %ld, \"warmup\": %ld, "
+      "\"order\": \"%s\", \"gamma_r\": %g, \"stable_safety\": %g, \"dt\": %.6g, \"steps\": %ld, \"warmup\": %ld, "
       "\"wall_s\": %.6g, \"particle_steps_per_s\": %.6g, \"neighbor_builds\": %lld, "
       "\"contacts\": %zu, \"ke_per_grain\": %.4g, \"max_overlap_ratio\": %.4g, "
       "\"rss_base_kb\": %.0f, \"rss_state_kb\": %.0f, \"rss_setup_kb\": %.0f, "
       "\"rss_run_kb\": %.0f, \"peak_rss_kb\": %ld, \"bytes_per_particle\": %.1f, "
       "\"loop_cpu_s\": %.6g, \"particle_steps_per_cpu_s\": %.6g}\n",
-      n, tiles, threads, gs::dem::to_string(mode), m.gamma_r, sys.config().law.stable_safety,
+      n, tiles, threads, gs::dem::to_string(mode), a.str("order", "state").c_str(), m.gamma_r, sys.config().law.stable_safety,
       sys.config().dt, steps, warmup, wall, n * static_cast<double>(steps) / wall,
       static_cast<long long>(sys.neighbor_builds() - b0), sys.contact_count(),
       sys.kinetic_energy() / n, sys.max_overlap_ratio(), rss0, rss1, rss2, rss3, ru.ru_maxrss,
