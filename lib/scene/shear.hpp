@@ -2,27 +2,29 @@
 // (paper: "Stick-slip dynamics vs. stable sliding"; docs/scene.md, "Shearing, checkpoints").
 //
 // The run lasts `steps = round(distance / (c dt))` steps (or round(duration/dt)), counted from
-// the relaxed state. A row of io::kSeriesColumns is appended to /series of the output's
-// partial file (<out>.partial, an io::AtomicOutput) at the start and every `sample_every`
-// steps after it (rows at steps s0, s0 + k, s0 + 2k, ...):
+// the relaxed state. A row of io::kSeriesColumns is recorded at the start and every
+// `sample_every` steps after it (rows at steps s0, s0 + k, s0 + 2k, ...):
 //   t, F = k (X_drive - X - l0), X, Y, V_x, V_y, theta, Omega, Udot = F V_x, bed KE, X_drive.
-// The table is flushed to disk every `flush_every_s` seconds of wall time, so a crash loses
-// at most that much.
+// While the run lasts the rows go to an append-only row log at <out>.partial (io/row_log.hpp:
+// a kill can only cut its last row short; HDF5 appended in place could be left unopenable),
+// flushed every `flush_every_s` seconds of wall time; at the end the granseis.series file is
+// assembled from it (chunked, compressed /series datasets) and committed atomically.
 //
 // Checkpoints: every `checkpoint_every_s` seconds of wall time (and every
-// `checkpoint_every_steps` steps, if > 0 — the tests' deterministic trigger) the table is
-// flushed and a granseis.state file is written atomically to `checkpoint` (default
+// `checkpoint_every_steps` steps, if > 0 — the tests' deterministic trigger) the log is
+// flushed (fsync) and a granseis.state file is written atomically to `checkpoint` (default
 // <out>.checkpoint.h5) with a /checkpoint group: series_rows, start_step, end_step,
-// sample_every. `resume` reopens <out>.partial, truncates /series to series_rows, loads the
-// checkpoint and continues; because the state file holds the full state (forces and contact
-// history included) and the drive position is a function of the stored time, the resumed
-// series and final state are bit-identical to an uninterrupted run.
+// sample_every. `resume` truncates the row log to series_rows, loads the checkpoint and
+// continues; because the state file holds the full state (forces and contact history
+// included) and the drive position is a function of the stored time, the resumed series and
+// final state are bit-identical to an uninterrupted run.
 //
 // SIGINT/SIGTERM (gs::interrupt_requested) end the run at the next step with a checkpoint;
 // run_shear then returns ShearStatus::interrupted and leaves <out>.partial in place. Blow-ups
 // (NaN, overlap, a grain leaving the box) are gs::NumericalError from the DEM naming the
-// particle and the step; a slider leaving the box's y range is reported the same way. On
-// success the output is committed (renamed to <out>) and the checkpoint removed.
+// particle and the step; a slider leaving the box's y range is reported the same way. A run
+// that fails before its first checkpoint leaves nothing behind. On success the final state is
+// written, the series committed (renamed to <out>) and the row log and checkpoint removed.
 #pragma once
 
 #include <cstdint>
@@ -39,7 +41,7 @@ struct ShearOptions {
   double distance = 0;                  // pull distance [m]; or
   double duration = 0;                  // pull time [s] (exactly one of the two > 0)
   std::int64_t sample_every = 10;       // steps between series rows
-  std::size_t chunk_rows = 4096;        // HDF5 chunk of the series
+  std::size_t chunk_rows = 4096;        // HDF5 chunk of the assembled series
   double flush_every_s = 10;            // wall seconds between flushes
   double checkpoint_every_s = 600;      // wall seconds between checkpoints (0: never)
   std::int64_t checkpoint_every_steps = 0;  // steps between checkpoints (0: never)
@@ -78,7 +80,7 @@ ShearResult run_shear(Scene& scene, const ShearOptions& opt, const io::Provenanc
                       const std::function<void(const ShearProgress&)>& progress = {});
 
 struct ShearRun;
-// Resume from opt.checkpoint_path() and <out>.partial; returns the final (or again
+// Resume from opt.checkpoint_path() and the row log <out>.partial; returns the final (or again
 // interrupted) scene with the result.
 ShearRun resume_shear(const ShearOptions& opt, const io::Provenance& prov, int threads,
                       const std::function<void(const ShearProgress&)>& progress = {});
