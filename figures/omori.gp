@@ -5,6 +5,7 @@
 W = 8.0; H = 3.8
 load "figures/common.gp"
 guide = 0.65
+pstr(p) = (p == p ? sprintf("p = %.2f", p) : "no fit")
 array F[2] = [tables."/omori_actual.txt", tables."/omori_shuffled.txt"]
 array NAME[2] = ["actual", "shuffled"]
 do for [fmt in formats] {
@@ -23,9 +24,9 @@ do for [fmt in formats] {
     do for [j = 0:m-1] { if (kk < 0 && hnum(f, j, "slope") == hnum(f, j, "slope")) { kk = j } }
     t0 = (kk < 0 ? 1 : hnth(f, kk, "over", 1)); y0 = (kk < 0 ? 1 : 10**hnum(f, kk, "log10_prefactor") * t0**hnum(f, kk, "slope"))
     plot for [k = 1:m] f index (k - 1) using 1:4 with linespoints pt 7 ps 0.4 lc rgb C[(k - 1) % 8 + 1] \
-           title sprintf("S_{ms} ∈ [%.0e, %.0e) J: p = %.2f", hnth(f, k - 1, "in", 1), hnth(f, k - 1, "in", 2), -hnum(f, k - 1, "slope")), \
+           title sprintf("S_{ms} ∈ [%.0e, %.0e) J: %s", hnth(f, k - 1, "in", 1), hnth(f, k - 1, "in", 2), pstr(-hnum(f, k - 1, "slope"))), \
          (x > t0 && x < t0 * 1e3 ? 3 * y0 * (x/t0)**(-guide) : 1/0) with lines ls 100 title sprintf("t^{-%.2f} (paper)", guide)
-    set origin (p - 1) * 0.5 + 0.3, 0.62; set size 0.18, 0.3; set lmargin 0; set rmargin 0; set tmargin 0; set bmargin 0
+    set origin (p - 1) * 0.5 + 0.33, 0.66; set size 0.15, 0.26; set lmargin 0; set rmargin 0; set tmargin 0; set bmargin 0
     unset label 99; unset xlabel; unset ylabel; set format x ""; set format y ""
     set label 98 sprintf("× t^{%.2f}", guide) at graph 0.05, graph 0.12 left
     set object 1 rectangle from graph 0, 0 to graph 1, 1 behind fc rgb "white" fs solid noborder
