@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
   app.add_option("--checkpoint", o.checkpoint, "checkpoint file (default <out>.checkpoint.h5)");
   app.add_option("--progress-every", o.progress_every_s, "wall seconds between progress lines")->check(gs::cli::finite_range(0, 1e9))->capture_default_str();
   app.add_flag("--resume", o.resume, "continue from the checkpoint and <out>.partial");
+  double max_overlap = 0;
+  app.add_option("--max-overlap", max_overlap, "abort if an overlap exceeds this x min radius (default: the state's)")
+      ->check(gs::cli::finite_range(0, 1));
   return tool.run(argc, argv, [&] {
     o.out = out;
     auto progress = [&](const gs::scene::ShearProgress& p) {
@@ -48,7 +51,7 @@ int main(int argc, char** argv) {
     } else {
       if (in.empty()) throw gs::UsageError("--in is required (unless --resume)");
       tool.provenance().add_input(in);
-      auto scene = gs::scene::load_state(in, threads);
+      auto scene = gs::scene::load_state(in, threads, max_overlap);
       tool.provenance().set_seed(scene.info.seed);
       res = gs::scene::run_shear(scene, o, tool.provenance(), progress);
     }

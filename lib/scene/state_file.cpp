@@ -304,7 +304,7 @@ void write_state(File& f, const Scene& s) {
   write_info(f, s.info);
 }
 
-Scene read_state(const File& f, int threads) {
+Scene read_state(const File& f, int threads, double max_overlap) {
   dem::SystemConfig cfg;
   cfg.threads = threads;
   cfg.dt = f.attr_double("/run", "dt");
@@ -314,7 +314,7 @@ Scene read_state(const File& f, int threads) {
   cfg.law.damping_mode = dem::damping_mode_from_string(f.attr_string("/run", "damping_mode"));
   cfg.law.stable_safety = f.attr_double("/run", "stable_safety");
   cfg.inertia = dem::inertia_convention_from_string(f.attr_string("/run", "inertia_convention"));
-  cfg.max_overlap_fraction = f.attr_double("/run", "max_overlap_fraction");
+  cfg.max_overlap_fraction = max_overlap > 0 ? max_overlap : f.attr_double("/run", "max_overlap_fraction");
 
   dem::Box box;
   box.x0 = f.attr_double("/box", "x0");
@@ -417,10 +417,10 @@ Scene read_state(const File& f, int threads) {
   return s;
 }
 
-Scene load_state(const std::string& path, int threads) {
+Scene load_state(const std::string& path, int threads, double max_overlap) {
   const File f = File::open(path, io::Mode::read);
   io::require_schema(f, io::kStateSchema);
-  return read_state(f, threads);
+  return read_state(f, threads, max_overlap);
 }
 
 void save_state(const std::string& path, const Scene& s, const io::Provenance& prov) {

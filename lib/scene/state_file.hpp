@@ -21,11 +21,12 @@ namespace gs::scene {
 // Writes the state groups into an open file (the caller stamps schema and provenance).
 void write_state(io::File& f, const Scene& s);
 // Reads a state from an open file whose schema has been checked.
-Scene read_state(const io::File& f, int threads = 0);
+Scene read_state(const io::File& f, int threads = 0, double max_overlap = 0);
 // Opens `path`, checks the schema (granseis.state), reads it. InputError on any problem.
 // threads: the DEM force-loop threads of the rebuilt System (0 = OpenMP default); results
-// do not depend on it.
-Scene load_state(const std::string& path, int threads = 0);
+// do not depend on it. max_overlap > 0 replaces the stored /run@max_overlap_fraction (the
+// abort threshold only; it changes no trajectory that stays below both values).
+Scene load_state(const std::string& path, int threads = 0, double max_overlap = 0);
 // Writes `path` atomically (schema, state, provenance).
 void save_state(const std::string& path, const Scene& s, const io::Provenance& prov);
 

@@ -171,6 +171,7 @@ const BadRun kBadRuns[] = {
     {"shear_wrong_schema", "gs-shear", "-i {d}/s.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1", 2, "expected granseis.state"},
     {"shear_distance_and_duration", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1 --distance 1", 1, "exactly one of distance and duration"},
     {"shear_negative_speed", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1 --speed -1", 1, "--speed"},
+    {"shear_max_overlap_range", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1 --max-overlap 2", 1, "--max-overlap"},
     {"shear_no_state_out", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --duration 1", 1, "--state-out"},
     {"shear_no_input", "gs-shear", "-o {d}/out.h5 --state-out {d}/st.h5 --duration 1", 1, "--in is required"},
     {"shear_resume_nothing", "gs-shear", "--resume -o {d}/out.h5 --state-out {d}/st.h5 --duration 1", 2, "out.h5.checkpoint.h5: no such file"},
