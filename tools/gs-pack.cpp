@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   app.add_option("--density", spec.density, "grain density [kg/m^3]")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--length", spec.length, "box length L [m]")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--fill-fraction", spec.fill_fraction, "fill height / L")->check(gs::cli::finite_range(1e-3, 100))->capture_default_str();
-  app.add_option("--gravity", spec.gravity, "|g| [m/s^2], along -y")->check(gs::cli::finite_range(0, 1e6))->capture_default_str();
+  app.add_option("--gravity", spec.gravity, "|g| [m/s^2], along -y")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--floor", spec.floor, "floor kind: flat (line wall, substrate material)")->check(CLI::IsMember({"flat"}))->capture_default_str();
   app.add_option("--damping", damping, "contact-law damping mode: stable | exact")->check(CLI::IsMember({"stable", "exact"}))->capture_default_str();
   app.add_option("--stable-safety", spec.stable_safety, "stable mode's safety factor")->check(gs::cli::finite_range(1, 1e6))->capture_default_str();

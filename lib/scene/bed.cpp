@@ -15,7 +15,7 @@ void BedSpec::validate() const {
   if (!positive(density)) throw UsageError("bed: density must be finite and > 0");
   if (!positive(length)) throw UsageError("bed: length must be finite and > 0");
   if (!positive(fill_fraction)) throw UsageError("bed: fill_fraction must be finite and > 0");
-  if (!(std::isfinite(gravity) && gravity >= 0)) throw UsageError("bed: gravity must be >= 0");
+  if (!(std::isfinite(gravity) && gravity > 0)) throw UsageError("bed: gravity must be finite and > 0 (the bed is poured)");
   if (floor != "flat")
     throw UsageError("bed: floor '" + floor + "' is not available (flat only; see docs/scene.md)");
   if (!(dt_factor > 0 && dt_factor <= 0.5)) throw UsageError("bed: dt_factor must be in (0, 0.5]");

@@ -114,6 +114,8 @@ RelaxReport relax(Scene& s, const RelaxOptions& opt, const RelaxProgress& progre
   if (s.info.has_slider) throw InputError("relax: the input already has a slider (relax a packed bed)");
   dem::System& sys = s.system;
   if (sys.particles().size() == 0) throw InputError("relax: the input bed has no grains");
+  if (!(std::hypot(sys.config().gravity_x, sys.config().gravity_y) > 0))
+    throw InputError("relax: the input bed has no gravity to pour it (gs-pack --gravity)");
   if (opt.with_slider && !(opt.slider.length < sys.box().length))
     throw UsageError("relax: the slider (" + std::to_string(opt.slider.length) +
                      " m) is longer than the box (" + std::to_string(sys.box().length) + " m)");

@@ -166,6 +166,7 @@ const BadRun kBadRuns[] = {
     {"relax_deep_grooves", "gs-relax", "-i {d}/pack.h5 -o {d}/out.h5 --groove-depth-ratio 1.5", 1, "--groove-depth-ratio"},
     {"relax_long_slider", "gs-relax", "-i {d}/pack.h5 -o {d}/out.h5 --slider-length 0.07", 1, "longer than the box"},
     {"relax_unknown_config_key", "gs-relax", "-i {d}/pack.h5 -o {d}/out.h5 --config {d}/relax.toml", 1, "unknown config key 'slider-lenght'"},
+    {"pack_no_gravity", "gs-pack", "-o {d}/out.h5 --gravity 0", 1, "--gravity"},
     {"relax_basis", "gs-relax", "-i {d}/pack.h5 -o {d}/out.h5 --omega-basis mean", 1, "--omega-basis"},
     {"shear_no_slider", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1", 2, "no slider"},
     {"shear_wrong_schema", "gs-shear", "-i {d}/s.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1", 2, "expected granseis.state"},
