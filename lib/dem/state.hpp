@@ -46,7 +46,8 @@ struct Particles {
   std::vector<double> omega;        // angular velocity about +z [rad/s], > 0 counter-clockwise
   // Force and torque of the last force evaluation (contacts + gravity) [N], [N m].
   std::vector<double> fx, fy, torque;
-  // Constants.
+  // Constants: the System reads them at setup() and keeps per-pair values derived from them
+  // between neighbour builds, so change them only before setup() (then call it again).
   std::vector<double> radius;       // [m]
   std::vector<double> mass;         // [kg]
   std::vector<double> inertia;      // [kg m^2], = inertia_factor · m · R^2
