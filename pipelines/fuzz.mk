@@ -56,7 +56,9 @@ $(FUZZ_DIR)/make_seeds: $(FUZZ_DIR)/tests/fuzz/make_seeds.o $(FUZZ_LIB_OBJS)
 fuzz-corpus: $(FUZZ_DIR)/make_seeds $(BIN)/gs-synth $(BIN)/gs-shuffle $(BIN)/gs-events $(BIN)/gs-spectrum
 	tests/fuzz/make-corpus.sh $(FUZZ_DIR) $(BIN)
 
-# One harness after the other, FUZZ_SECONDS each; then the reproducers are triaged.
+# One harness after the other, FUZZ_SECONDS each; then the reproducers are triaged. (In fork
+# mode libFuzzer exits non-zero when it kept any reproducer; a run counts as complete when
+# it reached its time limit.)
 fuzz: fuzz-build fuzz-corpus
 	@mkdir -p $(FUZZ_DIR)/artifacts
 	@for h in $(FUZZ_HARNESSES); do \
@@ -67,7 +69,7 @@ fuzz: fuzz-build fuzz-corpus
 	    $$(test -f tests/fuzz/$$h.dict && echo -dict=tests/fuzz/$$h.dict) $(FUZZ_FLAGS) \
 	    $(FUZZ_DIR)/corpus/$$h $(FUZZ_DIR)/seeds/$$h > $(FUZZ_DIR)/$$h.log 2>&1 || rc=$$?; \
 	  grep -E '^#[0-9]+: ' $(FUZZ_DIR)/$$h.log | tail -1; \
-	  if [ $$rc != 0 ]; then echo "$$h exited $$rc: see $(FUZZ_DIR)/$$h.log"; exit 1; fi; \
+	  if ! grep -q 'INFO: fuzzed for' $(FUZZ_DIR)/$$h.log; then echo "$$h stopped early (exit $$rc): see $(FUZZ_DIR)/$$h.log"; exit 1; fi; \
 	done
 	@$(MAKE) --no-print-directory fuzz-triage
 

@@ -17,12 +17,13 @@ for f in "$@"; do
   rc=$?
   if [ $rc = 0 ]; then class=clean frame=-
   else
-    # Innermost frame outside the sanitizer/fuzzer runtime, libc and the C++ runtime.
-    frame=$(grep -E '^ +#[0-9]+ ' "$log" \
-      | grep -vE ' in (__interceptor_|__sanitizer|__asan|__ubsan|__lsan|fuzzer::|malloc|calloc|realloc|free|memcpy|memmove|memset|strlen|strcmp|qsort|abort|raise|__libc|_start)|libc\.so|libstdc\+\+|libgcc|/fuzz_[a-z0-9]+\+0x' \
+    # The innermost frame that is either libhdf5's or ours (granseis code: gs:: symbols,
+    # lib/ or tests/ sources); runtime, libc and C++ library frames are skipped.
+    frame=$(grep -E '^ +#[0-9]+ ' "$log" | grep -vE 'fuzzer::|__sanitizer|__asan|__ubsan|__lsan' \
+      | grep -E 'libhdf5|gs::|/lib/(io|cli|core|seismic)/|tests/fuzz/' \
       | head -1 | sed -E 's/^ +#[0-9]+ 0x[0-9a-f]+ (in )?//; s/ \(BuildId.*//' | cut -c1-120)
     if grep -q FINDING "$log"; then class=granseis frame=$(grep -m1 FINDING "$log" | cut -c1-120)
-    elif grep -q -E '^ +#[0-9]+ .*libhdf5' "$log" && [[ "$frame" == *libhdf5* || "$frame" == H5* ]]; then class=libhdf5
+    elif [[ "$frame" == *libhdf5* || "$frame" == H5* ]]; then class=libhdf5
     else class=granseis
     fi
   fi
