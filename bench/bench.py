@@ -397,7 +397,7 @@ def section_analysis(res, a):
     ns = cfg["series_samples"]
     series = os.path.join(d, "series_%d.series" % ns)
     gen = os.path.join(DRV, "series_gen")
-    if not newer(series, gen):
+    if not os.path.exists(series):  # cached; delete it to regenerate
         log("analysis: generating a %.0e-sample series (once, then cached)" % ns)
         _, _, wall, _, _ = sh([gen, "--out", series, "--samples", str(ns)])
         out["series_generate_wall_s"] = wall
@@ -460,13 +460,19 @@ def section_estimate(res, bed):
     dts = [bed_dt, cfg["dt_range"][1]]
     rate = cfg["avalanche_rate_per_s"]
     sim_base = cfg["avalanches_base"] / rate
-    sim_make_paper = 11 * 8 * 500.0 + 5.0 + 89 * 20.0
+    sim_make_paper = 12 * 8 * 500.0 + 5.0
+    relax_steps = 3.0e5
+    for l in res.get("beds", {}).get("paper", {}).get("relax_log", []):
+        m = re.search(r"at rest after (\d+) steps", l)
+        if m:
+            relax_steps = float(m.group(1))
     est = {"source": src, "speed_1_thread": p1, "speed_2_threads": p2, "single_run_speed": single,
            "batch_speed": batch, "assumptions": {
                "avalanches_base": cfg["avalanches_base"], "avalanche_rate_per_simulated_s": rate,
                "simulated_s_base": sim_base, "robustness_runs": cfg["robustness_runs"], "grains": PAPER_N,
                "dts": dts, "dt_note": "the bed's measured 0.05/omega_n (stiffest contact) and the issue's "
-                                      "median-contact value", "simulated_s_make_paper": sim_make_paper}}
+                                      "median-contact value", "simulated_s_make_paper": sim_make_paper,
+               "make_paper_replicas": 97, "relax_steps_per_replica": relax_steps}}
     rows = []
     for dt in dts:
         per_sim_s = PAPER_N / dt  # particle-steps per simulated second
@@ -478,7 +484,7 @@ def section_estimate(res, bed):
             "A_robustness_upper_s": cfg["robustness_runs"] * base / batch,
             "A_total_lower_s": base / batch + 0.1 * cfg["robustness_runs"] * base / batch,
             "A_total_upper_s": base / batch + cfg["robustness_runs"] * base / batch,
-            "B_make_paper_s": sim_make_paper * per_sim_s / batch,
+            "B_make_paper_s": (sim_make_paper * per_sim_s + 97 * relax_steps * PAPER_N) / batch,
             "one_simulated_second_s": per_sim_s / single})
     Pl = res.get("paper", {}).get("lammps_reduced_2", {}).get("particle_steps_per_s")
     Pl1 = res.get("paper", {}).get("lammps_reduced_1", {}).get("particle_steps_per_s")
@@ -627,7 +633,8 @@ def report(res):
     A = res.get("analysis")
     if A:
         e = A["gs_events"]
-        L.append("== Analysis")
+        L.append("== Analysis" + (" (measured by the run of %s, load at its start %s)" % (
+            A["reused_from"]["date_utc"], A["reused_from"]["load_start"]) if "reused_from" in A else ""))
         L.append("   gs-events, %.0e samples (%.1f GB series, 11 columns, deflate 4): %s samples/s, wall %s s, peak RSS %.0f MB" % (
             e["samples"], A["series_bytes"] / 1e9, fmt_rate(e["samples_per_s"]), fmt_rate(e["wall_s"]),
             max(r["peak_rss_kb"] for r in e["runs"]) / 1024))
@@ -648,8 +655,9 @@ def report(res):
                  "~30 per 100 s) = %.3g simulated s of the %d-disk bed, + %d robustness runs each 10 %%-100 %% as long" % (
                      a["avalanches_base"], a["avalanche_rate_per_simulated_s"], a["simulated_s_base"], a["grains"],
                      a["robustness_runs"]))
-        L.append("   (B) `make paper` as configured (pipelines/mk/studies.mk): 8 replicas x 500 s for the base and 10 "
-                 "variants, fast case, relaxes = %.3g simulated s" % a["simulated_s_make_paper"])
+        L.append("   (B) `make paper` as configured (pipelines/mk/studies.mk): 12 DEM studies x 8 replicas x 500 s + the "
+                 "fast case = %.3g simulated s, + 97 relaxes of %.3g steps each" % (
+                     a["simulated_s_make_paper"], a.get("relax_steps_per_replica", 0)))
         for r in E["rows"]:
             L.append("   dt = %.3g s: one simulated second = %s of wall time; (A) base case %s as one run, %s as "
                      "replicas; with robustness %s-%s; (B) %s%s" % (
@@ -674,7 +682,23 @@ def main():
     ap.add_argument("--skip", default="", help="comma list of sections to skip: paper,shear,sweep,analysis")
     ap.add_argument("--bed", help="use this granseis.state as the paper bed instead of the cached one")
     ap.add_argument("--sweep-max", type=int, help="largest sweep bed [disks] (default 1e6, quick 1e5)")
+    ap.add_argument("--analysis-from", metavar="JSON", help="take the analysis section from an earlier result "
+                    "file instead of measuring it (marked with that file's date in the report)")
+    ap.add_argument("--rereport", metavar="JSON", help="only recompute the estimate and rewrite OUT.txt/.json "
+                    "from the measurements in JSON")
     a = ap.parse_args()
+    if a.rereport:
+        res = json.load(open(a.rereport))
+        bed = os.path.join(ROOT, res["beds"]["paper"]["path"])
+        if "paper" in res or "shear" in res:
+            section_estimate(res, bed)
+        text = report(res)
+        with open(a.out + ".json", "w") as f:
+            json.dump(res, f, indent=1, sort_keys=True)
+        with open(a.out + ".txt", "w") as f:
+            f.write(text)
+        sys.stdout.write(text)
+        return
     skip = set(s for s in a.skip.split(",") if s)
     q = a.quick
     cfg = {"quick": q, "reps": a.reps or (2 if q else 3), "paper_steps": a.steps or (500 if q else 2000),
@@ -709,7 +733,12 @@ def main():
     if "sweep" not in skip:
         tile = tile_bed(res, cfg["tile_grains"])
         section_sweep(res, a, tile)
-    if "analysis" not in skip:
+    if a.analysis_from:
+        old = json.load(open(a.analysis_from))
+        res["analysis"] = old["analysis"]
+        res["analysis"]["reused_from"] = {"file": a.analysis_from, "date_utc": old["date_utc"],
+                                          "load_start": old["load_start"]}
+    elif "analysis" not in skip:
         section_analysis(res, a)
     if "paper" not in skip or "shear" not in skip:
         section_estimate(res, bed)
