@@ -18,6 +18,6 @@ for seed in "$build"/seeds/fuzz_hdf5/*.h5; do
 done
 echo "sweep: $(ls "$out" | wc -l) variants of $(ls "$build"/seeds/fuzz_hdf5/*.h5 | wc -l) seed files"
 tests/fuzz/triage.sh "$build/fuzz_hdf5" "$out"/* > "$build/sweep.log" || rc=$?
-grep -v '^clean' "$build/sweep.log" | awk '{print $1, $3}' | sort | uniq -c | sort -rn
+grep -vE '^(clean|triage)' "$build/sweep.log" | awk '{print $1, $3}' | sort | uniq -c | sort -rn
 tail -1 "$build/sweep.log"
 exit ${rc:-0}
