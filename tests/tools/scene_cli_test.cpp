@@ -49,19 +49,20 @@ TEST_F(SceneCli, PackRelaxShearEndToEnd) {
   EXPECT_FALSE(fs::exists(path("s.h5.checkpoint.h5")));
 }
 
-TEST_F(SceneCli, SigintCheckpointsAndResumeIsBitIdentical) {
+// SIGINT and SIGTERM (a cluster's pre-emption) arrive at a seeded series row, delivered by the
+// process itself (GRANSEIS_FAULT, lib/core/fault.hpp) so the test never races a timer.
+class PreemptCli : public SceneCli, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(PreemptCli, CheckpointsExitsFiveAndResumesBitIdentically) {
   pack_and_relax();
   const std::string common = " --speed 1e-3 --duration 5 --threads 1 --sample-every 5";
   auto r = run_tool("gs-shear", "-q -i " + path("relax.h5") + " -o " + path("ref.h5") + " --state-out " +
                                     path("ref.state.h5") + common, path(""));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // The same run, interrupted by SIGINT after 0.5 s of wall time.
-  const std::string cmd = "timeout --preserve-status -s INT 0.5 " + tool_path("gs-shear") + " -q -i " + path("relax.h5") +
-                          " -o " + path("int.h5") + " --state-out " + path("int.state.h5") + common +
-                          " 2>" + path("err.txt");
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  ASSERT_EQ(WEXITSTATUS(status), 5) << "interrupted runs exit 5";
+  r = run_tool_env(std::string("GRANSEIS_FAULT=shear-row:137:") + GetParam() + " ", "gs-shear",
+                   "-q -i " + path("relax.h5") + " -o " + path("int.h5") + " --state-out " + path("int.state.h5") + common,
+                   path(""));
+  ASSERT_EQ(r.exit_code, 5) << "interrupted runs exit 5: " << r.err;
   EXPECT_TRUE(fs::exists(path("int.h5.checkpoint.h5")));
   EXPECT_TRUE(fs::exists(path("int.h5.partial")));
   EXPECT_FALSE(fs::exists(path("int.h5")));
@@ -76,6 +77,7 @@ TEST_F(SceneCli, SigintCheckpointsAndResumeIsBitIdentical) {
   EXPECT_EQ(a.read_doubles("/contacts/xi_t_x"), b.read_doubles("/contacts/xi_t_x"));
   EXPECT_EQ(a.attr_double("/run", "time"), b.attr_double("/run", "time"));
 }
+INSTANTIATE_TEST_SUITE_P(Signals, PreemptCli, ::testing::Values("INT", "TERM"));
 
 // Driving far beyond anything the contacts can follow: the DEM's overlap check stops the run
 // and the user sees its message (step and particles), exit 3, and no output is left.
