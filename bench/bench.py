@@ -444,15 +444,18 @@ def section_estimate(res, bed):
     Independent runs (replicas, variants) go two at a time on 1 thread each when that beats
     one 2-thread run."""
     cfg = res["config"]
-    sh_ = res.get("shear", {})
-    p1 = sh_.get("threads_1", {}).get("particle_steps_per_s", {}).get("median")
-    p2 = sh_.get("threads_2", {}).get("particle_steps_per_s", {}).get("median")
-    src = "gs-shear"
-    if not p1:
-        P = res["paper"]
+    # The steady-state stepping speed of the paper bed (dem_bench, stable mode, paper table);
+    # gs-shear's whole-process figure over a short run includes ~1 s of start-up and output.
+    P = res.get("paper", {})
+    src = "dem_bench stepping, paper bed"
+    try:
         p1 = P["granseis_stable_paper_1"]["particle_steps_per_s"]["median"]
         p2 = P["granseis_stable_paper_2"]["particle_steps_per_s"]["median"]
-        src = "dem_bench (bed only)"
+    except KeyError:
+        sh_ = res.get("shear", {})
+        p1 = sh_["threads_1"]["particle_steps_per_s"]["median"]
+        p2 = sh_.get("threads_2", {}).get("particle_steps_per_s", {}).get("median")
+        src = "gs-shear whole process"
     p2 = p2 or 0
     single = max(p1, p2)
     batch = max(2 * p1, p2)
@@ -648,7 +651,7 @@ def report(res):
     if E:
         a = E["assumptions"]
         L.append("== Estimate: wall time of the paper on this machine")
-        L.append("   speed (%s, stable mode, paper table): %.3g particle-steps/s on 1 thread, %.3g on 2 threads; "
+        L.append("   speed (%s; stable mode, paper table): %.3g particle-steps/s on 1 thread, %.3g on 2 threads; "
                  "one run at %.3g, independent runs two at a time at %.3g in all" % (
                      E["source"], E["speed_1_thread"], E["speed_2_threads"], E["single_run_speed"], E["batch_speed"]))
         L.append("   (A) issue 6: base case >= %d avalanches at %.2f per simulated s (LAMMPS, small bed, 0.1 mm/s: "
