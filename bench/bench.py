@@ -169,7 +169,7 @@ def tile_bed(res, grains):
 # --- engines ---------------------------------------------------------------------------------
 
 def granseis_run(state, steps, threads, mode="state", gamma_r=None, tile=1, warmup=50, keep_history=False,
-                 safety=None, order="state"):
+                 safety=None, order="state", wait_policy=None):
     cmd = [os.path.join(DRV, "dem_bench"), "run", "--state", state, "--steps", str(steps), "--warmup",
            str(warmup), "--threads", str(threads), "--mode", mode, "--tile", str(tile), "--order", order]
     if safety:
@@ -178,8 +178,12 @@ def granseis_run(state, steps, threads, mode="state", gamma_r=None, tile=1, warm
         cmd += ["--gamma-r", repr(gamma_r)]
     if keep_history:
         cmd += ["--keep-history"]
-    out, _, wall, rss, _ = sh(cmd, env={"OMP_NUM_THREADS": str(threads)})
+    env = {"OMP_NUM_THREADS": str(threads)}
+    if wait_policy:
+        env["OMP_WAIT_POLICY"] = wait_policy
+    out, _, wall, rss, _ = sh(cmd, env=env)
     r = json.loads(out.strip().splitlines()[-1])
+    r["omp_wait_policy"] = wait_policy or "default"
     r["process_wall_s"] = wall
     r["time_v_max_rss_kb"] = rss
     r["load"] = loadavg()
@@ -269,6 +273,7 @@ def section_paper(res, a, bed):
     steps, reps, gr = cfg["paper_steps"], cfg["reps"], cfg["gamma_r_reduced"]
     runs = {}
     order = [("granseis_exact_reduced", t) for t in (1, 2)] + [("granseis_stable_paper", t) for t in (1, 2)]
+    order += [("granseis_stable_paper_passive", 2)]
     if res["lammps_available"]:
         order += [("lammps_reduced", t) for t in (1, 2)]
     for rep in range(reps):
@@ -278,6 +283,8 @@ def section_paper(res, a, bed):
                 r = granseis_run(bed, steps, t, mode="exact", gamma_r=gr)
             elif name == "granseis_stable_paper":
                 r = granseis_run(bed, steps, t, mode="stable", safety=cfg["stable_safety"])
+            elif name == "granseis_stable_paper_passive":
+                r = granseis_run(bed, steps, t, mode="stable", safety=cfg["stable_safety"], wait_policy="passive")
             else:
                 r = lammps_run(bed, steps, t, gr)
             runs.setdefault("%s_%d" % (name, t), []).append(r)
@@ -311,6 +318,7 @@ def section_ratios(res):
     r["stable_vs_lammps_1_per_cpu_s"] = ratio(c("granseis_stable_paper_1"), c("lammps_reduced_1"))
     r["exact_2_vs_1_threads"] = ratio(g("granseis_exact_reduced_2"), g("granseis_exact_reduced_1"))
     r["stable_2_vs_1_threads"] = ratio(g("granseis_stable_paper_2"), g("granseis_stable_paper_1"))
+    r["stable_passive_2_vs_1_threads"] = ratio(g("granseis_stable_paper_passive_2"), g("granseis_stable_paper_1"))
     r["lammps_2_vs_1_ranks"] = ratio(g("lammps_reduced_2"), g("lammps_reduced_1"))
     res["ratios"] = r
 
@@ -557,7 +565,8 @@ def report(res):
                  ("lammps_reduced_1", "LAMMPS,          reduced, 1 core   "),
                  ("lammps_reduced_2", "LAMMPS,          reduced, 2 ranks  "),
                  ("granseis_stable_paper_1", "granseis stable, paper,   1 thread "),
-                 ("granseis_stable_paper_2", "granseis stable, paper,   2 threads")]
+                 ("granseis_stable_paper_2", "granseis stable, paper,   2 threads"),
+                 ("granseis_stable_paper_passive_2", "  the same, OMP_WAIT_POLICY=passive")]
         for k, label in names:
             if k in P:
                 e = P[k]
@@ -578,8 +587,9 @@ def report(res):
         L.append("     granseis exact / LAMMPS, 2 cores      %s" % fmt_ratio(R["exact_vs_lammps_2"]))
         L.append("     granseis stable(paper) / LAMMPS(red.), 1 core   %s" % fmt_ratio(R["stable_vs_lammps_1"]))
         L.append("     granseis stable(paper) / LAMMPS(red.), 2 cores  %s" % fmt_ratio(R["stable_vs_lammps_2"]))
-        L.append("     granseis 2/1 threads: exact %s, stable %s   goal >= 1.8" % (
-            fmt_ratio(R["exact_2_vs_1_threads"]), fmt_ratio(R["stable_2_vs_1_threads"])))
+        L.append("     granseis 2/1 threads: exact %s, stable %s, stable with OMP_WAIT_POLICY=passive %s   goal >= 1.8" % (
+            fmt_ratio(R["exact_2_vs_1_threads"]), fmt_ratio(R["stable_2_vs_1_threads"]),
+            fmt_ratio(R.get("stable_passive_2_vs_1_threads"))))
         L.append("     LAMMPS 2/1 ranks %s" % fmt_ratio(R["lammps_2_vs_1_ranks"]))
         L.append("")
     S = res.get("shear")
