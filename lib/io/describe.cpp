@@ -98,6 +98,17 @@ void summarise(const File& f, std::ostream& out) {
     out << "  events: " << f.shape("/events/size")[0] << "\n";
     any = true;
   }
+  if (f.has_attr("/catalog", "events") && f.has_attr("/sizes", "beta")) {
+    out << "  statistics of " << f.attr_int("/catalog", "events") << " events: beta = "
+        << f.attr_double("/sizes", "beta") << " +- " << f.attr_double("/sizes", "beta_error")
+        << " (tables and every fitted number: gs-stats --tables)\n";
+    any = true;
+  }
+  if (f.has_attr("/fit", "delta")) {
+    out << "  spectrum: delta = " << f.attr_double("/fit", "delta") << " +- " << f.attr_double("/fit", "delta_se")
+        << ", peak at " << f.attr_double("/fit", "peak_frequency") << " Hz\n";
+    any = true;
+  }
   if (!any) out << "  (no recognised domain data)\n";
 }
 
