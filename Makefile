@@ -98,6 +98,10 @@ $(BUILD)/bin/gs-%: $(BUILD)/tools/gs-%.o $(LIBA)
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS) $< $(LIBA) $(LDLIBS) -o $@
 
+# Tool objects are kept (make would delete them as intermediates and rebuild them on the next
+# run, relinking every tool and so re-running every pipeline stage that depends on one).
+.SECONDARY: $(TOOL_SRCS:tools/%.cpp=$(BUILD)/tools/%.o)
+
 # --- tests ----------------------------------------------------------------------------------
 # Each module's tests link only the library objects they need (their module and those below
 # it), so one module's work in progress cannot break another module's test build.
