@@ -137,6 +137,35 @@ inline double stable_cap(double inv_mass, const ContactStep& s) {
 }
 inline double apply_cap(double eta, double cap) { return eta < cap ? eta : cap; }
 
+// One history spring-dashpot with its Coulomb cap, shared by the tangential (linear_history)
+// and rolling (sds) sub-models: rotate the history onto the tangent, integrate it with the
+// relative velocity (v_x, v_y), F = -k xi - eta v, and if |F| > crit rescale F to crit and
+// reset xi to -(crit F/|F| + eta v)/k (F = 0 if xi is zero, LAMMPS's set-up rule). Returns
+// whether the cap acted. Operation order is LAMMPS's: the fixtures agree bit for bit.
+[[gnu::always_inline]] inline bool history_spring(double& hx, double& hy, double vx, double vy, double k,
+                                                  double eta, double crit, double nx, double ny,
+                                                  const ContactStep& s, double& fx, double& fy) {
+  if (s.update_history) {
+    project_history(hx, hy, nx, ny, k, crit);
+    hx += vx * s.dt;
+    hy += vy * s.dt;
+  }
+  fx = -k * hx - eta * vx;
+  fy = -k * hy - eta * vy;
+  const double f = std::sqrt(fx * fx + fy * fy);
+  if (!(f > crit)) return false;
+  const double mag = std::sqrt(hx * hx + hy * hy);
+  if (mag != 0.0) {
+    hx = -1.0 / k * (crit * fx / f + eta * vx);
+    hy = -1.0 / k * (crit * fy / f + eta * vy);
+    fx *= crit / f;
+    fy *= crit / f;
+  } else {
+    fx = fy = 0.0;
+  }
+  return true;
+}
+
 inline double stable_eta(double eta, double inv_mass, const ContactStep& s) {
   if (s.damping_mode != DampingMode::stable || inv_mass <= 0) return eta;
   return apply_cap(eta, stable_cap(inv_mass, s));
@@ -180,27 +209,8 @@ struct ContactDamping {
   const double vtrx = vtx + ny * k.wsum;  // v_t - W (e_z x n)
   const double vtry = vty - nx * k.wsum;
   const double fscrit = p.mu_t * fncrit;
-  const double eta_t = d.eta_t;
-  if (s.update_history) {
-    detail::project_history(hist.xt, hist.yt, nx, ny, p.k_t, fscrit);
-    hist.xt += vtrx * s.dt;
-    hist.yt += vtry * s.dt;
-  }
-  double fsx = -p.k_t * hist.xt - eta_t * vtrx;
-  double fsy = -p.k_t * hist.yt - eta_t * vtry;
-  const double fs = std::sqrt(fsx * fsx + fsy * fsy);
-  if (fs > fscrit) {
-    out.sliding = true;
-    const double mag = std::sqrt(hist.xt * hist.xt + hist.yt * hist.yt);
-    if (mag != 0.0) {
-      hist.xt = -1.0 / p.k_t * (fscrit * fsx / fs + eta_t * vtrx);
-      hist.yt = -1.0 / p.k_t * (fscrit * fsy / fs + eta_t * vtry);
-      fsx *= fscrit / fs;
-      fsy *= fscrit / fs;
-    } else {
-      fsx = fsy = 0.0;
-    }
-  }
+  double fsx = 0, fsy = 0;
+  out.sliding = detail::history_spring(hist.xt, hist.yt, vtrx, vtry, p.k_t, d.eta_t, fscrit, nx, ny, s, fsx, fsy);
 
   // Rolling.
   double frx = 0, fry = 0;
@@ -208,27 +218,8 @@ struct ContactDamping {
     const double vrlx = -g.r_eff * (k.wrel * ny);
     const double vrly = g.r_eff * (k.wrel * nx);
     const double frcrit = p.mu_r * fncrit;
-    const double gamma_r = d.gamma_r;
-    if (s.update_history) {
-      detail::project_history(hist.xr, hist.yr, nx, ny, p.k_r, frcrit);
-      hist.xr += vrlx * s.dt;
-      hist.yr += vrly * s.dt;
-    }
-    frx = -p.k_r * hist.xr - gamma_r * vrlx;
-    fry = -p.k_r * hist.yr - gamma_r * vrly;
-    const double fr = std::sqrt(frx * frx + fry * fry);
-    if (fr > frcrit) {
-      out.roll_capped = true;
-      const double mag = std::sqrt(hist.xr * hist.xr + hist.yr * hist.yr);
-      if (mag != 0.0) {
-        hist.xr = -1.0 / p.k_r * (frcrit * frx / fr + gamma_r * vrlx);
-        hist.yr = -1.0 / p.k_r * (frcrit * fry / fr + gamma_r * vrly);
-        frx *= frcrit / fr;
-        fry *= frcrit / fr;
-      } else {
-        frx = fry = 0.0;
-      }
-    }
+    out.roll_capped =
+        detail::history_spring(hist.xr, hist.yr, vrlx, vrly, p.k_r, d.gamma_r, frcrit, nx, ny, s, frx, fry);
   }
 
   out.fx = nx * fntot + fsx;

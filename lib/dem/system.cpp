@@ -22,6 +22,18 @@ std::string describe_particle(const Particles& p, std::size_t i) {
   return os.str();
 }
 
+// Contact of a disk whose centre is (dx, dy) from the nearest point of an element: true with
+// the unit normal and overlap if that point lies inside the disk.
+bool point_contact(double dx, double dy, double R, double& nx, double& ny, double& delta) {
+  const double rsq = dx * dx + dy * dy;
+  if (rsq >= R * R || rsq == 0) return false;
+  const double r = std::sqrt(rsq);
+  nx = dx / r;
+  ny = dy / r;
+  delta = R - r;
+  return true;
+}
+
 // Contact of a disk (centre px, py in the element's image, radius R) with a wall element.
 // On contact returns true with the unit normal (wall -> disk) and the overlap.
 bool wall_contact(const WallLab& w, double px, double py, double R, double& nx, double& ny,
@@ -40,25 +52,12 @@ bool wall_contact(const WallLab& w, double px, double py, double R, double& nx, 
       const double ex = w.x1 - w.x0, ey = w.y1 - w.y0;
       const double t = ((px - w.x0) * ex + (py - w.y0) * ey) / (ex * ex + ey * ey);
       if (!(t > 0 && t < 1)) return false;
-      const double dxv = px - (w.x0 + t * ex), dyv = py - (w.y0 + t * ey);
-      const double rsq = dxv * dxv + dyv * dyv;
-      if (rsq >= R * R || rsq == 0) return false;
-      const double r = std::sqrt(rsq);
-      nx = dxv / r;
-      ny = dyv / r;
-      delta = R - r;
-      return true;
+      return point_contact(px - (w.x0 + t * ex), py - (w.y0 + t * ey), R, nx, ny, delta);
     }
     case WallKind::vertex: {
       const double dxv = px - w.x0, dyv = py - w.y0;
       if (dxv * w.x1 + dyv * w.y1 > 0 || dxv * w.x2 + dyv * w.y2 > 0) return false;
-      const double rsq = dxv * dxv + dyv * dyv;
-      if (rsq >= R * R || rsq == 0) return false;
-      const double r = std::sqrt(rsq);
-      nx = dxv / r;
-      ny = dyv / r;
-      delta = R - r;
-      return true;
+      return point_contact(dxv, dyv, R, nx, ny, delta);
     }
     case WallKind::arc: {
       const double dxv = px - w.x0, dyv = py - w.y0;
