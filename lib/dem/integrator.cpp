@@ -1,6 +1,7 @@
 #include "dem/integrator.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 namespace gs::dem {
 
@@ -20,7 +21,9 @@ void initial_integrate(Particles& p, double dt, double inertia_factor, std::size
   const double* t = p.torque.data();
   const double* m = p.mass.data();
   const double* r = p.radius.data();
+  const std::uint8_t* frozen = p.frozen.data();
   for (std::size_t i = begin; i < end; ++i) {
+    if (frozen[i]) continue;
     const double dtfm = dtf / m[i];
     vx[i] += dtfm * fx[i];
     vy[i] += dtfm * fy[i];
@@ -43,7 +46,9 @@ void final_integrate(Particles& p, double dt, double inertia_factor, std::size_t
   const double* t = p.torque.data();
   const double* m = p.mass.data();
   const double* r = p.radius.data();
+  const std::uint8_t* frozen = p.frozen.data();
   for (std::size_t i = begin; i < end; ++i) {
+    if (frozen[i]) continue;
     const double dtfm = dtf / m[i];
     vx[i] += dtfm * fx[i];
     vy[i] += dtfm * fy[i];

@@ -7,6 +7,7 @@
 // with c = I/(m R^2) the inertia factor (0.4 sphere, 0.5 disc); the arithmetic is grouped as
 // LAMMPS groups it, so two-body trajectories agree to round-off. Rigid bodies use the same
 // scheme with their own M, I (no R), the angle advancing with the half-step Omega.
+// Frozen disks (Particles::frozen) are skipped: they never move.
 // Kernels: no allocation, no I/O, no throwing; NaN and escapes are detected by the System.
 #pragma once
 

@@ -142,6 +142,7 @@ void NeighborList::build(const Particles& p, const std::vector<RigidBody>& bodie
   for (int i = 0; i < ni; ++i) {
     const std::size_t si = static_cast<std::size_t>(i);
     const double xi = p.x[si], yi = p.y[si], ri = p.radius[si];
+    const bool frozen_i = p.frozen[si] != 0;
     const int cx = cell_x(xi), cy = cell_y(yi);
     tmp_.clear();
     for (int a = 0; a < noy; ++a) {
@@ -155,6 +156,7 @@ void NeighborList::build(const Particles& p, const std::vector<RigidBody>& bodie
              j = cell_next_[static_cast<std::size_t>(j)]) {
           if (j <= i) continue;
           const std::size_t sj = static_cast<std::size_t>(j);
+          if (frozen_i && p.frozen[sj]) continue;  // two held disks exert nothing that matters
           const double rc = ri + p.radius[sj] + skin_;
           if (sq(dx(xi, p.x[sj])) + sq(yi - p.y[sj]) < rc * rc) tmp_.push_back(j);
         }
@@ -251,6 +253,7 @@ void NeighborList::build(const Particles& p, const std::vector<RigidBody>& bodie
         for (int i = cell_head_[static_cast<std::size_t>(yy * ncx_ + xx)]; i >= 0;
              i = cell_next_[static_cast<std::size_t>(i)]) {
           const std::size_t si = static_cast<std::size_t>(i);
+          if (p.frozen[si]) continue;  // held in place: its wall contacts are not evaluated
           // Minimum image of the particle relative to the element's reference point.
           const double px = w.kind == WallKind::line ? p.x[si] : w.refx + dx(p.x[si], w.refx);
           if (element_distance(w, px, p.y[si]) < p.radius[si] + skin_)

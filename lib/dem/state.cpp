@@ -26,6 +26,7 @@ void Particles::reserve(std::size_t n) {
     v->reserve(n);
   type.reserve(n);
   id.reserve(n);
+  frozen.reserve(n);
 }
 
 std::size_t Particles::add(double x_, double y_, double radius_, double mass_,
@@ -43,6 +44,7 @@ std::size_t Particles::add(double x_, double y_, double radius_, double mass_,
   inertia.push_back(inertia_);
   type.push_back(type_);
   id.push_back(id_);
+  frozen.push_back(0);
   return x.size() - 1;
 }
 

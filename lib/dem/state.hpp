@@ -53,6 +53,11 @@ struct Particles {
   std::vector<double> inertia;      // [kg m^2], = inertia_factor · m · R^2
   std::vector<std::int32_t> type;   // material type, selects the pair material (System)
   std::vector<std::int64_t> id;     // stable label for files; default = index
+  // 1 = frozen (LAMMPS `fix freeze`): never integrated, no gravity, must be at rest; its
+  // contacts with mobile disks use m_eff = the mobile mass (pair_granular's freeze rule), and
+  // its fx, fy, torque are the contact load it carries. Frozen-frozen pairs and frozen-wall
+  // contacts are not evaluated. A layer of frozen grains is a rough floor.
+  std::vector<std::uint8_t> frozen;
 
   std::size_t size() const { return x.size(); }
   void reserve(std::size_t n);

@@ -163,6 +163,8 @@ void System::validate() const {
     const std::string who = "dem: " + describe_particle(p_, i);
     if (!(p_.radius[i] > 0 && std::isfinite(p_.radius[i]))) throw UsageError(who + ": radius must be > 0");
     if (!(p_.mass[i] > 0 && std::isfinite(p_.mass[i]))) throw UsageError(who + ": mass must be > 0");
+    if (p_.frozen[i] && (p_.vx[i] != 0 || p_.vy[i] != 0 || p_.omega[i] != 0))
+      throw UsageError(who + ": frozen but moving (a frozen disk must be at rest)");
     if (p_.type[i] < 0 || p_.type[i] >= ntypes_)
       throw UsageError(who + ": type " + std::to_string(p_.type[i]) + " has no pair material");
     if (!(std::isfinite(p_.x[i]) && std::isfinite(p_.y[i]) && std::isfinite(p_.vx[i]) &&
@@ -293,6 +295,9 @@ void System::setup(bool compute_forces_now) {
   for (double r : p_.radius) rmax = std::max(rmax, r);
   const double skin = cfg_.skin > 0 ? cfg_.skin : 0.5 * rmax;
   nl_->configure(box_.x0, box_.length, box_.periodic_x, box_.y_lo, box_.y_hi, skin);
+  radius_over_inertia_.resize(p_.size());
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    radius_over_inertia_[i] = p_.frozen[i] ? 0.0 : p_.radius[i] / p_.inertia[i];
   arc_const_.assign(3 * walls_.size(), 0.0);
   for (std::size_t e = 0; e < walls_.size(); ++e) {
     const WallElement& w = walls_.elements[e];
@@ -372,18 +377,22 @@ void System::update_pair_coefficients(const ContactStep& cs) {
   const double* rad = p_.radius.data();
   const double* m = p_.mass.data();
   const double* inert = p_.inertia.data();
+  const std::uint8_t* frz = p_.frozen.data();
   for (std::size_t k = 0; k < np; ++k) {
     const std::size_t i = static_cast<std::size_t>(P.i[k]), j = static_cast<std::size_t>(P.j[k]);
     PairCoefficients& c = pair_coef_[k];
     const double radsum = rad[i] + rad[j];
     c.r_eff = rad[i] * rad[j] / radsum;
-    c.m_eff = m[i] * m[j] / (m[i] + m[j]);
-    c.inv_mass_n = 1.0 / m[i] + 1.0 / m[j];
+    // pair_granular's freeze rule: against a frozen disk m_eff is the mobile disk's mass.
+    const bool fi = frz[i] != 0, fj = frz[j] != 0;
+    c.m_eff = fi ? m[j] : fj ? m[i] : m[i] * m[j] / (m[i] + m[j]);
+    c.inv_mass_n = (fi ? 0.0 : 1.0 / m[i]) + (fj ? 0.0 : 1.0 / m[j]);
     c.cap_n = c.inv_mass_n > 0 ? detail::stable_cap(c.inv_mass_n, cs)
                                : std::numeric_limits<double>::infinity();
     c.material = type_material_[static_cast<std::size_t>(p_.type[i] * ntypes_ + p_.type[j])];
     const PairMaterial& mat = materials_[static_cast<std::size_t>(c.material)];
-    const double inv_mass_r = c.r_eff * c.r_eff * (1.0 / inert[i] + 1.0 / inert[j]);
+    const double inv_mass_r =
+        c.r_eff * c.r_eff * ((fi ? 0.0 : 1.0 / inert[i]) + (fj ? 0.0 : 1.0 / inert[j]));
     c.gamma_r = mat.has_rolling() ? detail::stable_eta(mat.gamma_r, inv_mass_r, cs) : 0.0;
   }
   coef_builds_ = nl_->builds;
@@ -410,6 +419,8 @@ void System::compute_forces(bool update_history, bool kick) {
   const double* rad = p_.radius.data();
   const double* m = p_.mass.data();
   const double* inert = p_.inertia.data();
+  const double* arm_ii = radius_over_inertia_.data();
+  const std::uint8_t* frz = p_.frozen.data();
   const PairMaterial* mats = materials_.data();
   const NeighborList& nl = *nl_;
 
@@ -483,8 +494,8 @@ void System::compute_forces(bool update_history, bool kick) {
       const double eta_n_exact = mat.eta_n0 * (d.a * c.m_eff);
       if (stable) {
         d.eta_n = detail::apply_cap(eta_n_exact, c.cap_n);
-        const double inv_mass_t = c.inv_mass_n + rad[i] * (rad[i] - 0.5 * g.delta) / inert[i] +
-                                  rad[j] * (rad[j] - 0.5 * g.delta) / inert[j];
+        const double inv_mass_t = c.inv_mass_n + (rad[i] - 0.5 * g.delta) * arm_ii[i] +
+                                  (rad[j] - 0.5 * g.delta) * arm_ii[j];
         d.eta_t = detail::stable_eta(mat.x_gammat * eta_n_exact, inv_mass_t, cs);
       } else {
         d.eta_n = eta_n_exact;
@@ -585,8 +596,9 @@ void System::compute_forces(bool update_history, bool kick) {
         sfy += W.fy[k];
         st += W.t[k];
       }
-      fx[q] = sfx + m[q] * gx;
-      fy[q] = sfy + m[q] * gy;
+      // A frozen disk's force is the contact load it carries (no gravity: it is held).
+      fx[q] = frz[q] ? sfx : sfx + m[q] * gx;
+      fy[q] = frz[q] ? sfy : sfy + m[q] * gy;
       tq[q] = st;
     }
     if (kick) final_integrate(p_, dt, inertia_c, share.first, share.second);

@@ -172,6 +172,9 @@ class System {
   std::vector<double> body_cos_, body_sin_;
   std::vector<double> arc_const_;  // per element: cos, sin of the mid angle, cos(half opening)
   std::vector<PairCoefficients> pair_coef_;
+  // Per particle R/I (0 for frozen disks): the tangential inverse mass of a pair is
+  // inv_mass_n + (R_i - delta/2) R_i/I_i + (R_j - delta/2) R_j/I_j without a division.
+  std::vector<double> radius_over_inertia_;
   std::int64_t coef_builds_ = -1;  // neighbour build and dt the coefficients were made for
   double coef_dt_ = 0;
   double max_overlap_ratio_ = 0;
