@@ -1,4 +1,5 @@
-// gs-pack: the initial bed — N disks placed at random without overlap above a flat floor.
+// gs-pack: the initial bed — N disks placed at random without overlap above a floor (flat wall
+// or a row of frozen grains).
 #include <cstdio>
 
 #include "cli/tool.hpp"
@@ -23,8 +24,9 @@ void add_material(CLI::App& app, const std::string& prefix, gs::dem::PairMateria
 int main(int argc, char** argv) {
   gs::cli::Tool tool("gs-pack",
                      "Packs the substrate: N disks of the chosen size distribution placed at random "
-                     "without overlap in x in [0, L) (periodic) and y in [0, fill-fraction L] above a "
-                     "flat floor (line wall at y = 0). Writes a granseis.state at rest.");
+                     "without overlap in x in [0, L) (periodic), fill-fraction L high, above the floor: "
+                     "flat (line wall at y = 0) or frozen-grains (a row of frozen grains of the same "
+                     "size distribution, over the wall). Writes a granseis.state at rest.");
   std::string out, dist = "bi", damping = "stable", inertia = "sphere";
   gs::scene::BedSpec spec;
   auto& app = tool.app();
@@ -42,7 +44,7 @@ int main(int argc, char** argv) {
   app.add_option("--length", spec.length, "box length L [m]")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--fill-fraction", spec.fill_fraction, "fill height / L")->check(gs::cli::finite_range(1e-3, 100))->capture_default_str();
   app.add_option("--gravity", spec.gravity, "|g| [m/s^2], along -y")->check(gs::cli::positive())->capture_default_str();
-  app.add_option("--floor", spec.floor, "floor kind: flat (line wall, substrate material)")->check(CLI::IsMember({"flat"}))->capture_default_str();
+  app.add_option("--floor", spec.floor, "floor: flat (line wall at y = 0) | frozen-grains (rough: one row of frozen grains of the bed's size distribution above the wall)")->check(CLI::IsMember({"flat", "frozen-grains"}))->capture_default_str();
   app.add_option("--damping", damping, "contact-law damping mode: stable | exact")->check(CLI::IsMember({"stable", "exact"}))->capture_default_str();
   app.add_option("--stable-safety", spec.stable_safety, "stable mode's safety factor")->check(gs::cli::finite_range(1, 1e6))->capture_default_str();
   app.add_option("--inertia", inertia, "grain inertia: sphere (0.4 m R^2, LAMMPS) | disc")->check(CLI::IsMember({"sphere", "disc"}))->capture_default_str();
@@ -58,8 +60,10 @@ int main(int argc, char** argv) {
     const auto scene = gs::scene::make_bed(spec);
     gs::scene::save_state(out, scene, tool.provenance());
     char line[160];
-    std::snprintf(line, sizeof line, "%zu grains (%s) in %.3g x %.3g m -> %s", spec.n, dist.c_str(),
-                  spec.length, spec.fill_fraction * spec.length, out.c_str());
+    const std::size_t frozen = gs::scene::frozen_count(scene.system.particles());
+    std::snprintf(line, sizeof line, "%zu grains (%s) in %.3g x %.3g m on a %s floor%s -> %s", spec.n,
+                  dist.c_str(), spec.length, spec.fill_fraction * spec.length, spec.floor.c_str(),
+                  frozen ? (" of " + std::to_string(frozen) + " frozen grains").c_str() : "", out.c_str());
     tool.note(line);
     for (const auto& l : scene.info.timescales.describe()) tool.note("estimate: " + l);
   });

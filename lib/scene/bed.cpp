@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "core/error.hpp"
+#include "core/random.hpp"
 #include "scene/pack.hpp"
 
 namespace gs::scene {
@@ -16,8 +18,8 @@ void BedSpec::validate() const {
   if (!positive(length)) throw UsageError("bed: length must be finite and > 0");
   if (!positive(fill_fraction)) throw UsageError("bed: fill_fraction must be finite and > 0");
   if (!(std::isfinite(gravity) && gravity > 0)) throw UsageError("bed: gravity must be finite and > 0 (the bed is poured)");
-  if (floor != "flat")
-    throw UsageError("bed: floor '" + floor + "' is not available (flat only; see docs/scene.md)");
+  if (floor != "flat" && floor != "frozen-grains")
+    throw UsageError("bed: floor '" + floor + "' is not available (flat | frozen-grains; see docs/scene.md)");
   if (!(dt_factor > 0 && dt_factor <= 0.5)) throw UsageError("bed: dt_factor must be in (0, 0.5]");
   substrate.validate("substrate material");
   slider.validate("slider material");
@@ -32,12 +34,49 @@ dem::System make_system(const dem::Box& box, const dem::SystemConfig& cfg,
   return sys;
 }
 
+std::vector<double> floor_radii(const SizeDistribution& d, double length) {
+  const std::size_t species_n = species(d, 1000).size();  // validates d
+  const auto diameters = [&](std::size_t m) {
+    double sum = 0;
+    for (double r : radii(d, m)) sum += 2 * r;
+    return sum;
+  };
+  const std::size_t m_min = std::max<std::size_t>(2, species_n);
+  if (!(diameters(m_min) <= length)) {
+    std::ostringstream m;
+    m << "bed: floor 'frozen-grains': the box length " << length << " m is too short for a row of "
+      << m_min << " floor grains (one per species, at least 2)";
+    throw UsageError(m.str());
+  }
+  // Sum of diameters grows with m (every species count is non-decreasing in m): guess from
+  // the mean diameter, then step to the largest m that fits.
+  const double mean_d = diameters(1000) / 1000.0;
+  std::size_t m = std::max(m_min, static_cast<std::size_t>(length / mean_d));
+  while (m > m_min && diameters(m) > length) --m;
+  while (diameters(m + 1) <= length) ++m;
+  return radii(d, m);
+}
+
+std::size_t frozen_count(const dem::Particles& p) {
+  return static_cast<std::size_t>(std::count_if(p.frozen.begin(), p.frozen.end(), [](std::uint8_t f) { return f != 0; }));
+}
+
+std::size_t mobile_count(const dem::Particles& p) { return p.size() - frozen_count(p); }
+
 Scene make_bed(const BedSpec& spec) {
   spec.validate();
   const auto r = radii(spec.sizes, spec.n);
+  const bool rough = spec.floor == "frozen-grains";
+  Row row;
+  if (rough) {
+    const auto fr = floor_radii(spec.sizes, spec.length);
+    const double fr_max = *std::max_element(fr.begin(), fr.end());
+    row = pack_row(fr, 0.0, spec.length, fr_max, derive_seed(spec.seed, 1));
+  }
   PackRegion region;
   region.length = spec.length;
-  region.y_top = spec.fill_fraction * spec.length;
+  region.y_floor = rough ? 2 * row.y : 0.0;  // the frozen row's top
+  region.y_top = region.y_floor + spec.fill_fraction * spec.length;
   const Packing p = pack_disks(r, region, spec.seed, spec.pack_attempts);
   const double r_max = *std::max_element(r.begin(), r.end());
   const double r_min = *std::min_element(r.begin(), r.end());
@@ -71,6 +110,11 @@ Scene make_bed(const BedSpec& spec) {
   Scene s{make_system(box, cfg, spec.substrate, spec.slider), SceneInfo{}};
   for (std::size_t i = 0; i < p.x.size(); ++i)
     s.system.add_particle(p.x[i], p.y[i], p.radius[i], spec.density, kGrainType);
+  for (std::size_t k = 0; k < row.x.size(); ++k) {
+    const std::size_t i = s.system.add_particle(row.x[k], row.y, row.radius[k], spec.density, kGrainType);
+    s.system.particles().frozen[i] = 1;
+  }
+  // Wall 0: the floor (flat), or the safety net below the frozen row (frozen-grains).
   s.system.walls().add_line(0.0, 0.0, 0.0, 1.0, kSubstrateMaterial);
   s.info.stage = "packed";
   s.info.seed = spec.seed;

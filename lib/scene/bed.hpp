@@ -1,16 +1,26 @@
 // gs-pack's library entry point: a bed of grains at rest above a floor, ready to be poured.
 //
 // N radii from the size distribution, placed by pack_disks() in x in [0, L) (periodic) and
-// y in [0, fill_fraction · L] (paper: 0.3 L). The floor is a flat static line wall at y = 0
-// with the substrate/substrate material — LAMMPS `fix wall/gran` analogue: R_eff = R_i,
-// m_eff = m_i, and with the table's mu_t = 10 and rolling resistance the first layer cannot
-// slide on it, so it acts as a rough floor for the bed above. (A floor of frozen grains is
-// not offered: the DEM has no frozen particles, and static vertex walls are not equivalent,
-// their contacts having R_eff = R_i instead of R_i R_j/(R_i + R_j).)
+// y in [y_f, y_f + fill_fraction · L] above the floor's top y_f (paper: filled to 0.3 L). Two
+// floors (BedSpec::floor; docs/scene.md, "Floor"):
+//   flat           (default) y_f = 0: a flat static line wall at y = 0 with the
+//                  substrate/substrate material — LAMMPS `fix wall/gran` analogue: R_eff = R_i,
+//                  m_eff = m_i; with the table's mu_t = 10 and rolling resistance the first
+//                  layer hardly slides on it.
+//   frozen-grains  a rough floor: one row of frozen grains (dem::Particles::frozen, LAMMPS
+//                  `fix freeze`) drawn from the bed's size distribution (floor_radii, seeded
+//                  shuffle: pack_row with derive_seed(seed, 1)), touching each other across
+//                  the periodic box, centres at y = R_max of the row (every one wholly above
+//                  y = 0, the largest touching it), so y_f = 2 R_max; contacts with them are
+//                  grain-grain contacts (R_eff = R_i R_j/(R_i + R_j), m_eff = the mobile mass).
+//                  The flat wall at y = 0 is kept below as a safety net and keeps the scene's
+//                  conventions (wall 0 is the floor; the floor load is the frozen grains' load
+//                  plus the wall's, loads.hpp). The N bed grains come first (indices 0..N-1),
+//                  the m frozen grains after them; N counts the bed only.
 //
-// The box is x in [0, L), y in [-R_max, 1.5 x fill top]: a grain whose centre goes below the
-// floor by more than R_max, or far above the fill region, has escaped (gs::NumericalError from
-// the DEM). The slider is a rigid body, which the box does not bound.
+// The box is x in [0, L), y in [-R_max, 1.5 x fill height above y_f]: a grain whose centre
+// goes below the floor line by more than R_max, or far above the fill region, has escaped
+// (gs::NumericalError from the DEM). The slider is a rigid body, which the box does not bound.
 // dt comes from the hydrostatic estimate (timescales.hpp) until gs-relax measures contacts.
 #pragma once
 
@@ -29,7 +39,7 @@ struct BedSpec {
   double length = 1.5;          // L [m]
   double fill_fraction = 0.3;   // fill height / L
   double gravity = 10.0;        // |g| [m/s^2], pointing -y
-  std::string floor = "flat";
+  std::string floor = "flat";   // flat | frozen-grains (see above)
   dem::PairMaterial substrate = dem::PairMaterial::paper_substrate();
   dem::PairMaterial slider = dem::PairMaterial::paper_slider();
   dem::DampingMode damping = dem::DampingMode::stable;
@@ -45,6 +55,16 @@ struct BedSpec {
 };
 
 Scene make_bed(const BedSpec& spec);
+
+// The rough floor's radii: the largest m whose radii(d, m) (exact species counts) have a sum
+// of diameters <= length, so that the row closes across the periodic box with a gap between
+// neighbours of (length - sum) / m < 2 R_max / m. UsageError if fewer than 2 (or fewer than
+// one per species) fit.
+std::vector<double> floor_radii(const SizeDistribution& d, double length);
+
+// Number of frozen disks (the rough floor's grains) and of mobile ones.
+std::size_t frozen_count(const dem::Particles& p);
+std::size_t mobile_count(const dem::Particles& p);
 
 // An empty System configured like every scene's (box, gravity, law, materials, pair table).
 dem::System make_system(const dem::Box& box, const dem::SystemConfig& cfg,

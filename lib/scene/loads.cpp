@@ -21,6 +21,14 @@ double floor_load(const dem::System& sys) {
     const double kn = sys.materials()[static_cast<std::size_t>(e.material)].k_n;
     load += kn * delta * std::sqrt(p.radius[i] * delta) * std::fabs(e.y1);
   }
+  return load + frozen_load(sys);
+}
+
+double frozen_load(const dem::System& sys) {
+  const auto& p = sys.particles();
+  double load = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.frozen[i]) load -= p.fy[i];
   return load;
 }
 
@@ -28,7 +36,8 @@ double bed_weight(const dem::System& sys) {
   const auto& p = sys.particles();
   const double g = std::hypot(sys.config().gravity_x, sys.config().gravity_y);
   double w = 0;
-  for (double m : p.mass) w += m * g;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.frozen[i]) w += p.mass[i] * g;
   return w;
 }
 

@@ -113,4 +113,33 @@ Packing pack_disks(std::vector<double> radii, const PackRegion& region, std::uin
   return p;
 }
 
+Row pack_row(std::vector<double> radii, double x0, double length, double y, std::uint64_t seed) {
+  if (!(std::isfinite(length) && length > 0)) throw UsageError("pack: row length must be finite and > 0");
+  if (radii.size() < 2) throw UsageError("pack: a periodic row needs at least 2 disks");
+  double diameters = 0;
+  for (double r : radii) {
+    if (!(std::isfinite(r) && r > 0)) throw UsageError("pack: radii must be finite and > 0");
+    diameters += 2 * r;
+  }
+  if (diameters > length) {
+    std::ostringstream m;
+    m << "pack: a row of " << radii.size() << " disks (sum of diameters " << diameters
+      << " m) does not fit in the periodic length " << length << " m";
+    throw UsageError(m.str());
+  }
+  Rng rng(seed);
+  rng.shuffle(radii);
+  Row row;
+  row.y = y;
+  row.gap = (length - diameters) / static_cast<double>(radii.size());
+  row.radius = radii;
+  row.x.reserve(radii.size());
+  double x = x0 + radii[0];
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    if (k > 0) x += radii[k - 1] + radii[k] + row.gap;
+    row.x.push_back(x < x0 + length ? x : x - length);  // rounding at the seam
+  }
+  return row;
+}
+
 }  // namespace gs::scene

@@ -31,4 +31,17 @@ struct Packing {
 Packing pack_disks(std::vector<double> radii, const PackRegion& region, std::uint64_t seed,
                    int attempts = 10000);
 
+// One row of disks along a periodic line (the rough floor's frozen grains): the radii in a
+// seeded shuffled order, centres at height y, each touching the next, x_{k+1} = x_k + R_k +
+// R_{k+1} + gap, where the leftover length L - sum(2 R_k) is shared equally between the m
+// neighbour pairs (the last pair across the seam), so the row closes on itself. The leftover
+// must be >= 0 (UsageError otherwise); with the radii gs-pack chooses (bed.hpp: floor_radii) it
+// is < 2 R_max, i.e. gap < 2 R_max / m. x_0 = x0 + R_0 (every centre in [x0, x0 + L)).
+struct Row {
+  std::vector<double> x, radius;  // [m], along +x
+  double y = 0;                   // centres' height [m]
+  double gap = 0;                 // surface gap between neighbours [m], >= 0
+};
+Row pack_row(std::vector<double> radii, double x0, double length, double y, std::uint64_t seed);
+
 }  // namespace gs::scene

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
+#include "scene/bed.hpp"
 
 namespace gs::scene {
 
@@ -46,7 +47,7 @@ class Relaxer {
   double phase(const char* name, bool drag, bool watch_slider, Done done) {
     dem::System& sys = s_.system;
     const double t_begin = sys.time();
-    const double n = static_cast<double>(sys.particles().size());
+    const double n = static_cast<double>(mobile_count(sys.particles()));  // frozen: KE 0
     int quiet = 0;
     while (quiet < o_.quiet_checks) {
       if (interrupt_requested()) throw Error(Exit::interrupted, "relax: interrupted during the " + std::string(name) + " phase (no output written)");
@@ -113,7 +114,7 @@ RelaxReport relax(Scene& s, const RelaxOptions& opt, const RelaxProgress& progre
   opt.validate();
   if (s.info.has_slider) throw InputError("relax: the input already has a slider (relax a packed bed)");
   dem::System& sys = s.system;
-  if (sys.particles().size() == 0) throw InputError("relax: the input bed has no grains");
+  if (mobile_count(sys.particles()) == 0) throw InputError("relax: the input bed has no grains");
   if (!(std::hypot(sys.config().gravity_x, sys.config().gravity_y) > 0))
     throw InputError("relax: the input bed has no gravity to pour it (gs-pack --gravity)");
   if (opt.with_slider && !(opt.slider.length < sys.box().length))
@@ -128,7 +129,8 @@ RelaxReport relax(Scene& s, const RelaxOptions& opt, const RelaxProgress& progre
   if (opt.with_slider) {
     const auto& p = sys.particles();
     double top = -1e300;
-    for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.y[i] + p.radius[i]);
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!p.frozen[i]) top = std::max(top, p.y[i] + p.radius[i]);
     rep.bed_top = top;
     const SliderGeometry& g = opt.slider;
     const double yc = top + opt.drop_gap + 0.5 * g.height;
@@ -156,7 +158,7 @@ RelaxReport relax(Scene& s, const RelaxOptions& opt, const RelaxProgress& progre
   r.measure_and_set_dt();
   sys.setup();  // forces at the recorded dt (the stable damping caps depend on it)
   rep.steps = r.steps();
-  rep.ke_per_grain = sys.kinetic_energy() / static_cast<double>(sys.particles().size());
+  rep.ke_per_grain = sys.kinetic_energy() / static_cast<double>(mobile_count(sys.particles()));
   rep.contacts = r.contacts();
   s.info.stage = "relaxed";
   return rep;

@@ -13,6 +13,7 @@
 #include "io/output.hpp"
 #include "io/row_log.hpp"
 #include "io/schemas.hpp"
+#include "scene/bed.hpp"
 #include "scene/state_file.hpp"
 
 namespace gs::scene {
@@ -205,7 +206,9 @@ class Shear {
     f.set_attr("/series", "start_step", plan_.start_step, "1");
     f.set_attr("/series", "start_time", sp.t0, "s");
     f.set_attr("/series", "slider_mass", s_.info.slider.mass, "kg");
-    f.set_attr("/series", "grains", static_cast<std::int64_t>(s_.system.particles().size()), "1");
+    // Mobile grains (the bed); the rough floor's frozen grains are counted apart.
+    f.set_attr("/series", "grains", static_cast<std::int64_t>(mobile_count(s_.system.particles())), "1");
+    f.set_attr("/series", "frozen_grains", static_cast<std::int64_t>(frozen_count(s_.system.particles())), "1");
     io::write_provenance(f, prov_);
     s_.info.stage = "sheared";
     save_state(o_.state_out, s_, prov_);

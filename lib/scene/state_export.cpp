@@ -104,7 +104,7 @@ void pair_contacts(const dem::System& sys, Segments& out) {
     const double dy = p.y[j] - p.y[i];
     const double delta = p.radius[i] + p.radius[j] - std::hypot(dx, dy);
     const int m = sys.pair_material(p.type[i], p.type[j]);
-    if (delta <= 0 || m < 0) return;
+    if (delta <= 0 || m < 0 || (p.frozen[i] && p.frozen[j])) return;  // frozen pairs: never evaluated
     const double r_eff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
     out.add(p.x[i], p.y[i], p.x[i] + dx, p.y[i] + dy, hertz(sys.materials()[m], r_eff, delta));
   };
@@ -141,6 +141,7 @@ void wall_contacts(const dem::System& sys, Segments& out) {
   for (const auto& e : sys.walls().elements) {
     const Frame fr = body_frame(sys, e.body);
     for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.frozen[i]) continue;  // frozen-wall contacts are never evaluated
       double x = p.x[i];
       if (box.periodic_x) x = fr.x + (x - fr.x) - box.length * std::round((x - fr.x) / box.length);
       double u, v, nu = 0, nv = 0;
@@ -226,13 +227,14 @@ std::vector<io::TableBlock> state_tables(const Scene& s) {
                        std::to_string(sys.box().x0) + " length " + std::to_string(sys.box().length) + " m",
                    {{"x", "m", {}}, {"y", "m", {}}, {"radius", "m", p.radius}, {"type", "1", {}},
                     {"speed", "m/s", {}}, {"vx", "m/s", p.vx}, {"vy", "m/s", p.vy},
-                    {"omega", "rad/s", p.omega}, {"id", "1", {}}}};
+                    {"omega", "rad/s", p.omega}, {"id", "1", {}}, {"frozen", "1", {}}}};
   for (std::size_t i = 0; i < p.size(); ++i) {
     disks.columns[0].values.push_back(p.x[i]);
     disks.columns[1].values.push_back(p.y[i]);
     disks.columns[3].values.push_back(cls[i]);
     disks.columns[4].values.push_back(std::hypot(p.vx[i], p.vy[i]));
     disks.columns[8].values.push_back(static_cast<double>(p.id[i]));
+    disks.columns[9].values.push_back(p.frozen[i]);
   }
   Segments contacts;
   pair_contacts(sys, contacts);
@@ -261,14 +263,14 @@ void write_xyz(const std::string& path, const Scene& s) {
   out << p.size() << "\n";
   std::snprintf(buf, sizeof buf,
                 "Lattice=\"%.17g 0 0 0 %.17g 0 0 0 1\" Origin=\"%.17g %.17g -0.5\" "
-                "Properties=id:I:1:type:I:1:pos:R:3:radius:R:1:velo:R:3:omegaz:R:1 "
+                "Properties=id:I:1:type:I:1:pos:R:3:radius:R:1:velo:R:3:omegaz:R:1:frozen:I:1 "
                 "Time=%.17g pbc=\"%c F F\"\n",
                 box.length, box.y_hi - box.y_lo, box.x0, box.y_lo, sys.time(), box.periodic_x ? 'T' : 'F');
   out << buf;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%lld %d %.17g %.17g 0 %.17g %.17g %.17g 0 %.17g\n",
+    std::snprintf(buf, sizeof buf, "%lld %d %.17g %.17g 0 %.17g %.17g %.17g 0 %.17g %d\n",
                   static_cast<long long>(p.id[i]), cls[i], p.x[i], p.y[i], p.radius[i], p.vx[i],
-                  p.vy[i], p.omega[i]);
+                  p.vy[i], p.omega[i], static_cast<int>(p.frozen[i]));
     out << buf;
   }
   finish(out, partial, path);
@@ -285,11 +287,11 @@ void write_lammps_dump(const std::string& path, const Scene& s) {
   out << "ITEM: TIMESTEP\n" << sys.step_count() << "\nITEM: NUMBER OF ATOMS\n" << p.size() << "\n";
   std::snprintf(buf, sizeof buf, "ITEM: BOX BOUNDS %s ff pp\n%.17g %.17g\n%.17g %.17g\n-0.5 0.5\n",
                 box.periodic_x ? "pp" : "ff", box.x0, box.x0 + box.length, box.y_lo, box.y_hi);
-  out << buf << "ITEM: ATOMS id type x y z radius vx vy vz omegaz\n";
+  out << buf << "ITEM: ATOMS id type x y z radius vx vy vz omegaz frozen\n";
   for (std::size_t i = 0; i < p.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%lld %d %.17g %.17g 0 %.17g %.17g %.17g 0 %.17g\n",
+    std::snprintf(buf, sizeof buf, "%lld %d %.17g %.17g 0 %.17g %.17g %.17g 0 %.17g %d\n",
                   static_cast<long long>(p.id[i]) + 1, cls[i] + 1, p.x[i], p.y[i], p.radius[i],
-                  p.vx[i], p.vy[i], p.omega[i]);
+                  p.vx[i], p.vy[i], p.omega[i], static_cast<int>(p.frozen[i]));
     out << buf;
   }
   finish(out, partial, path);

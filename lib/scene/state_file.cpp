@@ -229,6 +229,7 @@ void write_state(File& f, const Scene& s) {
   f.create_group("/particles");
   f.write("/particles/id", p.id, "1");
   f.write("/particles/type", p.type, "1");
+  f.write("/particles/frozen", p.frozen, "1");  // since v2
   for (const auto& c : kParticleColumns) f.write(std::string("/particles/") + c.name, p.*c.member, c.unit);
 
   const auto& mats = sys.materials();
@@ -351,6 +352,19 @@ Scene read_state(const File& f, int threads, double max_overlap) {
   dem::Particles& p = sys.particles();
   for (std::size_t c = 0; c < cols.size(); ++c) p.*kParticleColumns[c].member = std::move(cols[c]);
   p.id = id;
+  // /particles/frozen: since granseis.state v2. A v1 file predates frozen disks: every disk
+  // is mobile. A v2 file must have it (0 or 1 per disk).
+  const std::int64_t version = f.attr_int("/", "schema_version");
+  if (version >= 2) {
+    if (!f.is_dataset("/particles/frozen"))
+      throw InputError(f.path() + ": /particles/frozen is missing (required in granseis.state v" +
+                       std::to_string(version) + ")");
+    p.frozen = f.read_uint8("/particles/frozen", n);
+    for (std::size_t i = 0; i < p.frozen.size(); ++i)
+      if (p.frozen[i] > 1)
+        throw InputError(f.path() + ": /particles/frozen[" + std::to_string(i) + "] is " +
+                         std::to_string(p.frozen[i]) + " (0 mobile or 1 frozen)");
+  }
 
   const long long nw = static_cast<long long>(f.shape("/walls/kind").at(0));
   const auto wk = f.read_int32("/walls/kind", nw);

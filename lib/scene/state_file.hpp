@@ -1,5 +1,6 @@
-// granseis.state v1: a Scene written to / read from HDF5 (schema documented in
-// docs/schemas.md, section "granseis.state").
+// granseis.state v2: a Scene written to / read from HDF5 (schema documented in
+// docs/schemas.md, section "granseis.state"). v2 added /particles/frozen (the rough floor's
+// frozen grains); a v1 file is read with every disk mobile.
 //
 // The file holds everything needed to continue a run exactly: every particle column
 // (including the forces of the last evaluation), the box, the materials and the type ->

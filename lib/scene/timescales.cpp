@@ -47,10 +47,13 @@ ContactStats measure_contacts(const dem::System& sys) {
       const int mi = sys.pair_material(p.type[i], p.type[j]);
       if (delta <= 0 || mi < 0) continue;
       const double r_eff = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
-      const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+      // Against a frozen disk (the rough floor) m_eff is the mobile mass, as in the DEM; such
+      // a contact is a floor contact. (Frozen-frozen pairs are never in the history.)
+      const bool fi = p.frozen[i] != 0, fj = p.frozen[j] != 0;
+      const double m_eff = fi ? p.mass[j] : fj ? p.mass[i] : p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
       s.push_back(contact_sample(r_eff, m_eff, delta, std::min(p.radius[i], p.radius[j]),
                                  mats[static_cast<std::size_t>(mi)]));
-      ++out.pairs;
+      ++(fi || fj ? out.floor : out.pairs);
     } else {
       const auto& e = el[static_cast<std::size_t>(c.b)];
       if (e.kind != dem::WallKind::line || e.body >= 0) {

@@ -15,7 +15,8 @@
 //
 // After settling, measure_contacts() evaluates every particle pair in touch and every disk in
 // touch with a static line wall (the floor) at the current positions, and reports the median
-// and the stiffest omega_n. Contacts with the slider's walls are counted but do not enter:
+// and the stiffest omega_n. A pair with a frozen disk (the rough floor's grains) counts as a
+// floor contact, with m_eff = the mobile disk's mass (the DEM's freeze rule). Contacts with the slider's walls are counted but do not enter:
 // they carry the slider's weight shared over its contacts (~1e-2 N each for the paper's slider)
 // while floor contacts carry the bed's column (~0.4 N for the paper's bed), and with the same
 // R_eff, m_eff convention the floor is the stiffer of the two.
@@ -36,7 +37,7 @@ namespace gs::scene {
 
 struct ContactStats {
   std::size_t pairs = 0;        // particle pairs in touch
-  std::size_t floor = 0;        // disk - static line wall contacts in touch
+  std::size_t floor = 0;        // disk - static line wall or disk - frozen disk contacts in touch
   std::size_t other_walls = 0;  // disk - other wall element contacts (slider), not measured
   double omega_median = 0;      // [rad/s]
   double omega_stiffest = 0;    // [rad/s]

@@ -44,7 +44,10 @@ TEST_F(SchemaVersions, EveryKindWrittenTodayIsReadBack) {
                         &gs::io::kShufflesSchema, &gs::io::kStatsSchema, &gs::io::kSpectrumSchema}) {
     const auto f = write(s->name + ".h5", *s);
     EXPECT_EQ(gs::io::require_schema(File::open(f, Mode::read), *s), s->version) << s->name;
-    EXPECT_EQ(s->version, 1) << s->name << ": a new version needs a reader test for version 1 here";
+    // A new version needs a reader test for the older ones: granseis.state v2 (added
+    // /particles/frozen) reads v1 in tests/scene/rough_floor_test.cpp
+    // (AVersionOneFileLoadsWithEveryGrainMobile).
+    EXPECT_EQ(s->version, s == &gs::io::kStateSchema ? 2 : 1) << s->name << ": a new version needs a reader test for the older ones";
   }
 }
 

@@ -95,7 +95,7 @@ TEST_F(ExportCli, StatePositionsRoundTripIntoXyzDumpAndTable) {
   all << dump.rdbuf();
   const std::string text = all.str();
   EXPECT_NE(text.find("ITEM: NUMBER OF ATOMS\n60\n"), std::string::npos);
-  const auto pos = text.find("ITEM: ATOMS id type x y z radius vx vy vz omegaz\n");
+  const auto pos = text.find("ITEM: ATOMS id type x y z radius vx vy vz omegaz frozen\n");
   ASSERT_NE(pos, std::string::npos);
   std::istringstream atoms(text.substr(pos));
   std::getline(atoms, header);
