@@ -120,11 +120,13 @@ inline void project_history(double& hx, double& hy, double nx, double ny, double
                             double crit) {
   const double hn = hx * nx + hy * ny;
   if (std::fabs(hn) * k > kFrameEpsilon * crit) {
-    const double mag = std::sqrt(hx * hx + hy * hy);
+    // One square root of the ratio instead of LAMMPS's |xi|/|P xi| (equal to an ulp): in a
+    // packed bed every contact's normal turns every step, so this runs for nearly all.
+    const double mag2 = hx * hx + hy * hy;
     hx -= hn * nx;
     hy -= hn * ny;
-    const double prj = std::sqrt(hx * hx + hy * hy);
-    const double scale = prj > 0 ? mag / prj : 0.0;
+    const double prj2 = hx * hx + hy * hy;
+    const double scale = prj2 > 0 ? std::sqrt(mag2 / prj2) : 0.0;
     hx *= scale;
     hy *= scale;
   }
@@ -141,7 +143,8 @@ inline double apply_cap(double eta, double cap) { return eta < cap ? eta : cap; 
 // and rolling (sds) sub-models: rotate the history onto the tangent, integrate it with the
 // relative velocity (v_x, v_y), F = -k xi - eta v, and if |F| > crit rescale F to crit and
 // reset xi to -(crit F/|F| + eta v)/k (F = 0 if xi is zero, LAMMPS's set-up rule). Returns
-// whether the cap acted. Operation order is LAMMPS's: the fixtures agree bit for bit.
+// whether the cap acted. Operation order is LAMMPS's except where a comment says otherwise
+// (the fixtures agree to 1e-12 or better).
 [[gnu::always_inline]] inline bool history_spring(double& hx, double& hy, double vx, double vy, double k,
                                                   double eta, double crit, double nx, double ny,
                                                   const ContactStep& s, double& fx, double& fy) {
@@ -152,14 +155,17 @@ inline double apply_cap(double eta, double cap) { return eta < cap ? eta : cap; 
   }
   fx = -k * hx - eta * vx;
   fy = -k * hy - eta * vy;
-  const double f = std::sqrt(fx * fx + fy * fy);
-  if (!(f > crit)) return false;
-  const double mag = std::sqrt(hx * hx + hy * hy);
-  if (mag != 0.0) {
-    hx = -1.0 / k * (crit * fx / f + eta * vx);
-    hy = -1.0 / k * (crit * fy / f + eta * vy);
-    fx *= crit / f;
-    fy *= crit / f;
+  // |F| > crit tested on the squares (crit >= 0): the square root only where the cap acts.
+  const double f2 = fx * fx + fy * fy;
+  if (!(f2 > crit * crit)) return false;
+  if (hx * hx + hy * hy != 0.0) {
+    // One division for the rescale (LAMMPS divides three times: crit F_x/|F|, crit F_y/|F|
+    // and 1/k; equal to an ulp).
+    const double scale = crit / std::sqrt(f2);
+    fx *= scale;
+    fy *= scale;
+    hx = -((fx + eta * vx) / k);
+    hy = -((fy + eta * vy) / k);
   } else {
     fx = fy = 0.0;
   }
