@@ -7,7 +7,9 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "../io/test_dir.hpp"
@@ -77,8 +79,6 @@ TEST(RoughFloor, TheRowClosesAcrossTheBoxBelowTheBed) {
   EXPECT_EQ(s.info.n, kMedium.grains);  // N counts the bed only
   EXPECT_EQ(s.info.floor, "frozen-grains");
   EXPECT_EQ(mobile_count(p), kMedium.grains);
-  // The bed comes first, the row after it.
-  for (std::size_t k = 0; k < m; ++k) EXPECT_EQ(fz[k], kMedium.grains + k);
   // Radii from the bed's distribution (bi: 2.5 and 2 mm, both present), centres at R_max.
   std::set<double> species;
   double r_max = 0, diameters = 0;
@@ -90,8 +90,10 @@ TEST(RoughFloor, TheRowClosesAcrossTheBoxBelowTheBed) {
   const double gap = (L - diameters) / static_cast<double>(m);
   EXPECT_GE(gap, 0.0);
   EXPECT_LT(gap, 2 * r_max / static_cast<double>(m));
+  std::vector<std::size_t> along(fz);  // by x (the grains may have been renumbered)
+  std::sort(along.begin(), along.end(), [&](std::size_t i, std::size_t j) { return p.x[i] < p.x[j]; });
   for (std::size_t k = 0; k < m; ++k) {
-    const std::size_t i = fz[k], j = fz[(k + 1) % m];
+    const std::size_t i = along[k], j = along[(k + 1) % m];
     double dx = p.x[j] - p.x[i];
     if (k + 1 == m) dx += L;
     EXPECT_NEAR(dx - p.radius[i] - p.radius[j], gap, 1e-12) << "pair " << k;
@@ -100,7 +102,11 @@ TEST(RoughFloor, TheRowClosesAcrossTheBoxBelowTheBed) {
   }
   EXPECT_EQ(floor_radii(rough_spec().sizes, L).size(), m);
   // Every bed grain lies wholly above the row's top.
-  for (std::size_t i = 0; i < kMedium.grains; ++i) EXPECT_GE(p.y[i] - p.radius[i], 2 * r_max) << "grain " << i;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p.frozen[i]) {
+      EXPECT_GE(p.y[i] - p.radius[i], 2 * r_max) << "grain " << i;
+    }
+  }
   // Wall 0 stays below as the safety net.
   ASSERT_GE(s.system.walls().size(), 1u);
   EXPECT_EQ(s.system.walls().elements[0].kind, dem::WallKind::line);
@@ -109,10 +115,17 @@ TEST(RoughFloor, TheRowClosesAcrossTheBoxBelowTheBed) {
   EXPECT_EQ(again.system.particles().x, p.x);
   EXPECT_EQ(again.system.particles().radius, p.radius);
   const Scene other = make_bed(rough_spec(2));
-  std::vector<double> a(p.radius.begin() + static_cast<long>(kMedium.grains), p.radius.end());
-  const auto& q = other.system.particles();
-  std::vector<double> b(q.radius.begin() + static_cast<long>(kMedium.grains), q.radius.end());
-  EXPECT_NE(a, b);
+  const auto row_radii = [](const dem::Particles& q) {  // the row's radii along x
+    std::vector<std::pair<double, double>> xr;
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (q.frozen[i]) xr.emplace_back(q.x[i], q.radius[i]);
+    std::sort(xr.begin(), xr.end());
+    std::vector<double> r;
+    for (const auto& v : xr) r.push_back(v.second);
+    return r;
+  };
+  EXPECT_NE(row_radii(p), row_radii(other.system.particles()));
+  EXPECT_EQ(row_radii(other.system.particles()).size(), m);
 }
 
 TEST(RoughFloor, UnknownFloorIsAUsageError) {
@@ -250,8 +263,15 @@ TEST(RoughFloor, APouredBedRestsOnTheFrozenRowWhichCarriesItsWeight) {
 class RoughFloorShear : public ScratchDir {};
 
 TEST_F(RoughFloorShear, NoFrozenGrainMovesThroughPackRelaxAndShear) {
-  const auto& packed = rough_packed().system.particles();
-  const auto fz = frozen_indices(packed);
+  // Frozen grains by id (the scene tools may renumber the grains; ids follow them).
+  const auto frozen_by_id = [](const dem::Particles& p) {
+    std::map<std::int64_t, std::array<double, 5>> out;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.frozen[i]) out[p.id[i]] = {p.x[i], p.y[i], p.vx[i], p.vy[i], p.omega[i]};
+    return out;
+  };
+  const auto packed = frozen_by_id(rough_packed().system.particles());
+  ASSERT_FALSE(packed.empty());
   Scene s = load_state(rough_relaxed(), 1);
   ShearOptions o;
   o.speed = 0.1;  // fast: the bed is stirred hard
@@ -266,24 +286,29 @@ TEST_F(RoughFloorShear, NoFrozenGrainMovesThroughPackRelaxAndShear) {
   const Scene relaxed = load_state(rough_relaxed());
   const Scene end = load_state(path("end.h5"));
   for (const Scene* x : {&relaxed, &end}) {
-    const auto& p = x->system.particles();
-    ASSERT_EQ(frozen_indices(p), fz);
-    for (std::size_t i : fz) {
-      EXPECT_EQ(p.x[i], packed.x[i]) << "frozen grain " << i;
-      EXPECT_EQ(p.y[i], packed.y[i]) << "frozen grain " << i;
-      EXPECT_EQ(p.vx[i], 0.0);
-      EXPECT_EQ(p.vy[i], 0.0);
-      EXPECT_EQ(p.omega[i], 0.0);
+    const auto now = frozen_by_id(x->system.particles());
+    ASSERT_EQ(now.size(), packed.size());
+    for (const auto& [id, v] : packed) {
+      ASSERT_EQ(now.count(id), 1u) << "frozen grain id " << id;
+      const auto& w = now.at(id);
+      EXPECT_EQ(w[0], v[0]) << "x of frozen grain id " << id;  // bit-exact
+      EXPECT_EQ(w[1], v[1]) << "y of frozen grain id " << id;
+      EXPECT_EQ(w[2], 0.0);
+      EXPECT_EQ(w[3], 0.0);
+      EXPECT_EQ(w[4], 0.0);
     }
   }
   // The bed did move, and the series counts the bed's grains, the row apart.
   double moved = 0;
-  for (std::size_t i = 0; i < kMedium.grains; ++i)
-    moved = std::max(moved, std::fabs(min_image(end.system.particles().x[i] - relaxed.system.particles().x[i], kMedium.length)));
+  const auto& pe = end.system.particles();
+  const auto& pr = relaxed.system.particles();
+  ASSERT_EQ(pe.id, pr.id);  // gs-shear does not renumber
+  for (std::size_t i = 0; i < pe.size(); ++i)
+    moved = std::max(moved, std::fabs(min_image(pe.x[i] - pr.x[i], kMedium.length)));
   EXPECT_GT(moved, 1e-4);
   const auto f = io::File::open(path("s.h5"), io::Mode::read);
   EXPECT_EQ(f.attr_int("/series", "grains"), static_cast<std::int64_t>(kMedium.grains));
-  EXPECT_EQ(f.attr_int("/series", "frozen_grains"), static_cast<std::int64_t>(fz.size()));
+  EXPECT_EQ(f.attr_int("/series", "frozen_grains"), static_cast<std::int64_t>(packed.size()));
 }
 
 // Mean horizontal displacement of the bed's bottom layer (the grains touching the floor at

@@ -79,9 +79,10 @@ TEST_F(ExportCli, StatePositionsRoundTripIntoXyzDumpAndTable) {
   EXPECT_NE(header.find("pbc=\"T F F\""), std::string::npos);
   for (std::size_t i = 0; i < n; ++i) {
     long long id;
-    int type;
+    int type, frozen;
     double x, y, z, rad, vx, vy, vz, om;
-    ASSERT_TRUE(xyz >> id >> type >> x >> y >> z >> rad >> vx >> vy >> vz >> om);
+    ASSERT_TRUE(xyz >> id >> type >> x >> y >> z >> rad >> vx >> vy >> vz >> om >> frozen);
+    EXPECT_EQ(frozen, 0);  // flat floor: no frozen grains
     EXPECT_EQ(id, p.id[i]);
     EXPECT_EQ(x, p.x[i]);  // %.17g: bit-exact
     EXPECT_EQ(y, p.y[i]);
