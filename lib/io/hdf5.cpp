@@ -334,6 +334,25 @@ std::vector<std::int64_t> File::read_matrix_int64(const std::string& name, long 
   return v;
 }
 
+std::vector<double> File::read_matrix_row(const std::string& name, std::size_t row) const {
+  const auto dims = checked_dims(name, 2, -1);
+  if (row >= dims[0]) fail(name, "row " + std::to_string(row) + " of " + std::to_string(dims[0]) + " rows");
+  Handle d = open_dataset(name);
+  Handle type(H5Dget_type(d.get()));
+  if (H5Tget_class(type.get()) != H5T_FLOAT)
+    fail(name, std::string("expected ") + class_name(H5T_FLOAT) + " data, found " + class_name(H5Tget_class(type.get())));
+  std::vector<double> v(dims[1]);
+  if (v.empty()) return v;
+  Handle file_space(H5Dget_space(d.get()));
+  const hsize_t start[2] = {static_cast<hsize_t>(row), 0}, count[2] = {1, dims[1]};
+  Handle mem_space(H5Screate_simple(2, count, nullptr));
+  if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
+      H5Dread(d.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, v.data()) < 0) {
+    fail(name, "read of row " + std::to_string(row) + " failed (truncated or corrupt file?)");
+  }
+  return v;
+}
+
 std::string File::read_string(const std::string& name) const {
   Handle d = open_dataset(name);
   Handle ftype(H5Dget_type(d.get()));

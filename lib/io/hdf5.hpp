@@ -83,6 +83,8 @@ class File {
   std::vector<double> read_matrix(const std::string& name, long long cols, std::size_t* rows) const;
   std::vector<std::int64_t> read_matrix_int64(const std::string& name, long long cols,
                                               std::size_t* rows) const;
+  // Row `row` of a rank-2 float dataset (a hyperslab read: only that row is loaded).
+  std::vector<double> read_matrix_row(const std::string& name, std::size_t row) const;
   std::string read_string(const std::string& name) const;
   std::vector<std::size_t> shape(const std::string& name) const;
   std::string unit(const std::string& dataset) const;
