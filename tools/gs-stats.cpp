@@ -1,5 +1,6 @@
 // gs-stats: every statistic of the paper for a catalog and its shuffled null model.
 #include <fstream>
+#include <optional>
 
 #include "cli/tool.hpp"
 #include "core/error.hpp"
@@ -53,20 +54,23 @@ int main(int argc, char** argv) {
     prov.add_input(in);
     prov.set_seed(seed);
     const auto catalog = gs::seismic::load_catalog(in);
-    std::vector<gs::seismic::Catalog> shuffles;
+    // The ensemble is streamed from the file, one member at a time (memory independent of K).
+    std::optional<gs::seismic::ShufflesFile> file;
+    const std::vector<gs::seismic::Catalog> none;
+    const gs::seismic::EnsembleView no_shuffles(none);
     if (!shuffles_path.empty()) {
       prov.add_input(shuffles_path);
-      shuffles = gs::seismic::load_shuffles(shuffles_path);
-      for (const auto& s : shuffles) {
-        if (s.count() != catalog.count()) {
-          throw gs::InputError(shuffles_path + ": shuffles have " + std::to_string(s.count()) +
-                               " events, the catalog " + in + " has " + std::to_string(catalog.count()));
-        }
+      file.emplace(shuffles_path);
+      if (file->size() > 0 && file->events() != catalog.count()) {
+        throw gs::InputError(shuffles_path + ": shuffles have " + std::to_string(file->events()) +
+                             " events, the catalog " + in + " has " + std::to_string(catalog.count()));
       }
     }
     gs::seismic::StatsReport report;
     try {
-      report = gs::seismic::compute_stats(catalog, shuffles, o);
+      report = gs::seismic::compute_stats(catalog, file ? static_cast<const gs::seismic::Ensemble&>(*file) : no_shuffles, o);
+    } catch (const gs::seismic::ShufflesFileError&) {
+      throw;
     } catch (const gs::InputError& e) {
       throw gs::InputError(in + ": " + e.what());
     }

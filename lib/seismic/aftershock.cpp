@@ -4,30 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <utility>
 
 #include "core/error.hpp"
 
 namespace gs::seismic {
-namespace {
-
-LogBins bins_over(const std::vector<double>& v, std::size_t per_decade, const char* who) {
-  if (per_decade == 0) throw InputError(std::string(who) + ": bins per decade must be >= 1");
-  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
-  return covering_bins(*lo, *hi, per_decade);
-}
-
-double median_of(std::vector<double> v) {
-  if (v.empty()) return kNaN;
-  const std::size_t h = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + h, v.end());
-  const double upper = v[h];
-  if (v.size() % 2) return upper;
-  return (*std::max_element(v.begin(), v.begin() + h) + upper) / 2;
-}
-
-}  // namespace
 
 AftershockSequences find_aftershocks(const Catalog& catalog, double s_c) {
   return find_aftershocks(select_events(catalog, s_c));
@@ -38,6 +21,11 @@ AftershockSequences find_aftershocks(Selection events) {
   if (n < 2)
     throw InputError("find_aftershocks: " + std::to_string(n) +
                      " event(s) with S > S_c, need at least 2");
+  return find_sequences(std::move(events));
+}
+
+AftershockSequences find_sequences(Selection events) {
+  const std::size_t n = events.count();
   AftershockSequences s;
   s.closer.assign(n, AftershockSequences::npos);
   s.n_aftershocks.assign(n, 0);
@@ -87,104 +75,194 @@ std::vector<double> empirical_cdf_below(const std::vector<double>& sizes) {
   return f;
 }
 
-Productivity productivity(const AftershockSequences& seq, const ProductivityOptions& o) {
-  const std::vector<double>& size = seq.events.size;
-  const std::vector<double> F = empirical_cdf_below(size);
-  std::vector<double> x, y, pred;
-  for (std::size_t k = 0; k < seq.count(); ++k) {
-    if (seq.censored(k)) continue;
-    x.push_back(size[k]);
-    y.push_back(static_cast<double>(seq.n_aftershocks[k]));
-    pred.push_back(F[k] / (1.0 - F[k]));
+// --- productivity ------------------------------------------------------------------------
+
+ProductivityAccumulator::ProductivityAccumulator(const ProductivityOptions& o) : o_(o) {}
+
+void ProductivityAccumulator::add(const AftershockSequences& m) {
+  std::vector<double> v = m.events.size;
+  std::sort(v.begin(), v.end());
+  // Merge the member's sorted sizes into the distinct sizes with their multiplicities.
+  std::vector<double> sizes;
+  std::vector<std::size_t> mult;
+  sizes.reserve(sizes_.size() + v.size());
+  mult.reserve(sizes_.size() + v.size());
+  std::size_t i = 0, j = 0;
+  auto push = [&](double x, std::size_t c) {
+    if (!sizes.empty() && sizes.back() == x)
+      mult.back() += c;
+    else {
+      sizes.push_back(x);
+      mult.push_back(c);
+    }
+  };
+  while (i < sizes_.size() || j < v.size()) {
+    if (j == v.size() || (i < sizes_.size() && sizes_[i] <= v[j])) {
+      push(sizes_[i], multiplicity_[i]);
+      ++i;
+    } else {
+      push(v[j], 1);
+      ++j;
+    }
   }
-  if (x.size() < 2)
-    throw InputError("productivity: " + std::to_string(x.size()) +
+  sizes_ = std::move(sizes);
+  multiplicity_ = std::move(mult);
+  n_ += v.size();
+  for (std::size_t k = 0; k < m.count(); ++k)
+    if (!m.censored(k)) ++closed_;
+  censored_ += m.n_censored;
+}
+
+void ProductivityAccumulator::start() {
+  if (closed_ < 2)
+    throw InputError("productivity: " + std::to_string(closed_) +
                      " closed (non-censored) sequences, need at least 2");
-  const LogBins bins = bins_over(size, o.bins_per_decade, "productivity");
+  if (o_.bins_per_decade == 0) throw InputError("productivity: bins per decade must be >= 1");
+  bins_ = covering_bins(sizes_.front(), sizes_.back(), o_.bins_per_decade);
+  below_.resize(sizes_.size());
+  std::size_t c = 0;
+  for (std::size_t i = 0; i < sizes_.size(); ++i) {
+    below_[i] = c;
+    c += multiplicity_[i];
+  }
+  multiplicity_.clear();
+  multiplicity_.shrink_to_fit();
+  y_.emplace(*bins_);
+  pred_.emplace(*bins_);
+}
+
+void ProductivityAccumulator::add2(const AftershockSequences& m) {
+  const std::vector<double>& size = m.events.size;
+  const double n = static_cast<double>(n_);
+  for (std::size_t k = 0; k < m.count(); ++k) {
+    if (m.censored(k)) continue;
+    // F = #{pooled sizes < S} / n, as empirical_cdf_below over the pooled sizes.
+    const auto it = std::lower_bound(sizes_.begin(), sizes_.end(), size[k]);
+    const double F = static_cast<double>(below_[static_cast<std::size_t>(it - sizes_.begin())]) / n;
+    y_->add(size[k], static_cast<double>(m.n_aftershocks[k]));
+    pred_->add(size[k], F / (1.0 - F));
+  }
+}
+
+Productivity ProductivityAccumulator::finish() const {
   Productivity p;
-  p.mainshocks = x.size();
-  p.censored = seq.n_censored;
-  p.bins = bin_means(bins, x, y);
-  p.predicted = bin_means(bins, x, pred).y_mean;
+  p.mainshocks = closed_;
+  p.censored = censored_;
+  p.bins = y_->finish();
+  p.predicted = pred_->finish().y_mean;
   std::vector<double> fx, fy, fe;
-  for (std::size_t k : p.bins.nonempty(std::max<std::size_t>(2, o.min_count))) {
+  for (std::size_t k : p.bins.nonempty(std::max<std::size_t>(2, o_.min_count))) {
     fx.push_back(p.bins.center[k]);
     fy.push_back(p.bins.y_mean[k]);
     fe.push_back(p.bins.y_sem[k]);
   }
-  p.fit = fit_exponent(fx, fy, fe, o.fit_lo, o.fit_hi, "productivity (N_as ~ S_ms^alpha)");
+  p.fit = fit_exponent(fx, fy, fe, o_.fit_lo, o_.fit_hi, "productivity (N_as ~ S_ms^alpha)");
   p.alpha = {p.fit.slope, p.fit.slope_error};
-  if (std::isfinite(o.beta.value)) p.alpha_independent = {o.beta.value - 1.0, o.beta.error};
+  if (std::isfinite(o_.beta.value)) p.alpha_independent = {o_.beta.value - 1.0, o_.beta.error};
   return p;
 }
 
-OmoriRates omori_rates(const AftershockSequences& seq, const OmoriOptions& o) {
-  const std::vector<double>& size = seq.events.size;
-  const std::vector<double>& t = seq.events.onset;
-  std::vector<double> edges = o.class_edges;
-  if (edges.empty()) {
-    edges = bins_over(size, o.classes_per_decade, "omori_rates").edges();
+Productivity productivity(const AftershockSequences& seq, const ProductivityOptions& o) {
+  ProductivityAccumulator acc(o);
+  acc.add(seq);
+  acc.start();
+  acc.add2(seq);
+  return acc.finish();
+}
+
+// --- Omori-Utsu rates ---------------------------------------------------------------------
+
+OmoriAccumulator::OmoriAccumulator(const OmoriOptions& o) : o_(o) {
+  if (o.class_edges.empty()) {
+    if (o.classes_per_decade == 0) throw InputError("omori_rates: bins per decade must be >= 1");
   } else {
-    if (edges.size() < 2 || !std::is_sorted(edges.begin(), edges.end()) ||
-        std::adjacent_find(edges.begin(), edges.end()) != edges.end())
+    edges_ = o.class_edges;
+    if (edges_.size() < 2 || !std::is_sorted(edges_.begin(), edges_.end()) ||
+        std::adjacent_find(edges_.begin(), edges_.end()) != edges_.end())
       throw InputError("omori_rates: class_edges must be at least 2 strictly increasing values");
   }
   if (o.delay_bins_per_decade == 0)
     throw InputError("omori_rates: delay_bins_per_decade must be >= 1");
-  const std::size_t n_cls = edges.size() - 1;
-  auto class_of = [&](double s) -> std::size_t {
-    if (!(s >= edges.front()) || s > edges.back()) return AftershockSequences::npos;
-    if (s == edges.back()) return n_cls - 1;
-    return static_cast<std::size_t>(std::upper_bound(edges.begin(), edges.end(), s) -
-                                    edges.begin()) -
-           1;
-  };
-  // Pass 1: the range of positive delays, mainshocks and aftershock counts per class.
-  OmoriRates out;
-  out.classes.resize(n_cls);
-  double d_lo = kInf, d_hi = 0;
-  for (std::size_t k = 0; k < seq.count(); ++k) {
-    const std::size_t c = class_of(size[k]);
-    if (c == AftershockSequences::npos || seq.censored(k)) continue;
-    OmoriClass& cl = out.classes[c];
-    ++cl.mainshocks;
-    cl.aftershocks += seq.n_aftershocks[k];
-    for (std::size_t j = k + 1; j < seq.closer[k]; ++j) {
+}
+
+std::size_t OmoriAccumulator::class_of(double s) const {
+  const std::size_t n_cls = edges_.size() - 1;
+  if (!(s >= edges_.front()) || s > edges_.back()) return AftershockSequences::npos;
+  if (s == edges_.back()) return n_cls - 1;
+  return static_cast<std::size_t>(std::upper_bound(edges_.begin(), edges_.end(), s) -
+                                  edges_.begin()) -
+         1;
+}
+
+void OmoriAccumulator::add(const AftershockSequences& m) {
+  const std::vector<double>& size = m.events.size;
+  const std::vector<double>& t = m.events.onset;
+  n_ += m.count();
+  for (double s : size) {
+    s_lo_ = std::min(s_lo_, s);
+    s_hi_ = std::max(s_hi_, s);
+  }
+  // Default classes cover every selected size (covering_bins of their range).
+  const bool every = o_.class_edges.empty();
+  for (std::size_t k = 0; k < m.count(); ++k) {
+    if (m.censored(k) || (!every && class_of(size[k]) == AftershockSequences::npos)) continue;
+    for (std::size_t j = k + 1; j < m.closer[k]; ++j) {
       const double d = t[j] - t[k];
       if (d > 0) {
-        d_lo = std::min(d_lo, d);
-        d_hi = std::max(d_hi, d);
-      } else {
-        ++cl.zero_delays;
+        d_lo_ = std::min(d_lo_, d);
+        d_hi_ = std::max(d_hi_, d);
       }
     }
   }
-  if (o.delay_lo > 0 || o.delay_hi > 0) {
-    if (!(o.delay_lo > 0) || !(o.delay_hi > o.delay_lo))
+}
+
+void OmoriAccumulator::start() {
+  if (edges_.empty()) {
+    if (n_ == 0) throw InputError("omori_rates: no selected event");
+    edges_ = covering_bins(s_lo_, s_hi_, o_.classes_per_decade).edges();
+  }
+  double d_lo = d_lo_, d_hi = d_hi_;
+  if (o_.delay_lo > 0 || o_.delay_hi > 0) {
+    if (!(o_.delay_lo > 0) || !(o_.delay_hi > o_.delay_lo))
       throw InputError("omori_rates: need 0 < delay_lo < delay_hi when fixing the delay range");
-    d_lo = o.delay_lo;
-    d_hi = o.delay_hi;
+    d_lo = o_.delay_lo;
+    d_hi = o_.delay_hi;
   } else if (!(d_hi > 0)) {
     throw InputError("omori_rates: no aftershock with a positive delay in any class");
   }
-  const LogBins dbins = covering_bins(d_lo, d_hi, o.delay_bins_per_decade);
-  out.delay_edges = dbins.edges();
-  const std::size_t nb = dbins.size();
+  dbins_ = covering_bins(d_lo, d_hi, o_.delay_bins_per_decade);
+  out_.delay_edges = dbins_->edges();
+  const std::size_t n_cls = edges_.size() - 1;
+  out_.classes.assign(n_cls, OmoriClass{});
   for (std::size_t c = 0; c < n_cls; ++c) {
-    out.classes[c].s_lo = edges[c];
-    out.classes[c].s_hi = edges[c + 1];
-    out.classes[c].count.assign(nb, 0);
+    out_.classes[c].s_lo = edges_[c];
+    out_.classes[c].s_hi = edges_[c + 1];
+    out_.classes[c].count.assign(dbins_->size(), 0);
   }
-  // Pass 2: bin the delays.
-  for (std::size_t k = 0; k < seq.count(); ++k) {
+}
+
+void OmoriAccumulator::add2(const AftershockSequences& m) {
+  const std::vector<double>& size = m.events.size;
+  const std::vector<double>& t = m.events.onset;
+  for (std::size_t k = 0; k < m.count(); ++k) {
     const std::size_t c = class_of(size[k]);
-    if (c == AftershockSequences::npos || seq.censored(k)) continue;
-    std::vector<std::size_t>& cnt = out.classes[c].count;
-    for (std::size_t j = k + 1; j < seq.closer[k]; ++j) {
-      const std::size_t b = dbins.index(t[j] - t[k]);
-      if (b != LogBins::npos) ++cnt[b];
+    if (c == AftershockSequences::npos || m.censored(k)) continue;
+    OmoriClass& cl = out_.classes[c];
+    ++cl.mainshocks;
+    cl.aftershocks += m.n_aftershocks[k];
+    for (std::size_t j = k + 1; j < m.closer[k]; ++j) {
+      const double d = t[j] - t[k];
+      if (!(d > 0)) ++cl.zero_delays;
+      const std::size_t b = dbins_->index(d);
+      if (b != LogBins::npos) ++cl.count[b];
     }
   }
+}
+
+OmoriRates OmoriAccumulator::finish() const {
+  OmoriRates out = out_;
+  const LogBins& dbins = *dbins_;
+  const std::size_t nb = dbins.size();
   for (OmoriClass& cl : out.classes) {
     cl.center.resize(nb);
     cl.rate.assign(nb, kNaN);
@@ -204,101 +282,224 @@ OmoriRates omori_rates(const AftershockSequences& seq, const OmoriOptions& o) {
         cl.normalised[b] = cl.rate[b] / cl.mean_n_as;
         cl.normalised_error[b] = cl.rate_error[b] / cl.mean_n_as;
       }
-      if (cl.count[b] >= std::max<std::size_t>(1, o.min_count) && cl.center[b] >= o.fit_lo &&
-          cl.center[b] <= o.fit_hi) {
+      if (cl.count[b] >= std::max<std::size_t>(1, o_.min_count) && cl.center[b] >= o_.fit_lo &&
+          cl.center[b] <= o_.fit_hi) {
         fx.push_back(cl.center[b]);
         fy.push_back(cl.rate[b]);
         fe.push_back(cl.rate_error[b]);
       }
     }
-    cl.fit.lo = o.fit_lo;
-    cl.fit.hi = o.fit_hi;
+    cl.fit.lo = o_.fit_lo;
+    cl.fit.hi = o_.fit_hi;
     if (fx.size() < 2) continue;
-    cl.fit = fit_exponent(fx, fy, fe, o.fit_lo, o.fit_hi, "omori_rates (lambda ~ t^-p)");
+    cl.fit = fit_exponent(fx, fy, fe, o_.fit_lo, o_.fit_hi, "omori_rates (lambda ~ t^-p)");
     cl.p = {-cl.fit.slope, cl.fit.slope_error};
   }
   return out;
 }
 
-Bath bath_relation(const AftershockSequences& seq, const BathOptions& o) {
-  std::vector<double> s_ms, s_as;
-  for (std::size_t k = 0; k < seq.count(); ++k) {
-    if (seq.censored(k) || seq.n_aftershocks[k] == 0) continue;
-    s_ms.push_back(seq.events.size[k]);
-    s_as.push_back(seq.max_aftershock[k]);
-  }
-  if (s_ms.empty())
-    throw InputError("bath_relation: no closed sequence with at least one aftershock");
-  const LogBins bins = bins_over(s_ms, o.bins_per_decade, "bath_relation");
-  const std::size_t nb = bins.size();
-  std::vector<std::vector<std::size_t>> members(nb);
-  for (std::size_t i = 0; i < s_ms.size(); ++i) {
-    const std::size_t k = bins.index(s_ms[i]);  // covering_bins: never npos
-    if (k != LogBins::npos) members[k].push_back(i);
-  }
+OmoriRates omori_rates(const AftershockSequences& seq, const OmoriOptions& o) {
+  OmoriAccumulator acc(o);
+  acc.add(seq);
+  acc.start();
+  acc.add2(seq);
+  return acc.finish();
+}
 
-  const double beta = o.beta.value;
-  const bool predict = std::isfinite(beta) && beta > 1;
-  const bool finite_size = predict && std::isfinite(o.s_min) && o.s_min > 0;
+// --- exact order statistics ----------------------------------------------------------------
+
+namespace {
+std::uint64_t bits_of(double v) {
+  std::uint64_t u;
+  std::memcpy(&u, &v, sizeof u);
+  return u;
+}
+}  // namespace
+
+RankSelector::RankSelector(double lo, double hi, std::size_t buckets) {
+  // For non-negative doubles the IEEE bit pattern is ordered like the value.
+  base_ = bits_of(std::max(lo, 0.0));
+  const std::uint64_t top = bits_of(std::max(hi, lo));
+  const std::uint64_t range = top > base_ ? top - base_ : 0;
+  while ((range >> shift_) >= buckets) ++shift_;
+  count_.assign(static_cast<std::size_t>(range >> shift_) + 1, 0);
+}
+
+std::size_t RankSelector::key(double v) const {
+  const std::uint64_t b = v > 0 ? bits_of(v) : 0;  // clamping keeps the key monotone
+  if (b <= base_) return 0;
+  return std::min<std::size_t>(count_.size() - 1, static_cast<std::size_t>((b - base_) >> shift_));
+}
+
+void RankSelector::count(double v) {
+  ++count_[key(v)];
+  ++n_;
+}
+
+void RankSelector::want(std::size_t rank) {
+  std::size_t before = 0, k = 0;
+  while (before + count_[k] <= rank) before += count_[k++];
+  if (std::find(kept_bucket_.begin(), kept_bucket_.end(), k) != kept_bucket_.end()) return;
+  kept_bucket_.push_back(k);
+  kept_before_.push_back(before);
+  kept_.emplace_back();
+}
+
+void RankSelector::collect(double v) {
+  const std::size_t k = key(v);
+  for (std::size_t i = 0; i < kept_bucket_.size(); ++i)
+    if (kept_bucket_[i] == k) kept_[i].push_back(v);
+}
+
+double RankSelector::at(std::size_t rank) const {
+  for (std::size_t i = 0; i < kept_bucket_.size(); ++i) {
+    if (rank < kept_before_[i] || rank >= kept_before_[i] + kept_[i].size()) continue;
+    std::vector<double> v = kept_[i];
+    const auto nth = v.begin() + static_cast<long>(rank - kept_before_[i]);
+    std::nth_element(v.begin(), nth, v.end());
+    return *nth;
+  }
+  throw InputError("RankSelector: rank " + std::to_string(rank) + " was not asked for");
+}
+
+// --- Bath ---------------------------------------------------------------------------------
+
+BathAccumulator::BathAccumulator(const BathOptions& o) : o_(o) {}
+
+template <class F>
+void BathAccumulator::each_pair(const AftershockSequences& m, F&& f) const {
+  for (std::size_t k = 0; k < m.count(); ++k) {
+    if (m.censored(k) || m.n_aftershocks[k] == 0) continue;
+    f(m.events.size[k], m.max_aftershock[k]);
+  }
+}
+
+void BathAccumulator::add(const AftershockSequences& m) {
+  each_pair(m, [this](double s_ms, double s_as) {
+    lo_ = std::min(lo_, s_ms);
+    hi_ = std::max(hi_, s_ms);
+    as_lo_ = std::min(as_lo_, s_as);
+    ++pairs_;
+  });
+}
+
+void BathAccumulator::start() {
+  if (pairs_ == 0)
+    throw InputError("bath_relation: no closed sequence with at least one aftershock");
+  if (o_.bins_per_decade == 0) throw InputError("bath_relation: bins per decade must be >= 1");
+  bins_ = covering_bins(lo_, hi_, o_.bins_per_decade);
+  sums_.assign(bins_->size(), BinSums{});
+  // S_as^max <= S_ms, so every ratio lies in [1, max S_ms / min S_as] (division is monotone).
+  ratios_.assign(bins_->size(), RankSelector(1.0, hi_ / as_lo_));
+}
+
+void BathAccumulator::add2(const AftershockSequences& m) {
+  const double beta = o_.beta.value;
+  const bool finite_size = std::isfinite(beta) && beta > 1 && std::isfinite(o_.s_min) && o_.s_min > 0;
   const double lambda = beta - 1.0;
+  each_pair(m, [&](double s_ms, double s_as) {
+    const std::size_t k = bins_->index(s_ms);  // covering_bins: never npos
+    if (k == LogBins::npos) return;
+    BinSums& b = sums_[k];
+    const double r = s_ms / s_as, d = std::log(r);
+    ++b.count;
+    ratios_[k].count(r);
+    b.sum_d += d;
+    b.sum_d2 += d * d;
+    b.sum_r += r;
+    b.sum_r2 += r * r;
+    b.sum_ms += s_ms;
+    b.sum_as += s_as;
+    if (finite_size) {
+      const double L = std::max(0.0, std::log(s_ms / o_.s_min));
+      // D | S_ms ~ Exp(lambda) truncated to [0, L] (see aftershock.hpp).
+      const double mean_d = L > 0 ? 1.0 / lambda - L / std::expm1(lambda * L) : 0.0;
+      const double mean_e =
+          L > 0 ? lambda / (lambda + 1) * std::expm1(-(lambda + 1) * L) / std::expm1(-lambda * L)
+                : 1.0;
+      b.sum_ed += mean_d;
+      b.sum_ms_escaled += s_ms * mean_e;
+    }
+  });
+}
+
+void BathAccumulator::start3() {
+  for (std::size_t k = 0; k < sums_.size(); ++k) {
+    BinSums& b = sums_[k];
+    if (b.count == 0) continue;
+    b.rom = b.sum_ms / b.sum_as;
+    const std::size_t h = b.count / 2;
+    ratios_[k].want(h);
+    if (b.count % 2 == 0) ratios_[k].want(h - 1);
+  }
+}
+
+void BathAccumulator::add3(const AftershockSequences& m) {
+  each_pair(m, [&](double s_ms, double s_as) {
+    const std::size_t k = bins_->index(s_ms);
+    if (k == LogBins::npos) return;
+    BinSums& b = sums_[k];
+    b.rom_var += std::pow(s_ms - b.rom * s_as, 2);
+    ratios_[k].collect(s_ms / s_as);
+  });
+}
+
+Bath BathAccumulator::finish() const {
+  const double beta = o_.beta.value;
+  const bool predict = std::isfinite(beta) && beta > 1;
+  const bool finite_size = predict && std::isfinite(o_.s_min) && o_.s_min > 0;
+  const double lambda = beta - 1.0;
+  const LogBins& bins = *bins_;
   Bath b;
   b.edges = bins.edges();
   if (predict) {
     const double e = std::exp(1.0 / lambda);
-    b.predicted_asymptotic = {e, e / (lambda * lambda) * o.beta.error};
+    b.predicted_asymptotic = {e, e / (lambda * lambda) * o_.beta.error};
     b.predicted_median = std::pow(2.0, 1.0 / lambda);
     b.predicted_ratio_of_means_asymptotic = beta / lambda;
   }
-  for (std::size_t k = 0; k < nb; ++k) {
-    const std::vector<std::size_t>& mem = members[k];
-    const double c = static_cast<double>(mem.size());
+  for (std::size_t k = 0; k < bins.size(); ++k) {
+    const BinSums& s = sums_[k];
+    const double c = static_cast<double>(s.count);
     b.center.push_back(bins.center(k));
-    b.count.push_back(mem.size());
-    double sum_d = 0, sum_d2 = 0, sum_r = 0, sum_r2 = 0, sum_ms = 0, sum_as = 0;
-    double sum_ed = 0, sum_ms_escaled = 0;
-    std::vector<double> ratios;
-    for (std::size_t i : mem) {
-      const double r = s_ms[i] / s_as[i], d = std::log(r);
-      ratios.push_back(r);
-      sum_d += d;
-      sum_d2 += d * d;
-      sum_r += r;
-      sum_r2 += r * r;
-      sum_ms += s_ms[i];
-      sum_as += s_as[i];
-      if (finite_size) {
-        const double L = std::max(0.0, std::log(s_ms[i] / o.s_min));
-        // D | S_ms ~ Exp(lambda) truncated to [0, L] (see aftershock.hpp).
-        const double mean_d = L > 0 ? 1.0 / lambda - L / std::expm1(lambda * L) : 0.0;
-        const double mean_e =
-            L > 0 ? lambda / (lambda + 1) * std::expm1(-(lambda + 1) * L) / std::expm1(-lambda * L)
-                  : 1.0;
-        sum_ed += mean_d;
-        sum_ms_escaled += s_ms[i] * mean_e;
-      }
-    }
-    const bool any = !mem.empty(), two = mem.size() >= 2;
-    const double mean_d = any ? sum_d / c : kNaN;
+    b.count.push_back(s.count);
+    const bool any = s.count > 0, two = s.count >= 2;
+    const double mean_d = any ? s.sum_d / c : kNaN;
     const double sem_d =
-        two ? std::sqrt(std::max(0.0, (sum_d2 - sum_d * mean_d) / (c - 1)) / c) : kNaN;
-    const double mean_r = any ? sum_r / c : kNaN;
+        two ? std::sqrt(std::max(0.0, (s.sum_d2 - s.sum_d * mean_d) / (c - 1)) / c) : kNaN;
+    const double mean_r = any ? s.sum_r / c : kNaN;
     b.mean_log_ratio.push_back(mean_d);
     b.mean_log_ratio_error.push_back(sem_d);
     b.geometric_ratio.push_back(std::exp(mean_d));
     b.geometric_ratio_error.push_back(std::exp(mean_d) * sem_d);
-    b.median_ratio.push_back(median_of(ratios));
+    // median_of: the middle value, or the mean of the two middle values.
+    double median = kNaN;
+    if (any) {
+      const std::size_t h = s.count / 2;
+      const double upper = ratios_[k].at(h);
+      median = s.count % 2 ? upper : (ratios_[k].at(h - 1) + upper) / 2;
+    }
+    b.median_ratio.push_back(median);
     b.mean_ratio.push_back(mean_r);
     b.mean_ratio_error.push_back(
-        two ? std::sqrt(std::max(0.0, (sum_r2 - sum_r * mean_r) / (c - 1)) / c) : kNaN);
-    const double rom = any ? sum_ms / sum_as : kNaN;
+        two ? std::sqrt(std::max(0.0, (s.sum_r2 - s.sum_r * mean_r) / (c - 1)) / c) : kNaN);
+    const double rom = any ? s.sum_ms / s.sum_as : kNaN;
     b.ratio_of_means.push_back(rom);
-    double rom_var = 0;
-    for (std::size_t i : mem) rom_var += std::pow(s_ms[i] - rom * s_as[i], 2);
-    b.ratio_of_means_error.push_back(two ? std::sqrt(rom_var / (c - 1) / c) / (sum_as / c) : kNaN);
-    b.predicted_geometric.push_back(finite_size && any ? std::exp(sum_ed / c) : kNaN);
-    b.predicted_ratio_of_means.push_back(finite_size && any ? sum_ms / sum_ms_escaled : kNaN);
+    b.ratio_of_means_error.push_back(two ? std::sqrt(s.rom_var / (c - 1) / c) / (s.sum_as / c) : kNaN);
+    b.predicted_geometric.push_back(finite_size && any ? std::exp(s.sum_ed / c) : kNaN);
+    b.predicted_ratio_of_means.push_back(finite_size && any ? s.sum_ms / s.sum_ms_escaled : kNaN);
   }
   return b;
+}
+
+Bath bath_relation(const AftershockSequences& seq, const BathOptions& o) {
+  BathAccumulator acc(o);
+  acc.add(seq);
+  acc.start();
+  acc.add2(seq);
+  acc.start3();
+  acc.add3(seq);
+  return acc.finish();
 }
 
 }  // namespace gs::seismic

@@ -68,7 +68,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "seismic/binning.hpp"
@@ -95,6 +97,8 @@ struct AftershockSequences {
 
 AftershockSequences find_aftershocks(const Catalog& catalog, double s_c);
 AftershockSequences find_aftershocks(Selection events);
+// The same without the 2-event minimum (one member of a pooled ensemble may hold fewer).
+AftershockSequences find_sequences(Selection events);
 
 // t_j − t_k for the aftershocks j of mainshock k (empty when censored or N_as = 0).
 std::vector<double> aftershock_delays(const AftershockSequences& seq, std::size_t k);
@@ -169,5 +173,103 @@ struct Bath {
 };
 
 Bath bath_relation(const AftershockSequences& seq, const BathOptions& options = {});
+
+// ---------------------------------------------------------------------------------------
+// The same three statistics over a pooled ensemble, member by member, without holding the
+// pool: each accumulator is fed the sequences of every member, in member order, once per
+// pass (pass 1 to `add`, pass 2 to `add2`, pass 3 to `add3` where there is one); between
+// passes `start*` fixes what the next pass needs (bins, ranges, the CDF). The result equals,
+// bit for bit, the function above on the pooled sequences (the members' blocks one after
+// another, never connected: find_sequences of each member), because every sum runs over the
+// same values in the same order and every order statistic is found exactly. Memory: the
+// distinct sizes (productivity's CDF; for shuffles, one catalog's worth) and the bins.
+// productivity(), omori_rates() and bath_relation() run these with a single member.
+
+class ProductivityAccumulator {
+ public:
+  explicit ProductivityAccumulator(const ProductivityOptions& options);
+  void add(const AftershockSequences& member);   // pass 1: sizes (for F and the bins)
+  void start();                                  // throws as productivity() does
+  void add2(const AftershockSequences& member);  // pass 2: the bin means
+  Productivity finish() const;
+
+ private:
+  ProductivityOptions o_;
+  std::vector<double> sizes_;                // distinct selected sizes, ascending
+  std::vector<std::size_t> below_;           // below_[i] = pooled sizes < sizes_[i]
+  std::vector<std::size_t> multiplicity_;    // during pass 1
+  std::size_t n_ = 0, closed_ = 0, censored_ = 0;
+  std::optional<LogBins> bins_;
+  std::optional<BinMeansAccumulator> y_, pred_;
+};
+
+class OmoriAccumulator {
+ public:
+  explicit OmoriAccumulator(const OmoriOptions& options);
+  void add(const AftershockSequences& member);   // pass 1: size and delay ranges
+  void start();                                  // throws as omori_rates() does
+  void add2(const AftershockSequences& member);  // pass 2: counts
+  OmoriRates finish() const;
+
+ private:
+  std::size_t class_of(double s) const;
+  OmoriOptions o_;
+  std::vector<double> edges_;
+  double s_lo_ = kInf, s_hi_ = 0, d_lo_ = kInf, d_hi_ = 0;
+  std::size_t n_ = 0;
+  std::optional<LogBins> dbins_;
+  OmoriRates out_;
+};
+
+// Order statistics of a stream of values in [lo, hi], exactly, in two passes of the same
+// values: count() each in pass A, want() the ranks needed, collect() each in pass B, then
+// at(rank). Pass A histograms an order-preserving key (the top bits of the IEEE pattern), so
+// pass B keeps only the values of the buckets holding the wanted ranks.
+class RankSelector {
+ public:
+  RankSelector(double lo, double hi, std::size_t buckets = 4096);
+  void count(double v);
+  std::size_t size() const { return n_; }
+  void want(std::size_t rank);  // rank < size(), after pass A
+  void collect(double v);
+  double at(std::size_t rank) const;  // a wanted rank, after pass B
+
+ private:
+  std::size_t key(double v) const;
+  std::uint64_t base_ = 0;
+  unsigned shift_ = 0;
+  std::vector<std::size_t> count_;
+  std::size_t n_ = 0;
+  std::vector<std::size_t> wanted_;               // bucket per wanted rank, sorted
+  std::vector<std::vector<double>> kept_;         // values of the wanted buckets
+  std::vector<std::size_t> kept_bucket_, kept_before_;
+};
+
+class BathAccumulator {
+ public:
+  explicit BathAccumulator(const BathOptions& options);
+  void add(const AftershockSequences& member);   // pass 1: the S_ms range
+  void start();                                  // throws as bath_relation() does
+  void add2(const AftershockSequences& member);  // pass 2: sums, median histograms
+  void start3();
+  void add3(const AftershockSequences& member);  // pass 3: spread about the ratio of means,
+                                                 // median values
+  Bath finish() const;
+
+ private:
+  struct BinSums {
+    double sum_d = 0, sum_d2 = 0, sum_r = 0, sum_r2 = 0, sum_ms = 0, sum_as = 0;
+    double sum_ed = 0, sum_ms_escaled = 0, rom_var = 0, rom = kNaN;
+    std::size_t count = 0;
+  };
+  template <class F>
+  void each_pair(const AftershockSequences& member, F&& f) const;
+  BathOptions o_;
+  double lo_ = kInf, hi_ = 0, as_lo_ = kInf;
+  std::size_t pairs_ = 0;
+  std::optional<LogBins> bins_;
+  std::vector<BinSums> sums_;
+  std::vector<RankSelector> ratios_;
+};
 
 }  // namespace gs::seismic

@@ -76,39 +76,49 @@ std::vector<std::size_t> BinnedMeans::nonempty(std::size_t min_count) const {
   return out;
 }
 
+BinMeansAccumulator::BinMeansAccumulator(const LogBins& bins) : bins_(bins) {
+  const std::size_t n = bins.size();
+  b_.center.resize(n);
+  b_.count.assign(n, 0);
+  b_.x_mean.assign(n, 0.0);
+  b_.y_mean.assign(n, 0.0);
+  b_.y_sem.assign(n, 0.0);
+  m2_.assign(n, 0.0);
+}
+
+void BinMeansAccumulator::add(double x, double y) {
+  const std::size_t k = bins_.index(x);
+  if (k == LogBins::npos || !std::isfinite(y)) return;
+  const double c = static_cast<double>(++b_.count[k]);
+  b_.x_mean[k] += (x - b_.x_mean[k]) / c;
+  const double d = y - b_.y_mean[k];
+  b_.y_mean[k] += d / c;
+  m2_[k] += d * (y - b_.y_mean[k]);
+}
+
+BinnedMeans BinMeansAccumulator::finish() const {
+  const double nan = std::nan("");
+  BinnedMeans b = b_;
+  for (std::size_t k = 0; k < bins_.size(); ++k) {
+    b.center[k] = bins_.center(k);
+    const std::size_t c = b.count[k];
+    if (c == 0) {
+      b.x_mean[k] = b.y_mean[k] = nan;
+    }
+    b.y_sem[k] = c >= 2 ? std::sqrt(m2_[k] / static_cast<double>(c - 1) / static_cast<double>(c))
+                        : nan;
+  }
+  return b;
+}
+
 BinnedMeans bin_means(const LogBins& bins, const std::vector<double>& x,
                       const std::vector<double>& y) {
   if (x.size() != y.size())
     throw InputError("bin_means: x has " + std::to_string(x.size()) + " points, y has " +
                      std::to_string(y.size()));
-  const std::size_t n = bins.size();
-  const double nan = std::nan("");
-  BinnedMeans b;
-  b.center.resize(n);
-  b.count.assign(n, 0);
-  b.x_mean.assign(n, 0.0);
-  b.y_mean.assign(n, 0.0);
-  b.y_sem.assign(n, 0.0);
-  std::vector<double> m2(n, 0.0);  // Welford: running sum of squared deviations of y
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const std::size_t k = bins.index(x[i]);
-    if (k == LogBins::npos || !std::isfinite(y[i])) continue;
-    const double c = static_cast<double>(++b.count[k]);
-    b.x_mean[k] += (x[i] - b.x_mean[k]) / c;
-    const double d = y[i] - b.y_mean[k];
-    b.y_mean[k] += d / c;
-    m2[k] += d * (y[i] - b.y_mean[k]);
-  }
-  for (std::size_t k = 0; k < n; ++k) {
-    b.center[k] = bins.center(k);
-    const std::size_t c = b.count[k];
-    if (c == 0) {
-      b.x_mean[k] = b.y_mean[k] = nan;
-    }
-    b.y_sem[k] = c >= 2 ? std::sqrt(m2[k] / static_cast<double>(c - 1) / static_cast<double>(c))
-                        : nan;
-  }
-  return b;
+  BinMeansAccumulator acc(bins);
+  for (std::size_t i = 0; i < x.size(); ++i) acc.add(x[i], y[i]);
+  return acc.finish();
 }
 
 }  // namespace gs::seismic

@@ -73,4 +73,18 @@ struct BinnedMeans {
 BinnedMeans bin_means(const LogBins& bins, const std::vector<double>& x,
                       const std::vector<double>& y);
 
+// bin_means one point at a time (what bin_means runs): points added in the same order give
+// the same bits, however they are split into batches.
+class BinMeansAccumulator {
+ public:
+  explicit BinMeansAccumulator(const LogBins& bins);
+  void add(double x, double y);
+  BinnedMeans finish() const;
+
+ private:
+  LogBins bins_;
+  BinnedMeans b_;
+  std::vector<double> m2_;  // Welford: running sum of squared deviations of y
+};
+
 }  // namespace gs::seismic

@@ -89,4 +89,53 @@ std::vector<Catalog> load_shuffles(const std::string& path) {
   return out;
 }
 
+namespace {
+io::File open_shuffles(const std::string& path) {
+  auto f = io::File::open(path, io::Mode::read);
+  io::require_schema(f, io::kShufflesSchema);
+  return f;
+}
+}  // namespace
+
+ShufflesFile::ShufflesFile(const std::string& path) : path_(path), file_(open_shuffles(path)) {
+  replica_ = file_.read_int32("/shuffles/replica");
+  const auto n = static_cast<long long>(replica_.size());
+  std::size_t rows = 0;
+  bool first = true;
+  for (const char* name : {"/shuffles/onset", "/shuffles/duration", "/shuffles/size", "/shuffles/peak"}) {
+    const auto shape = file_.shape(name);
+    if (shape.size() != 2 || static_cast<long long>(shape[1]) != n) {
+      // read_matrix's own message for a wrong rank or column count
+      (void)file_.read_matrix(name, n, &rows);
+    }
+    if (first) {
+      k_ = shape[0];
+      first = false;
+    } else if (shape[0] != k_) {
+      throw InputError(path + ": " + name + ": has " + std::to_string(shape[0]) +
+                       " shuffles, /shuffles/onset has " + std::to_string(k_));
+    }
+  }
+}
+
+void ShufflesFile::for_each(const Visitor& visit) const {
+  for (std::size_t k = 0; k < k_; ++k) {
+    Catalog c;
+    try {
+      c.onset = file_.read_matrix_row("/shuffles/onset", k);
+      c.duration = file_.read_matrix_row("/shuffles/duration", k);
+      c.size = file_.read_matrix_row("/shuffles/size", k);
+      c.peak = file_.read_matrix_row("/shuffles/peak", k);
+      c.replica = replica_;
+      c.validate();
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      // io errors already start with the file's name
+      throw ShufflesFileError(what.rfind(path_, 0) == 0 ? what
+                                                         : path_ + ": /shuffles member " + std::to_string(k) + ": " + what);
+    }
+    visit(k, c);
+  }
+}
+
 }  // namespace gs::seismic

@@ -6,8 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "io/hdf5.hpp"
 #include "seismic/catalog.hpp"
+#include "seismic/ensemble.hpp"
 
 namespace gs::seismic {
 
@@ -22,5 +24,28 @@ Catalog load_catalog(const std::string& path);
 // /shuffles/replica of shape (n,) (replica blocks are not permuted).
 void write_shuffles(io::File& file, const std::vector<Catalog>& shuffles);
 std::vector<Catalog> load_shuffles(const std::string& path);
+
+// A granseis.shuffles file as an Ensemble: the constructor opens it and checks the schema
+// and the shapes (every /shuffles dataset (K, n), the replica column (n,)); each pass reads
+// the members row by row (an HDF5 hyperslab: one member in memory) and validates each as
+// load_shuffles does. Errors throw gs::InputError naming the file (a member that cannot be
+// read during a pass: ShufflesFileError, naming the member too).
+struct ShufflesFileError : InputError {  // a member that cannot be read (names file, member)
+  using InputError::InputError;
+};
+
+class ShufflesFile : public Ensemble {
+ public:
+  explicit ShufflesFile(const std::string& path);
+  std::size_t size() const override { return k_; }
+  std::size_t events() const { return replica_.size(); }
+  void for_each(const Visitor& visit) const override;
+
+ private:
+  std::string path_;
+  io::File file_;
+  std::size_t k_ = 0;
+  std::vector<std::int32_t> replica_;
+};
 
 }  // namespace gs::seismic

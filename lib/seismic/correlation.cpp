@@ -111,4 +111,48 @@ CrossCorrelation cross_correlation(const Catalog& catalog, double s_c, int max_l
   return cc;
 }
 
+CorrelationStream::CorrelationStream(const Catalog& catalog, double s_c, int max_lag)
+    : max_lag_(max_lag) {
+  try {
+    cc_ = cross_correlation(catalog, s_c, max_lag);
+  } catch (const InputError& e) {
+    error_ = e.what();
+    return;
+  }
+  sum_.assign(cc_.lag.size(), 0.0);
+  sum2_.assign(cc_.lag.size(), 0.0);
+}
+
+void CorrelationStream::member_error(const std::string& what) {
+  if (error_.empty()) error_ = what;
+}
+
+void CorrelationStream::add(const Selection& member) {
+  if (!error_.empty()) return;
+  try {
+    const Lags b = correlate(member, max_lag_);
+    for (std::size_t k = 0; k < sum_.size(); ++k) {
+      sum_[k] += b.c[k];
+      sum2_[k] += b.c[k] * b.c[k];
+    }
+    ++cc_.members;
+  } catch (const InputError& e) {
+    error_ = e.what();
+  }
+}
+
+CrossCorrelation CorrelationStream::finish() const {
+  if (!error_.empty()) throw InputError(error_);
+  CrossCorrelation cc = cc_;
+  if (cc.members == 0) return cc;
+  const double m = static_cast<double>(cc.members);
+  for (std::size_t k = 0; k < sum_.size(); ++k) {
+    cc.shuffled_mean.push_back(sum_[k] / m);
+    cc.shuffled_sd.push_back(
+        cc.members > 1 ? std::sqrt(std::max(0.0, (sum2_[k] - sum_[k] * sum_[k] / m) / (m - 1)))
+                       : kNaN);
+  }
+  return cc;
+}
+
 }  // namespace gs::seismic

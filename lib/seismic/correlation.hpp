@@ -17,9 +17,11 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "seismic/catalog.hpp"
+#include "seismic/stats_select.hpp"
 
 namespace gs::seismic {
 
@@ -35,5 +37,22 @@ struct CrossCorrelation {
 
 CrossCorrelation cross_correlation(const Catalog& catalog, double s_c, int max_lag,
                                    const std::vector<Catalog>& shuffled = {});
+
+// cross_correlation against an ensemble streamed member by member (each member's selection
+// with S > S_c, in member order): the same sums in the same order, so the same bits; the
+// first error (the actual catalog's, else the first failing member's) is thrown by finish().
+class CorrelationStream {
+ public:
+  CorrelationStream(const Catalog& catalog, double s_c, int max_lag);
+  void add(const Selection& member);
+  void member_error(const std::string& what);
+  CrossCorrelation finish() const;
+
+ private:
+  int max_lag_;
+  std::string error_;
+  CrossCorrelation cc_;
+  std::vector<double> sum_, sum2_;
+};
 
 }  // namespace gs::seismic

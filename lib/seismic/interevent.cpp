@@ -34,44 +34,84 @@ DurationScaling duration_vs_size(const Catalog& catalog, double s_c, const Durat
   return d;
 }
 
-RescaledDistribution rescaled_distribution(const std::vector<double>& values,
-                                           const RescaledOptions& o) {
+RescaledAccumulator::RescaledAccumulator(const RescaledOptions& o) : o_(o) {
   if (o.bins_per_decade == 0)
     throw InputError("rescaled_distribution: bins_per_decade must be >= 1");
-  RescaledDistribution r;
-  std::vector<double> u;
+}
+
+void RescaledAccumulator::add(const std::vector<double>& values) {
   for (double v : values) {
     if (std::isnan(v)) continue;
     if (!std::isfinite(v)) throw InputError("rescaled_distribution: infinite value");
-    if (v > 0)
-      u.push_back(v);
-    else
-      ++r.n_nonpositive;
+    if (v > 0) {
+      sum_ += v;
+      ++n_;
+      lo_ = std::min(lo_, v);
+      hi_ = std::max(hi_, v);
+    } else {
+      ++nonpositive_;
+    }
   }
-  if (u.size() < 2)
-    throw InputError("rescaled_distribution: " + std::to_string(u.size()) +
+}
+
+void RescaledAccumulator::start_binning() {
+  if (n_ < 2)
+    throw InputError("rescaled_distribution: " + std::to_string(n_) +
                      " positive values, need at least 2");
-  double mean = 0;
-  for (double v : u) mean += v;
-  mean /= static_cast<double>(u.size());
-  for (double& v : u) v /= mean;
-  r.mean = mean;
-  r.n = u.size();
-  const auto [lo, hi] = std::minmax_element(u.begin(), u.end());
-  const LogBins bins = covering_bins(*lo, *hi, o.bins_per_decade);
-  r.edges = bins.edges();
-  r.histogram = log_histogram(bins, u);
-  std::vector<double> x, y, e;
-  for (std::size_t k = 0; k < bins.size(); ++k) {
-    if (r.histogram.count[k] < std::max<std::size_t>(1, o.min_count)) continue;
-    x.push_back(r.histogram.center[k]);
-    y.push_back(r.histogram.density[k]);
-    e.push_back(r.histogram.error[k]);
+  mean_ = sum_ / static_cast<double>(n_);
+  // Division by the positive mean is monotone, so the range of v / mean is (lo, hi) / mean.
+  bins_ = covering_bins(lo_ / mean_, hi_ / mean_, o_.bins_per_decade);
+  count_.assign(bins_->size(), 0);
+}
+
+void RescaledAccumulator::bin(const std::vector<double>& values) {
+  for (double v : values) {
+    if (!(v > 0) || !std::isfinite(v)) continue;
+    const std::size_t k = bins_->index(v / mean_);
+    if (k != LogBins::npos) ++count_[k];
   }
-  r.fit = fit_exponent(x, y, e, o.fit_lo, o.fit_hi, "rescaled_distribution (P(u) ~ u^-a)");
+}
+
+RescaledDistribution RescaledAccumulator::finish() const {
+  const LogBins& bins = *bins_;
+  RescaledDistribution r;
+  r.mean = mean_;
+  r.n = n_;
+  r.n_nonpositive = nonpositive_;
+  r.edges = bins.edges();
+  Histogram& h = r.histogram;
+  const std::size_t nb = bins.size();
+  h.center.resize(nb);
+  h.count = count_;
+  h.density.resize(nb);
+  h.error.resize(nb);
+  const double total = static_cast<double>(n_);  // log_histogram's normalisation
+  for (std::size_t k = 0; k < nb; ++k) {
+    h.center[k] = bins.center(k);
+    const double norm = total * bins.width(k);
+    h.density[k] = static_cast<double>(h.count[k]) / norm;
+    h.error[k] = std::sqrt(static_cast<double>(h.count[k])) / norm;
+  }
+  std::vector<double> x, y, e;
+  for (std::size_t k = 0; k < nb; ++k) {
+    if (h.count[k] < std::max<std::size_t>(1, o_.min_count)) continue;
+    x.push_back(h.center[k]);
+    y.push_back(h.density[k]);
+    e.push_back(h.error[k]);
+  }
+  r.fit = fit_exponent(x, y, e, o_.fit_lo, o_.fit_hi, "rescaled_distribution (P(u) ~ u^-a)");
   r.exponent.value = -r.fit.slope;
   r.exponent.error = r.fit.slope_error;
   return r;
+}
+
+RescaledDistribution rescaled_distribution(const std::vector<double>& values,
+                                           const RescaledOptions& o) {
+  RescaledAccumulator acc(o);
+  acc.add(values);
+  acc.start_binning();
+  acc.bin(values);
+  return acc.finish();
 }
 
 std::vector<IntereventStatistics> interevent_statistics(const Catalog& catalog,

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "seismic/binning.hpp"
@@ -59,6 +60,26 @@ struct RescaledDistribution {
 
 RescaledDistribution rescaled_distribution(const std::vector<double>& values,
                                            const RescaledOptions& options = {});
+
+// rescaled_distribution over values that arrive in batches (one per ensemble member), in two
+// passes over the same batches in the same order: add() gathers the mean and range, bin()
+// the histogram after start_binning(). Same values in the same order, same bits as
+// rescaled_distribution (which runs this with one batch); memory O(bins).
+class RescaledAccumulator {
+ public:
+  explicit RescaledAccumulator(const RescaledOptions& options);
+  void add(const std::vector<double>& values);  // pass 1
+  void start_binning();                         // throws for fewer than 2 positive values
+  void bin(const std::vector<double>& values);  // pass 2
+  RescaledDistribution finish() const;          // the fit; throws as fit_exponent does
+
+ private:
+  RescaledOptions o_;
+  double sum_ = 0, lo_ = kInf, hi_ = 0, mean_ = kNaN;
+  std::size_t n_ = 0, nonpositive_ = 0;
+  std::optional<LogBins> bins_;
+  std::vector<std::size_t> count_;
+};
 
 struct IntereventStatistics {
   double s_c = 0;

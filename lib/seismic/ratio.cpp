@@ -39,12 +39,12 @@ void densities(const std::vector<std::size_t>& c, double n, std::size_t bins,
   }
 }
 
-enum class Lag { tau, tau_w };
+enum class Lag_ { tau, tau_w };
 
 RatioDistribution analyse(const Selection& actual, const std::vector<Selection>& shuffled,
-                          Lag which, const RatioOptions& o, const char* name) {
+                          Lag_ which, const RatioOptions& o, const char* name) {
   auto lag = [which](const Selection& s) -> const std::vector<double>& {
-    return which == Lag::tau ? s.tau : s.tau_w;
+    return which == Lag_::tau ? s.tau : s.tau_w;
   };
   const std::size_t bins = o.bins;
   RatioDistribution d;
@@ -125,8 +125,127 @@ RatioTest ratio_test(const Catalog& catalog, double s_c, const std::vector<Catal
   for (const Catalog& c : shuffled) sh.push_back(select_events(c, s_c));
   RatioTest t;
   t.s_c = s_c;
-  t.r = analyse(actual, sh, Lag::tau, o, "of inter-occurrence times");
-  t.r_w = analyse(actual, sh, Lag::tau_w, o, "of rest times");
+  t.r = analyse(actual, sh, Lag_::tau, o, "of inter-occurrence times");
+  t.r_w = analyse(actual, sh, Lag_::tau_w, o, "of rest times");
+  return t;
+}
+
+// ---------------------------------------------------------------------------------------
+// Streamed: the same arithmetic as analyse(), with the pooled sample never held.
+
+struct RatioStream::Lag {
+  bool rest = false;  // tau_w rather than tau
+  std::string error;  // the actual catalog's (analyse() throws it first)
+  RatioDistribution d;
+  std::vector<double> r;
+  std::vector<double> sum, sum2;
+  std::vector<std::size_t> pooled_count;
+  std::size_t pooled_n = 0;
+  std::unique_ptr<KsTwoSampleAccumulator> ks2;
+  KsUniformAccumulator ksu;
+
+  const std::vector<double>& lag(const Selection& s) const { return rest ? s.tau_w : s.tau; }
+
+  void start(const Selection& actual, const RatioOptions& o, const char* name) {
+    try {
+      d = analyse(actual, {}, rest ? Lag_::tau_w : Lag_::tau, o, name);
+    } catch (const InputError& e) {
+      error = e.what();
+      return;
+    }
+    r = successive_ratios(lag(actual), nullptr);
+    sum.assign(o.bins, 0.0);
+    sum2.assign(o.bins, 0.0);
+    pooled_count.assign(o.bins, 0);
+    ks2 = std::make_unique<KsTwoSampleAccumulator>(r);
+  }
+  void add(const Selection& s, std::size_t bins) {
+    if (!error.empty()) return;
+    std::size_t skipped = 0;
+    const std::vector<double> rs = successive_ratios(lag(s), &skipped);
+    if (rs.empty()) return;
+    ++d.members;
+    const std::vector<std::size_t> c = histogram01(rs, bins);
+    std::vector<double> dens, err;
+    densities(c, static_cast<double>(rs.size()), bins, dens, err);
+    for (std::size_t k = 0; k < bins; ++k) {
+      sum[k] += dens[k];
+      sum2[k] += dens[k] * dens[k];
+      pooled_count[k] += c[k];
+    }
+    pooled_n += rs.size();
+    ks2->add(rs);
+    ksu.count(open_interval(rs));
+  }
+  void add2(const Selection& s) {
+    if (!error.empty() || d.members == 0) return;
+    ksu.collect(open_interval(successive_ratios(lag(s), nullptr)));
+  }
+  RatioDistribution finish(std::size_t bins) const {
+    if (!error.empty()) throw InputError(error);
+    RatioDistribution out = d;
+    if (out.members == 0) return out;
+    const double m = static_cast<double>(out.members);
+    out.shuffled_mean.resize(bins);
+    out.shuffled_sd.resize(bins);
+    for (std::size_t k = 0; k < bins; ++k) {
+      out.shuffled_mean[k] = sum[k] / m;
+      out.shuffled_sd[k] =
+          out.members > 1 ? std::sqrt(std::max(0.0, (sum2[k] - sum[k] * sum[k] / m) / (m - 1))) : kNaN;
+    }
+    out.pooled_count = pooled_count;
+    densities(out.pooled_count, static_cast<double>(pooled_n), bins, out.pooled_density,
+              out.pooled_error);
+    if (ksu.size() > 0) out.ks_uniform_shuffled = ksu.finish();
+    out.ks_shuffled = ks2->finish();
+    out.chi2_shuffled = chi2_two_sample(out.count, out.pooled_count);
+    return out;
+  }
+};
+
+RatioStream::RatioStream(const Catalog& catalog, double s_c, const RatioOptions& o)
+    : s_c_(s_c), o_(o), tau_(std::make_unique<Lag>()), tau_w_(std::make_unique<Lag>()) {
+  tau_w_->rest = true;
+  try {
+    if (o.bins == 0) throw InputError("ratio_test: bins must be >= 1");
+    const Selection actual = select_events(catalog, s_c);
+    tau_->start(actual, o, "of inter-occurrence times");
+    tau_w_->start(actual, o, "of rest times");
+  } catch (const InputError& e) {
+    error_ = e.what();
+  }
+}
+
+RatioStream::~RatioStream() = default;
+
+void RatioStream::member_error(const std::string& what) {
+  if (error_.empty()) error_ = what;
+}
+
+void RatioStream::add(const Selection& m) {
+  if (!error_.empty()) return;
+  tau_->add(m, o_.bins);
+  tau_w_->add(m, o_.bins);
+}
+
+void RatioStream::start2() {
+  if (!error_.empty()) return;
+  tau_->ksu.start_collecting();
+  tau_w_->ksu.start_collecting();
+}
+
+void RatioStream::add2(const Selection& m) {
+  if (!error_.empty()) return;
+  tau_->add2(m);
+  tau_w_->add2(m);
+}
+
+RatioTest RatioStream::finish() const {
+  if (!error_.empty()) throw InputError(error_);
+  RatioTest t;
+  t.s_c = s_c_;
+  t.r = tau_->finish(o_.bins);
+  t.r_w = tau_w_->finish(o_.bins);
   return t;
 }
 

@@ -25,9 +25,12 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "seismic/catalog.hpp"
+#include "seismic/stats_select.hpp"
 #include "seismic/stats_significance.hpp"
 
 namespace gs::seismic {
@@ -62,5 +65,31 @@ std::vector<double> successive_ratios(const std::vector<double>& lag, std::size_
 
 RatioTest ratio_test(const Catalog& catalog, double s_c, const std::vector<Catalog>& shuffled,
                      const RatioOptions& options = {});
+
+// ratio_test against an ensemble streamed member by member (the members' selections with
+// S > S_c, in member order), in two passes: add() in pass 1 (member densities, pooled
+// histogram, two-sample KS counts, the KS-vs-uniform histogram), add2() in pass 2 (the
+// values the exact KS-vs-uniform needs), between them start2(). finish() gives what
+// ratio_test gives for the same members, bit for bit, and throws what it would throw
+// (the actual catalog's errors are deferred to finish). Memory O(catalog), not O(members).
+class RatioStream {
+ public:
+  RatioStream(const Catalog& catalog, double s_c, const RatioOptions& options = {});
+  ~RatioStream();
+  void add(const Selection& member);
+  void start2();
+  void add2(const Selection& member);
+  RatioTest finish() const;
+  // A member whose selection failed: ratio_test would throw this (after the actual
+  // catalog's own selection error, before anything else).
+  void member_error(const std::string& what);
+
+ private:
+  struct Lag;
+  double s_c_;
+  RatioOptions o_;
+  std::string error_;  // of the actual catalog's selection, else the first member's
+  std::unique_ptr<Lag> tau_, tau_w_;
+};
 
 }  // namespace gs::seismic

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "seismic/catalog.hpp"
+#include "seismic/ensemble.hpp"
 
 namespace gs::seismic {
 
@@ -34,5 +35,19 @@ void shuffle_ensemble(const Catalog& catalog, std::uint64_t master_seed, std::si
                       const std::function<void(std::size_t, const Catalog&)>& visit);
 std::vector<Catalog> shuffle_ensemble(const Catalog& catalog, std::uint64_t master_seed,
                                       std::size_t K);
+
+// The same K members as an Ensemble, regenerated in each pass (never more than one held).
+class ShuffledEnsemble : public Ensemble {
+ public:
+  ShuffledEnsemble(const Catalog& catalog, std::uint64_t master_seed, std::size_t K)
+      : catalog_(catalog), seed_(master_seed), k_(K) {}
+  std::size_t size() const override { return k_; }
+  void for_each(const Visitor& visit) const override { shuffle_ensemble(catalog_, seed_, k_, visit); }
+
+ private:
+  const Catalog& catalog_;
+  std::uint64_t seed_;
+  std::size_t k_;
+};
 
 }  // namespace gs::seismic

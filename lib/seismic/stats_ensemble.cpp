@@ -122,4 +122,106 @@ OmoriComparison omori_vs_shuffled(const Catalog& catalog, double s_c,
   return r;
 }
 
+namespace {
+void need_members(std::size_t k, const char* who) {
+  if (k < 2)
+    throw InputError(std::string(who) + ": need at least 2 shuffled catalogs, got " + std::to_string(k));
+}
+std::string too_few_events(const AftershockSequences& seq) {
+  return "find_aftershocks: " + std::to_string(seq.count()) +
+         " event(s) with S > S_c, need at least 2";
+}
+}  // namespace
+
+ProductivitySignificanceStream::ProductivitySignificanceStream(const Catalog& catalog, double s_c,
+                                                               std::size_t members,
+                                                               const ProductivityOptions& o)
+    : o_(o) {
+  try {
+    need_members(members, "productivity_vs_shuffled");
+    r_.actual = productivity(find_aftershocks(catalog, s_c), o);
+  } catch (const InputError& e) {
+    error_ = e.what();
+  }
+}
+
+void ProductivitySignificanceStream::member_error(const std::string& what) {
+  if (error_.empty()) error_ = what;
+}
+
+void ProductivitySignificanceStream::add(const AftershockSequences& seq) {
+  if (!error_.empty()) return;
+  if (seq.count() < 2) return member_error(too_few_events(seq));
+  try {
+    try {
+      const Productivity p = productivity(seq, o_);
+      members_.push_back(p.bins.y_mean);
+      alphas_.push_back(p.alpha.value);
+    } catch (const InputError&) {
+      ProductivityOptions no_fit = o_;
+      no_fit.fit_lo = 0;
+      no_fit.fit_hi = kInf;
+      members_.push_back(productivity(seq, no_fit).bins.y_mean);
+    }
+  } catch (const InputError& e) {
+    error_ = e.what();
+  }
+}
+
+ProductivityComparison ProductivitySignificanceStream::finish() const {
+  if (!error_.empty()) throw InputError(error_);
+  ProductivityComparison r = r_;
+  r.shuffled = compare_with_ensemble(r.actual.bins.y_mean, members_);
+  r.member_alpha = mean_sd(alphas_);
+  return r;
+}
+
+OmoriSignificanceStream::OmoriSignificanceStream(const Catalog& catalog, double s_c,
+                                                 std::size_t members, const OmoriOptions& o) {
+  try {
+    need_members(members, "omori_vs_shuffled");
+    r_.actual = omori_rates(find_aftershocks(catalog, s_c), o);
+  } catch (const InputError& e) {
+    error_ = e.what();
+    return;
+  }
+  same_ = o;
+  same_.delay_lo = r_.actual.delay_edges.front();
+  same_.delay_hi = r_.actual.delay_edges.back();
+  if (same_.class_edges.empty()) {
+    for (const OmoriClass& c : r_.actual.classes) same_.class_edges.push_back(c.s_lo);
+    same_.class_edges.push_back(r_.actual.classes.back().s_hi);
+  }
+  members_.resize(r_.actual.classes.size());
+  ps_.resize(r_.actual.classes.size());
+}
+
+void OmoriSignificanceStream::member_error(const std::string& what) {
+  if (error_.empty()) error_ = what;
+}
+
+void OmoriSignificanceStream::add(const AftershockSequences& seq) {
+  if (!error_.empty()) return;
+  if (seq.count() < 2) return member_error(too_few_events(seq));
+  try {
+    const OmoriRates m = omori_rates(seq, same_);
+    for (std::size_t c = 0; c < members_.size(); ++c) {
+      members_[c].push_back(m.classes[c].rate);
+      ps_[c].push_back(m.classes[c].p.value);
+    }
+  } catch (const InputError& e) {
+    error_ = e.what();
+  }
+}
+
+OmoriComparison OmoriSignificanceStream::finish() const {
+  if (!error_.empty()) throw InputError(error_);
+  OmoriComparison r = r_;
+  for (std::size_t c = 0; c < members_.size(); ++c) {
+    r.shuffled.push_back(compare_with_ensemble(r.actual.classes[c].rate, members_[c]));
+    r.member_p.push_back(mean_sd(ps_[c]));
+  }
+  return r;
+}
+
 }  // namespace gs::seismic

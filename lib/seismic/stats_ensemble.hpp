@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "seismic/aftershock.hpp"
@@ -56,5 +57,42 @@ struct OmoriComparison {
 OmoriComparison omori_vs_shuffled(const Catalog& catalog, double s_c,
                                   const std::vector<Catalog>& shuffled,
                                   const OmoriOptions& options = {});
+
+// The same two comparisons with the members streamed: add() each member's sequences
+// (find_sequences of its selection), in member order; finish() returns what the functions
+// above return for those members, bit for bit, and throws what they would throw (the first
+// error: too few members, the actual catalog's, else the first failing member's). What is
+// kept per member is its binned curve (a few dozen numbers), not the member.
+class ProductivitySignificanceStream {
+ public:
+  ProductivitySignificanceStream(const Catalog& catalog, double s_c, std::size_t members,
+                                 const ProductivityOptions& options = {});
+  void add(const AftershockSequences& member);
+  void member_error(const std::string& what);
+  ProductivityComparison finish() const;
+
+ private:
+  ProductivityOptions o_;
+  std::string error_;
+  ProductivityComparison r_;
+  std::vector<std::vector<double>> members_;
+  std::vector<double> alphas_;
+};
+
+class OmoriSignificanceStream {
+ public:
+  OmoriSignificanceStream(const Catalog& catalog, double s_c, std::size_t members,
+                          const OmoriOptions& options = {});
+  void add(const AftershockSequences& member);
+  void member_error(const std::string& what);
+  OmoriComparison finish() const;
+
+ private:
+  OmoriOptions same_;
+  std::string error_;
+  OmoriComparison r_;
+  std::vector<std::vector<std::vector<double>>> members_;  // per class, per member
+  std::vector<std::vector<double>> ps_;
+};
 
 }  // namespace gs::seismic

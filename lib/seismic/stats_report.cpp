@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -50,8 +52,8 @@ Catalog pool_shuffles(const std::vector<Catalog>& shuffles) {
   return pooled;
 }
 
-StatsReport compute_stats(const Catalog& catalog, const std::vector<Catalog>& shuffles,
-                          const StatsOptions& o) {
+StatsReport compute_stats_pooled(const Catalog& catalog, const std::vector<Catalog>& shuffles,
+                                 const StatsOptions& o) {
   if (catalog.count() == 0) throw InputError("the catalog is empty: no statistics");
   if (o.s_c.empty()) throw UsageError("at least one size threshold S_c is needed");
   catalog.validate();
@@ -86,6 +88,316 @@ StatsReport compute_stats(const Catalog& catalog, const std::vector<Catalog>& sh
     });
     attempt("omori_significance",
             [&] { r.omori_significance = omori_vs_shuffled(catalog, r.s_c, shuffles, o.omori); });
+  }
+  return r;
+}
+
+namespace {
+
+// The order in which compute_stats_pooled meets (and lists) the statistics it skips.
+const char* const kStatOrder[] = {"duration",    "interevent",          "ratio",
+                                  "correlation", "aftershocks",         "interevent_shuffled",
+                                  "aftershocks_shuffled", "productivity_significance",
+                                  "omori_significance"};
+
+// A member's events with S > S_c. `none`: no event exceeds S_c — such a member adds nothing
+// to a pooled statistic (the pool may still hold events), while the member-by-member ones
+// fail with select_events' message, as they do in memory.
+struct MemberSelection {
+  Selection sel;
+  bool ok = false, none = false;
+  std::string error;
+};
+
+MemberSelection select_member(const Catalog& c, double s_c) {
+  MemberSelection m;
+  try {
+    m.sel = select_events(c, s_c);
+    m.ok = true;
+  } catch (const InputError& e) {
+    m.error = e.what();
+    m.none = std::none_of(c.size.begin(), c.size.end(), [s_c](double s) { return s > s_c; });
+  }
+  return m;
+}
+
+// interevent_statistics over the pooled ensemble: per threshold, two RescaledAccumulators.
+class PooledInterevent {
+ public:
+  PooledInterevent(const std::vector<double>& s_c, const RescaledOptions& o) : s_c_(s_c) {
+    try {
+      for (std::size_t i = 0; i < s_c.size(); ++i) acc_.push_back({RescaledAccumulator(o), RescaledAccumulator(o)});
+    } catch (const InputError& e) {
+      stop_ = {0, 1, e.what()};  // as rescaled_distribution would throw at the first threshold
+    }
+    events_.assign(s_c.size(), 0);
+    selected_.assign(s_c.size(), 0);
+    sel_error_.assign(s_c.size(), "");
+  }
+  std::size_t thresholds() const { return s_c_.size(); }
+  void add(std::size_t i, const Catalog& member, const MemberSelection& m) {
+    events_[i] += member.count();
+    if (!m.ok) {
+      if (!m.none && sel_error_[i].empty()) sel_error_[i] = m.error;
+      return;
+    }
+    selected_[i] += m.sel.count();
+    if (stop_.stage >= 0) return;
+    acc_[i].first.add(m.sel.tau);
+    acc_[i].second.add(m.sel.tau_w);
+  }
+  void start2() {
+    if (stop_.stage >= 0) return;
+    for (std::size_t i = 0; i < s_c_.size(); ++i) {
+      if (!sel_error_[i].empty()) return stop(i, 0, sel_error_[i]);
+      if (selected_[i] == 0)
+        return stop(i, 0, "select_events: no event has S > S_c = " + format_number(s_c_[i]) + " (among " +
+                              std::to_string(events_[i]) + " events)");
+      if (selected_[i] < 3)
+        return stop(i, 0, "interevent_statistics: " + std::to_string(selected_[i]) +
+                              " events with S > S_c = " + format_number(s_c_[i]) + ", need at least 3");
+      try {
+        acc_[i].first.start_binning();
+      } catch (const InputError& e) {
+        return stop(i, 1, e.what());
+      }
+      try {
+        acc_[i].second.start_binning();
+      } catch (const InputError& e) {
+        return stop(i, 2, e.what());
+      }
+    }
+  }
+  bool binning(std::size_t i, int which) const {
+    return stop_.stage < 0 || i < stop_.i || (i == stop_.i && which < stop_.stage - 1);
+  }
+  void add2(std::size_t i, const MemberSelection& m) {
+    if (!m.ok) return;
+    if (binning(i, 0)) acc_[i].first.bin(m.sel.tau);
+    if (binning(i, 1)) acc_[i].second.bin(m.sel.tau_w);
+  }
+  std::vector<IntereventStatistics> finish() const {
+    std::vector<IntereventStatistics> out;
+    for (std::size_t i = 0; i < s_c_.size(); ++i) {
+      if (stop_.stage >= 0 && stop_.i == i && stop_.stage <= 1) throw InputError(stop_.what);
+      IntereventStatistics st;
+      st.s_c = s_c_[i];
+      st.events = selected_[i];
+      st.tau = acc_[i].first.finish();
+      if (stop_.stage >= 0 && stop_.i == i) throw InputError(stop_.what);
+      st.tau_w = acc_[i].second.finish();
+      out.push_back(std::move(st));
+    }
+    return out;
+  }
+
+ private:
+  struct Stop {
+    std::size_t i = 0;
+    int stage = -1;  // 0: before tau, 1: tau's binning, 2: tau_w's binning; −1: none
+    std::string what;
+  };
+  void stop(std::size_t i, int stage, const std::string& what) { stop_ = {i, stage, what}; }
+  std::vector<double> s_c_;
+  std::vector<std::pair<RescaledAccumulator, RescaledAccumulator>> acc_;
+  std::vector<std::size_t> events_, selected_;
+  std::vector<std::string> sel_error_;
+  Stop stop_;
+};
+
+// aftershock_report over the pooled ensemble: find_aftershocks, productivity, omori_rates,
+// bath_relation in that order, the first error winning as it does in memory.
+class PooledAftershocks {
+ public:
+  PooledAftershocks(const StatsOptions& o, const Estimate& beta, double s_min)
+      : s_c_(o.s_c.front()), prod_(productivity_options(o, beta)), bath_(bath_options(o, beta, s_min)) {
+    try {
+      omori_.emplace(o.omori);
+    } catch (const InputError& e) {
+      omori_error_ = e.what();
+    }
+  }
+  void add(const Catalog& member, const MemberSelection& m) {
+    events_ += member.count();
+    if (!m.ok) {
+      if (!m.none && sel_error_.empty()) sel_error_ = m.error;
+      return;
+    }
+    const AftershockSequences seq = find_sequences(m.sel);
+    selected_ += seq.count();
+    censored_ += seq.n_censored;
+    prod_.add(seq);
+    if (omori_) omori_->add(seq);
+    bath_.add(seq);
+  }
+  void start2() {
+    stop_at_ = 3;
+    if (!sel_error_.empty()) return stop(0, sel_error_);
+    if (selected_ == 0)
+      return stop(0, "select_events: no event has S > S_c = " + format_number(s_c_) + " (among " +
+                         std::to_string(events_) + " events)");
+    if (selected_ < 2)
+      return stop(0, "find_aftershocks: " + std::to_string(selected_) + " event(s) with S > S_c, need at least 2");
+    try {
+      prod_.start();
+    } catch (const InputError& e) {
+      return stop(0, e.what());
+    }
+    if (!omori_) return stop(1, omori_error_);
+    try {
+      omori_->start();
+    } catch (const InputError& e) {
+      return stop(1, e.what());
+    }
+    try {
+      bath_.start();
+    } catch (const InputError& e) {
+      return stop(2, e.what());
+    }
+  }
+  bool needs_pass3() const { return stop_at_ > 2; }
+  void add2(const MemberSelection& m) {
+    if (!m.ok || stop_at_ == 0) return;
+    const AftershockSequences seq = find_sequences(m.sel);
+    prod_.add2(seq);
+    if (stop_at_ > 1) omori_->add2(seq);
+    if (stop_at_ > 2) bath_.add2(seq);
+  }
+  void start3() {
+    if (stop_at_ > 2) bath_.start3();
+  }
+  void add3(const MemberSelection& m) {
+    if (!m.ok || stop_at_ <= 2) return;
+    bath_.add3(find_sequences(m.sel));
+  }
+  AftershockReport finish() const {
+    if (stop_at_ == 0) throw InputError(stop_);
+    AftershockReport r;
+    r.productivity = prod_.finish();
+    if (stop_at_ == 1) throw InputError(stop_);
+    r.omori = omori_->finish();
+    if (stop_at_ == 2) throw InputError(stop_);
+    r.bath = bath_.finish();
+    r.mainshocks = selected_;
+    r.censored = censored_;
+    return r;
+  }
+
+ private:
+  static ProductivityOptions productivity_options(const StatsOptions& o, const Estimate& beta) {
+    ProductivityOptions po = o.productivity;
+    po.beta = beta;
+    return po;
+  }
+  static BathOptions bath_options(const StatsOptions& o, const Estimate& beta, double s_min) {
+    BathOptions bo;
+    bo.bins_per_decade = o.bath_bins_per_decade;
+    bo.beta = beta;
+    bo.s_min = s_min;
+    return bo;
+  }
+  void stop(int at, const std::string& what) {
+    stop_at_ = at;
+    stop_ = what;
+  }
+  double s_c_;
+  ProductivityAccumulator prod_;
+  std::optional<OmoriAccumulator> omori_;
+  std::string omori_error_;
+  BathAccumulator bath_;
+  std::size_t events_ = 0, selected_ = 0, censored_ = 0;
+  std::string sel_error_, stop_;
+  int stop_at_ = 3;  // stage that failed: 0 selection/productivity, 1 Omori, 2 Båth; 3 none
+};
+
+}  // namespace
+
+StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, const StatsOptions& o) {
+  if (catalog.count() == 0) throw InputError("the catalog is empty: no statistics");
+  if (o.s_c.empty()) throw UsageError("at least one size threshold S_c is needed");
+  catalog.validate();
+  const std::size_t K = shuffles.size();
+  StatsReport r;
+  r.events = catalog.count();
+  r.replicas = catalog.replica_ranges().size();
+  r.shuffles = K;
+  r.s_c = o.s_c.front();
+  r.sizes = size_statistics(catalog, r.s_c, o.powerlaw, o.bins_per_decade, o.c0, o.c1);
+  std::map<std::string, std::string> failed;
+  auto attempt = [&failed](const char* name, auto&& compute) {
+    try {
+      compute();
+    } catch (const InputError& e) {
+      failed[name] = e.what();
+    }
+  };
+  attempt("duration", [&] { r.duration = duration_vs_size(catalog, r.s_c, o.duration); });
+  attempt("interevent", [&] { r.interevent = interevent_statistics(catalog, o.s_c, o.interevent); });
+  const Estimate beta = r.sizes.fit.beta;
+  attempt("aftershocks", [&] { r.aftershocks = aftershock_report(catalog, o, beta, r.sizes.fit.x_min); });
+  if (K == 0) {
+    attempt("ratio", [&] { r.ratio = ratio_test(catalog, r.s_c, {}, o.ratio); });
+    attempt("correlation", [&] { r.correlation = cross_correlation(catalog, r.s_c, o.max_lag); });
+  } else {
+    // Pass 1: everything a member can give on its own, and the ranges and totals the pooled
+    // curves need; pass 2: the pooled histograms and bin means, the ratio test's exact KS;
+    // pass 3 (when Båth's relation is computed): its spread and exact medians.
+    RatioStream ratio(catalog, r.s_c, o.ratio);
+    CorrelationStream corr(catalog, r.s_c, o.max_lag);
+    PooledInterevent interevent(o.s_c, o.interevent);
+    PooledAftershocks aftershocks(o, beta, r.sizes.fit.x_min);
+    std::optional<ProductivitySignificanceStream> prod_sig;
+    std::optional<OmoriSignificanceStream> omori_sig;
+    if (K >= 2) {
+      prod_sig.emplace(catalog, r.s_c, K, o.productivity);
+      omori_sig.emplace(catalog, r.s_c, K, o.omori);
+    }
+    shuffles.for_each([&](std::size_t, const Catalog& member) {
+      const MemberSelection m = select_member(member, r.s_c);
+      interevent.add(0, member, m);
+      for (std::size_t i = 1; i < o.s_c.size(); ++i) interevent.add(i, member, select_member(member, o.s_c[i]));
+      aftershocks.add(member, m);
+      if (!m.ok) {
+        ratio.member_error(m.error);
+        corr.member_error(m.error);
+        if (prod_sig) prod_sig->member_error(m.error);
+        if (omori_sig) omori_sig->member_error(m.error);
+        return;
+      }
+      ratio.add(m.sel);
+      corr.add(m.sel);
+      if (prod_sig) {
+        const AftershockSequences seq = find_sequences(m.sel);
+        prod_sig->add(seq);
+        omori_sig->add(seq);
+      }
+    });
+    interevent.start2();
+    aftershocks.start2();
+    ratio.start2();
+    shuffles.for_each([&](std::size_t, const Catalog& member) {
+      const MemberSelection m = select_member(member, r.s_c);
+      interevent.add2(0, m);
+      for (std::size_t i = 1; i < o.s_c.size(); ++i) interevent.add2(i, select_member(member, o.s_c[i]));
+      aftershocks.add2(m);
+      if (m.ok) ratio.add2(m.sel);
+    });
+    aftershocks.start3();
+    if (aftershocks.needs_pass3()) {
+      shuffles.for_each([&](std::size_t, const Catalog& member) { aftershocks.add3(select_member(member, r.s_c)); });
+    }
+    attempt("ratio", [&] { r.ratio = ratio.finish(); });
+    attempt("correlation", [&] { r.correlation = corr.finish(); });
+    attempt("interevent_shuffled", [&] { r.interevent_shuffled = interevent.finish(); });
+    attempt("aftershocks_shuffled", [&] { r.aftershocks_shuffled = aftershocks.finish(); });
+    if (prod_sig) {
+      attempt("productivity_significance", [&] { r.productivity_significance = prod_sig->finish(); });
+      attempt("omori_significance", [&] { r.omori_significance = omori_sig->finish(); });
+    }
+  }
+  for (const char* name : kStatOrder) {
+    const auto it = failed.find(name);
+    if (it != failed.end()) r.skipped.emplace_back(it->first, it->second);
   }
   return r;
 }

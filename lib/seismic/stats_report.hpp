@@ -19,6 +19,7 @@
 #include "seismic/aftershock.hpp"
 #include "seismic/catalog.hpp"
 #include "seismic/correlation.hpp"
+#include "seismic/ensemble.hpp"
 #include "seismic/interevent.hpp"
 #include "seismic/powerlaw.hpp"
 #include "seismic/ratio.hpp"
@@ -67,8 +68,21 @@ struct StatsReport {
 };
 
 // Throws InputError for an empty catalog or one too small for a statistic, naming it.
-StatsReport compute_stats(const Catalog& catalog, const std::vector<Catalog>& shuffles,
-                          const StatsOptions& options);
+// The ensemble is streamed (ensemble.hpp): two or three passes over it, one member in memory
+// at a time, so memory is O(one catalog + the binned results) whatever K is: pooled
+// histograms, bin means and sums accumulate member by member in the pooled order, the
+// pooled order statistics (Båth's medians, KS distances) are found exactly from histograms
+// and a second look at the few values that matter, and the member-by-member comparisons keep
+// each member's binned curve (a few dozen numbers). Errors a member's shuffled file holds
+// (unreadable, invalid) propagate from the ensemble; a statistic the data cannot support is
+// skipped as below.
+StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, const StatsOptions& options);
+
+// The same statistics from the ensemble held in memory and pooled into one catalog — the
+// straightforward computation compute_stats streams (O(K catalogs) of memory). The two give
+// the same report, bit for bit, on shuffles of the catalog (tests/seismic/stats_stream_test.cpp).
+StatsReport compute_stats_pooled(const Catalog& catalog, const std::vector<Catalog>& shuffles,
+                                 const StatsOptions& options);
 
 // All K members as replicas of one catalog (replica ids remapped, blocks kept apart).
 Catalog pool_shuffles(const std::vector<Catalog>& shuffles);

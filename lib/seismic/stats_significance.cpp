@@ -137,4 +137,131 @@ Chi2Test chi2_two_sample(const std::vector<std::size_t>& a, const std::vector<st
   return t;
 }
 
+KsTwoSampleAccumulator::KsTwoSampleAccumulator(std::vector<double> a) : na_(a.size()) {
+  std::sort(a.begin(), a.end());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a_.empty() || a_.back() != a[i]) {
+      a_.push_back(a[i]);
+      a_le_.push_back(0);
+    }
+    a_le_.back() = i + 1;
+  }
+  below_.assign(a_.size() + 1, 0);
+  equal_.assign(a_.size(), 0);
+}
+
+void KsTwoSampleAccumulator::add(const std::vector<double>& b) {
+  for (double v : b) {
+    const auto j = static_cast<std::size_t>(std::lower_bound(a_.begin(), a_.end(), v) - a_.begin());
+    if (j < a_.size() && a_[j] == v)
+      ++equal_[j];
+    else
+      ++below_[j];
+  }
+  nb_ += b.size();
+}
+
+KsTest KsTwoSampleAccumulator::finish() const {
+  if (na_ == 0 || nb_ == 0)
+    throw InputError("ks_two_sample: need values in both samples (got " + std::to_string(na_) +
+                     " and " + std::to_string(nb_) + ")");
+  const double na = static_cast<double>(na_), nb = static_cast<double>(nb_);
+  // ks_two_sample evaluates |i/na − j/nb| at every distinct value of the union (i, j: counts
+  // <= it) until one sample is used up; the largest of those is reached at a value of a, or
+  // at the largest b below a value of a (F_a is constant between values of a and F_b
+  // monotone; division and subtraction are monotone in floating point too), and values
+  // after one sample is used up only shrink the difference.
+  double d = 0;
+  std::size_t a_prev = 0, b_le = 0;
+  for (std::size_t j = 0; j < a_.size(); ++j) {
+    const std::size_t b_lt = b_le + below_[j];
+    d = std::max(d, std::fabs(static_cast<double>(a_prev) / na - static_cast<double>(b_lt) / nb));
+    b_le = b_lt + equal_[j];
+    d = std::max(d, std::fabs(static_cast<double>(a_le_[j]) / na - static_cast<double>(b_le) / nb));
+    a_prev = a_le_[j];
+  }
+  KsTest t;
+  t.d = d;
+  t.n1 = na_;
+  t.n2 = nb_;
+  t.p = ks_p(d, na * nb / (na + nb));
+  return t;
+}
+
+namespace {
+constexpr std::size_t kUniformBins = std::size_t{1} << 18;
+constexpr double kUniformScale = static_cast<double>(kUniformBins);
+std::size_t uniform_bin(double v) {
+  if (!(v > 0) || !(v < 1)) throw InputError("ks_uniform: values must lie in the open interval (0, 1)");
+  return std::min(kUniformBins - 1, static_cast<std::size_t>(v * kUniformScale));
+}
+}  // namespace
+
+KsUniformAccumulator::KsUniformAccumulator() : count_(kUniformBins, 0) {}
+
+void KsUniformAccumulator::count(const std::vector<double>& v) {
+  for (double x : v) ++count_[uniform_bin(x)];
+  n_ += v.size();
+}
+
+void KsUniformAccumulator::start_collecting() {
+  if (n_ == 0) return;
+  const double n = static_cast<double>(n_);
+  // Bin k = [k, k+1)/2^18 holds the values of ranks C..C+c−1 (0-based). ks_uniform's terms
+  // (i+1)/n − v_i and v_i − i/n are there at most U = max((C+c)/n − lo, hi − C/n) and, for
+  // i = C+c−1 and i = C, at least L = max((C+c)/n − hi, lo − C/n). The supremum D >= max L,
+  // so only bins with U >= max L can hold it (a margin of 1e−9 covers the rounding here).
+  std::vector<double> upper(kUniformBins, -1.0);
+  double lower = 0;
+  std::size_t c_before = 0;
+  before_.assign(kUniformBins, 0);
+  for (std::size_t k = 0; k < kUniformBins; ++k) {
+    const std::size_t c = count_[k];
+    before_[k] = c_before;
+    if (c > 0) {
+      const double lo = static_cast<double>(k) / kUniformScale, hi = static_cast<double>(k + 1) / kUniformScale;
+      const double top = static_cast<double>(c_before + c) / n, bottom = static_cast<double>(c_before) / n;
+      upper[k] = std::max(top - lo, hi - bottom);
+      lower = std::max(lower, std::max(top - hi, lo - bottom));
+    }
+    c_before += c;
+  }
+  slot_.assign(kUniformBins, -1);
+  for (std::size_t k = 0; k < kUniformBins; ++k) {
+    if (count_[k] == 0 || upper[k] < lower - 1e-9) continue;
+    slot_[k] = static_cast<long>(kept_.size());
+    kept_.emplace_back();
+    kept_.back().reserve(count_[k]);
+    kept_bin_.push_back(k);
+  }
+}
+
+void KsUniformAccumulator::collect(const std::vector<double>& v) {
+  for (double x : v) {
+    const long s = slot_[uniform_bin(x)];
+    if (s >= 0) kept_[static_cast<std::size_t>(s)].push_back(x);
+  }
+}
+
+KsTest KsUniformAccumulator::finish() const {
+  if (n_ == 0) throw InputError("ks_uniform: no values");
+  const double n = static_cast<double>(n_);
+  double d = 0;
+  for (std::size_t s = 0; s < kept_.size(); ++s) {
+    std::vector<double> v = kept_[s];
+    std::sort(v.begin(), v.end());
+    const std::size_t c0 = before_[kept_bin_[s]];
+    for (std::size_t j = 0; j < v.size(); ++j) {
+      const std::size_t i = c0 + j;
+      d = std::max(d, static_cast<double>(i + 1) / n - v[j]);
+      d = std::max(d, v[j] - static_cast<double>(i) / n);
+    }
+  }
+  KsTest t;
+  t.d = d;
+  t.n1 = n_;
+  t.p = ks_p(d, n);
+  return t;
+}
+
 }  // namespace gs::seismic

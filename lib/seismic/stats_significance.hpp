@@ -42,4 +42,45 @@ KsTest ks_uniform(std::vector<double> v);
 KsTest ks_two_sample(std::vector<double> a, std::vector<double> b);
 Chi2Test chi2_two_sample(const std::vector<std::size_t>& a, const std::vector<std::size_t>& b);
 
+// ks_two_sample(a, b) with b arriving in batches and never held: b's empirical CDF is only
+// needed just at and just below each distinct value of a (between two values of a, F_a is
+// constant and F_b monotone, so |F_a − F_b| peaks at an end), so b is counted into the gaps
+// and ties of the sorted a. Same D and p, bit for bit; memory O(size of a).
+class KsTwoSampleAccumulator {
+ public:
+  explicit KsTwoSampleAccumulator(std::vector<double> a);
+  void add(const std::vector<double>& b);
+  KsTest finish() const;  // throws like ks_two_sample for an empty sample
+
+ private:
+  std::vector<double> a_;                  // distinct values of a, ascending
+  std::vector<std::size_t> a_le_;          // #a <= a_[j]
+  std::vector<std::size_t> below_, equal_;  // #b in (a_[j−1], a_[j]), #b == a_[j]; below_ has
+                                            // one more entry: #b > a_.back()
+  std::size_t na_ = 0, nb_ = 0;
+};
+
+// ks_uniform of a sample arriving in batches, exactly, in two passes over the same batches:
+// count() in pass 1 histograms the values on 2^18 equal bins of (0, 1) (v·2^18 is exact);
+// bounds on D per bin leave only the few bins that can hold the supremum, whose values
+// collect() keeps in pass 2; finish() evaluates D there as ks_uniform does. Same D and p,
+// bit for bit; memory 2 MB plus the candidate bins' values.
+class KsUniformAccumulator {
+ public:
+  KsUniformAccumulator();
+  void count(const std::vector<double>& v);  // values in (0, 1); others throw
+  std::size_t size() const { return n_; }
+  void start_collecting();
+  void collect(const std::vector<double>& v);
+  KsTest finish() const;  // throws like ks_uniform for no values
+
+ private:
+  std::vector<std::size_t> count_;
+  std::vector<std::size_t> before_;      // values in lower bins, for candidate bins
+  std::vector<long> slot_;               // bin -> index into kept_, or −1
+  std::vector<std::vector<double>> kept_;
+  std::vector<std::size_t> kept_bin_;
+  std::size_t n_ = 0;
+};
+
 }  // namespace gs::seismic

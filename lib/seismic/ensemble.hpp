@@ -1,0 +1,41 @@
+// An ensemble of shuffled catalogs (the null model) as a source that hands out one member
+// at a time, as often as asked: for_each(visit) calls visit(k, member) for k = 0..size()−1
+// in order, and a member lives only for its call. gs-stats makes a few passes over the
+// ensemble this way instead of holding it (memory O(one catalog), not O(K catalogs)).
+//
+//   EnsembleView       members already in memory (a std::vector<Catalog>, not copied)
+//   ShuffledEnsemble   shuffle_catalog(catalog, derive_seed(seed, k)), made afresh in every
+//                      pass (shuffle.hpp) — the members gs-shuffle would write
+//   ShufflesFile       the rows of a granseis.shuffles file, read one at a time
+//                      (catalog_file.hpp)
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "seismic/catalog.hpp"
+
+namespace gs::seismic {
+
+class Ensemble {
+ public:
+  using Visitor = std::function<void(std::size_t, const Catalog&)>;
+  virtual ~Ensemble() = default;
+  virtual std::size_t size() const = 0;
+  virtual void for_each(const Visitor& visit) const = 0;
+};
+
+class EnsembleView : public Ensemble {
+ public:
+  explicit EnsembleView(const std::vector<Catalog>& members) : members_(members) {}
+  std::size_t size() const override { return members_.size(); }
+  void for_each(const Visitor& visit) const override {
+    for (std::size_t k = 0; k < members_.size(); ++k) visit(k, members_[k]);
+  }
+
+ private:
+  const std::vector<Catalog>& members_;
+};
+
+}  // namespace gs::seismic
