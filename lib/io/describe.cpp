@@ -81,7 +81,13 @@ void summarise(const File& f, std::ostream& out) {
   bool any = false;
   if (f.is_dataset("/particles/radius")) {
     const auto r = f.read_doubles("/particles/radius");
-    out << "  particles: " << r.size() << "\n";
+    out << "  particles: " << r.size();
+    if (f.is_dataset("/particles/frozen")) {  // granseis.state v2: the rough floor's row
+      std::size_t frozen = 0;
+      for (auto v : f.read_uint8("/particles/frozen")) frozen += v != 0;
+      if (frozen > 0) out << " (" << frozen << " frozen)";
+    }
+    out << "\n";
     stats_line(out, "radius [m]", r);
     any = true;
   }

@@ -5,12 +5,12 @@
 // grains through the floor. The pour therefore runs with a temporary viscous drag on every
 // grain: after each step v, omega <- v, omega · exp(-dt/tau_drag), which caps the fall speed
 // at the terminal velocity g·tau_drag (default tau_drag = 5 ms: 5 cm/s, an impact overlap of
-// ~1e-2 R). Phases, each ending when the bed is "at rest" — kinetic energy per grain below
-// ke_threshold (paper: 1e-10 J) at `quiet_checks` consecutive checks `check_every` steps
-// apart (default 25 x 200 steps, ~0.2 s: with 5 checks, ~0.04 s, a 600-grain bed passed the
-// test during a lull and then crept by 0.7 R in a quiet 2 s, KE/N peaking at 2e-10 J; with 25
-// it moves < 0.03 R, KE/N < 1e-13 J) — and each failing with gs::NumericalError if it takes
-// longer than max_phase_time:
+// ~1e-2 R). Phases, each ending when the bed is "at rest" — kinetic energy per mobile grain
+// (frozen floor grains are not counted) below ke_threshold (paper: 1e-10 J) at `quiet_checks`
+// consecutive checks `check_every` steps apart (default 25 x 200 steps, ~0.2 s: with 5
+// checks, ~0.04 s, a 600-grain bed passed the test during a lull and then crept by 0.7 R in a
+// quiet 2 s, KE/N peaking at 2e-10 J; with 25 it moves < 0.03 R, KE/N < 1e-13 J) — and
+// each failing with gs::NumericalError if it takes longer than max_phase_time:
 //   1 pour     drag on, grains fall from the packing and settle;
 //   2 settle   drag off, the bed relaxes; omega_n is measured on its contacts and
 //              dt = dt_factor/omega_n (stiffest contact by default) replaces the estimate;

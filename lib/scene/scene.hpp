@@ -6,7 +6,8 @@
 //   material 0  substrate/substrate (paper's table, type i) — grain pairs and the floor
 //   material 1  slider/substrate (type ii) — the slider's walls
 //   type 0      every grain
-//   wall 0      the floor: a static line through (0, 0) with normal +y
+//   wall 0      the floor: a static line through (0, 0) with normal +y (under a rough floor,
+//               the safety net below its row of frozen grains; bed.hpp)
 #pragma once
 
 #include <cstdint>
@@ -27,9 +28,10 @@ inline constexpr int kGrainType = 0;
 struct SceneInfo {
   std::string stage = "packed";  // packed | relaxed | sheared (and "checkpoint" files)
   std::uint64_t seed = 0;        // gs-pack's seed
-  std::string floor = "flat";    // flat: static line wall at y = 0
+  std::string floor = "flat";    // flat: static line wall at y = 0; frozen-grains: a row of
+                                 // frozen grains above it (bed.hpp)
   double density = 2.5e4;        // grain density [kg/m^3]
-  std::size_t n = 0;             // number of grains
+  std::size_t n = 0;             // number of grains of the bed (frozen floor grains apart)
   SizeDistribution sizes;        // how the radii were drawn (informational)
   double r_small = 0;            // smallest grain radius [m]
   bool has_slider = false;
