@@ -196,6 +196,9 @@ void NeighborList::build(const Particles& p, const std::vector<RigidBody>& bodie
   }
   L.inc_offset.assign(n + 1, 0);
   for (std::size_t q = 0; q < n; ++q) L.inc_offset[q + 1] = L.inc_offset[q] + count_[q + 1];
+  L.first_of.assign(n + 1, 0);
+  for (std::size_t k = 0; k < np; ++k) ++L.first_of[static_cast<std::size_t>(L.i[k]) + 1];
+  for (std::size_t q = 0; q < n; ++q) L.first_of[q + 1] += L.first_of[q];
   L.inc_code.assign(2 * np, 0);
   for (std::size_t q = 0; q < n; ++q) count_[q] = L.inc_offset[q];
   for (std::size_t k = 0; k < np; ++k) {

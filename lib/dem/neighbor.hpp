@@ -45,10 +45,12 @@ struct PairList {
   std::vector<std::int32_t> i, j;           // i < j
   std::vector<ContactHistory> history;
   std::vector<std::uint8_t> touch;          // in contact at the last evaluation
-  std::vector<PairForce> force;             // per-pair results of the last evaluation
+  std::vector<PairForce> force;             // results of "cross" pairs (System::compute_forces)
   // CSR over particles: the pairs of particle p are inc_code[inc_offset[p] .. inc_offset[p+1]),
   // sorted by partner index, each coded 2 k + 1 if p is pair k's i, 2 k if it is its j.
   std::vector<std::int32_t> inc_offset, inc_code;
+  // Pairs k with i[k] == p are first_of[p] .. first_of[p+1] (the list is sorted by i).
+  std::vector<std::int32_t> first_of;
   std::size_t size() const { return i.size(); }
 };
 

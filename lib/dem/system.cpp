@@ -428,7 +428,6 @@ void System::compute_forces(bool update_history, bool kick) {
   // max delta/min(R) without a division per contact: the ratio is only formed where it can
   // exceed the running maximum (the filter is conservative by far more than the rounding).
   PairList& P = nl_->pairs;
-  const long np = static_cast<long>(P.size());
   const std::int32_t* pi = P.i.data();
   const std::int32_t* pj = P.j.data();
   const PairCoefficients* coef = pair_coef_.data();
@@ -450,27 +449,36 @@ void System::compute_forces(bool update_history, bool kick) {
   const double dt = cfg_.dt;
   const double inertia_c = inertia_factor(cfg_.inertia);
 
-  // One parallel region: pairs and walls (independent results per contact), then on each
-  // thread's share of the particles the gather in a fixed order and, in a step, the kick.
+  // One parallel region. Thread t owns the particles [a, b) of thread_share(n) and the pairs
+  // whose i is in [a, b) (contiguous: the list is sorted by i). Forces are summed straight into
+  // the particles in pair order, which is, for every particle, ascending partner index (its
+  // pairs with smaller partners come first in the list, then its own pairs in ascending j) —
+  // the same sum in the same order for any thread count. Only a pair whose j belongs to a
+  // later thread ("cross" pair) goes through the per-pair array: it is evaluated first, and
+  // j's owner starts j's sum with it (its partner i < a comes before all of j's own pairs).
+  const std::int32_t* first_of = P.first_of.data();
   double max_ratio = 0;
 #pragma omp parallel num_threads(nt) reduction(max : max_ratio) if (static_cast<long>(n) >= kParallelMin)
   {
-#pragma omp for schedule(static) nowait
-    for (long k = 0; k < np; ++k) {
-      const std::size_t sk = static_cast<std::size_t>(k);
-      const std::size_t i = static_cast<std::size_t>(pi[sk]);
-      const std::size_t j = static_cast<std::size_t>(pj[sk]);
+    const auto share = thread_share(n);
+    const std::size_t pa = share.first, pb = share.second;
+    const std::size_t ka = static_cast<std::size_t>(first_of[pa]);
+    const std::size_t kb = static_cast<std::size_t>(first_of[pb]);
+
+    // Evaluates pair k; false (history and force zeroed) if the disks are apart.
+    auto evaluate_pair = [&](std::size_t sk, std::size_t i, std::size_t j,
+                             PairForce& out) __attribute__((always_inline)) {
       const double delx = nl.dx(x[i], x[j]);
       const double dely = y[i] - y[j];
       const double rsq = delx * delx + dely * dely;
       const double radsum = rad[i] + rad[j];
       if (!(rsq < radsum * radsum)) {
-        if (touch[sk]) {  // history and force are already zero for a pair that was apart
+        if (touch[sk]) {
           touch[sk] = 0;
           hist[sk] = ContactHistory{};
           pforce[sk] = PairForce{};
         }
-        continue;
+        return false;
       }
       const PairCoefficients& c = coef[sk];
       const double r = std::sqrt(rsq);
@@ -505,15 +513,23 @@ void System::compute_forces(bool update_history, bool kick) {
       const ContactForce f = evaluate_contact(g, kin, mat, d, hist[sk], cs);
       hist[sk] = f.history;
       touch[sk] = 1;
-      pforce[sk] = PairForce{f.fx, f.fy, f.torque_i(), f.torque_j()};
+      out = PairForce{f.fx, f.fy, f.torque_i(), f.torque_j()};
       const double rmin = std::min(rad[i], rad[j]);
       if (g.delta > max_ratio * rmin * (1 - 1e-12)) {
         const double ratio = g.delta / rmin;
         if (ratio > max_ratio) max_ratio = ratio;
       }
+      return true;
+    };
+
+    // --- cross pairs first (none on one thread) ---
+    for (std::size_t k = ka; k < kb; ++k) {
+      const std::size_t j = static_cast<std::size_t>(pj[k]);
+      if (j < pb) continue;
+      evaluate_pair(k, static_cast<std::size_t>(pi[k]), j, pforce[k]);
     }
 
-    // --- walls ---
+    // --- walls: one independent result per candidate ---
 #pragma omp for schedule(static)
     for (long k = 0; k < nw; ++k) {
       const std::size_t sk = static_cast<std::size_t>(k);
@@ -574,21 +590,46 @@ void System::compute_forces(bool update_history, bool kick) {
         if (ratio > max_ratio) max_ratio = ratio;
       }
     }
-    // --- gather per particle in a fixed order: pairs by partner index, walls, gravity ---
-    const auto share = thread_share(n);
-    for (std::size_t q = share.first; q < share.second; ++q) {
+    // --- pairs, summed into the particles in pair order (see above) ---
+    // j's contributions from cross pairs of earlier threads: its smallest partners, first.
+    for (std::size_t q = pa; q < pb; ++q) {
       double sfx = 0, sfy = 0, st = 0;
-      // Pairs apart contribute +0.0, which leaves every partial sum's bits unchanged (a sum
-      // started at +0.0 is never -0.0), so no test of touch is needed.
-      for (std::int32_t c = inc_offset[q]; c < inc_offset[q + 1]; ++c) {
+      for (std::int32_t c = inc_offset[q]; pa > 0 && c < inc_offset[q + 1]; ++c) {
         const std::int32_t code = inc_code[static_cast<std::size_t>(c)];
-        const PairForce& f = pforce[static_cast<std::size_t>(code >> 1)];
-        const bool first = (code & 1) != 0;
-        const double sign = first ? 1.0 : -1.0;  // x + (-1 · y) is x - y exactly
-        sfx += sign * f.fx;
-        sfy += sign * f.fy;
-        st += first ? f.ti : f.tj;
+        const std::size_t k = static_cast<std::size_t>(code >> 1);
+        if ((code & 1) != 0 || static_cast<std::size_t>(pi[k]) >= pa) break;  // sorted by partner
+        if (!touch[k]) continue;
+        const PairForce& f = pforce[k];
+        sfx -= f.fx;
+        sfy -= f.fy;
+        st += f.tj;
       }
+      fx[q] = sfx;
+      fy[q] = sfy;
+      tq[q] = st;
+    }
+    for (std::size_t k = ka; k < kb; ++k) {
+      const std::size_t i = static_cast<std::size_t>(pi[k]);
+      const std::size_t j = static_cast<std::size_t>(pj[k]);
+      if (j >= pb) {  // cross pair: evaluated above, its j belongs to a later thread
+        if (!touch[k]) continue;
+        fx[i] += pforce[k].fx;
+        fy[i] += pforce[k].fy;
+        tq[i] += pforce[k].ti;
+        continue;
+      }
+      PairForce f;
+      if (!evaluate_pair(k, i, j, f)) continue;
+      fx[i] += f.fx;
+      fy[i] += f.fy;
+      tq[i] += f.ti;
+      fx[j] -= f.fx;
+      fy[j] -= f.fy;
+      tq[j] += f.tj;
+    }
+    // --- then walls (by element) and gravity, per particle ---
+    for (std::size_t q = pa; q < pb; ++q) {
+      double sfx = fx[q], sfy = fy[q], st = tq[q];
       for (std::int32_t c = W.offset[q]; c < W.offset[q + 1]; ++c) {
         const std::size_t k = static_cast<std::size_t>(c);
         if (!W.touch[k]) continue;

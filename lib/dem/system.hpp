@@ -10,11 +10,14 @@
 //   5. checks: NaN, overlap > max_overlap_fraction · min radius, particle outside the box ->
 //      gs::NumericalError naming the particle (index and id) and the step.
 //
-// Determinism: forces are computed per pair into a per-pair array (in parallel with OpenMP)
-// and then summed per particle over its contacts in ascending partner index, skipping pairs
-// out of contact. The result is therefore bit-identical for any thread count and for any
-// neighbour-rebuild schedule (a resumed run rebuilds at other steps and still gives the same
-// bits as an uninterrupted one, given the same state, forces and history).
+// Determinism: every particle's force is the sum of its contacts in ascending partner index
+// (then walls, then gravity), whatever the thread count: each thread owns a block of
+// particles and the pairs whose first disk is in it, and sums straight into the particles in
+// pair order, which is ascending partner order; a pair whose second disk belongs to a later
+// thread is evaluated first into a per-pair array and starts that disk's sum. The result is
+// therefore bit-identical for any thread count and for any neighbour-rebuild schedule (a
+// resumed run rebuilds at other steps and still gives the same bits as an uninterrupted one,
+// given the same state, forces and history).
 //
 // Typical use (see lib/dem/README.md):
 //   gs::dem::SystemConfig cfg; cfg.dt = 1e-5; cfg.gravity_y = -10;

@@ -202,7 +202,7 @@ TEST(NeighborList, HistorySurvivesRebuildsBitForBit) {
   EXPECT_GT(hmax, 1e-7);
 }
 
-// The force loop gives the same bits on 1 and 2 threads (system large enough for the
+// The force loop gives the same bits on 1, 2 and 3 threads (system large enough for the
 // parallel path, kParallelMin).
 TEST(Determinism, BitIdenticalForOneAndTwoThreads) {
   auto disks = lattice(60, 45, 0.0, 0.003, 9, 0.03);
@@ -217,12 +217,18 @@ TEST(Determinism, BitIdenticalForOneAndTwoThreads) {
     omp_set_num_threads(before);
     return sys.particles();
   };
-  const Particles a = run(1), c = run(2);
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a.x[i], c.x[i]) << i;
-    ASSERT_EQ(a.vy[i], c.vy[i]) << i;
-    ASSERT_EQ(a.omega[i], c.omega[i]) << i;
-    ASSERT_EQ(a.torque[i], c.torque[i]) << i;
+  // 3 threads: two share boundaries, one of them inside a thread's pairs and another's
+  // particles (the cross pairs of System::compute_forces).
+  const Particles a = run(1);
+  for (int threads : {2, 3}) {
+    const Particles c = run(threads);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a.x[i], c.x[i]) << i << " on " << threads << " threads";
+      ASSERT_EQ(a.vy[i], c.vy[i]) << i;
+      ASSERT_EQ(a.omega[i], c.omega[i]) << i;
+      ASSERT_EQ(a.torque[i], c.torque[i]) << i;
+      ASSERT_EQ(a.fx[i], c.fx[i]) << i;
+    }
   }
 }
 
