@@ -6,11 +6,25 @@
 namespace gs::dem {
 
 // LAMMPS FixNVESphere: dtf = 0.5 dt (ftm2v = 1 in SI), dtfrotate = dtf / inertia_factor,
-// dtfm = dtf / m, dtirotate = dtfrotate / (R^2 m). Same grouping here.
-void initial_integrate(Particles& p, double dt, double inertia_factor, std::size_t begin,
-                       std::size_t end) {
+// dtfm = dtf / m, dtirotate = dtfrotate / (R^2 m). Same grouping here, evaluated once per
+// particle and dt instead of twice per step (the same values, so the same bits).
+void compute_kick_factors(const Particles& p, double dt, double inertia_factor, KickFactors& k) {
   const double dtf = 0.5 * dt;
   const double dtfrotate = dtf / inertia_factor;
+  const std::size_t n = p.size();
+  k.v.resize(n);
+  k.w.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = p.mass[i], r = p.radius[i];
+    k.v[i] = p.frozen[i] ? 0.0 : dtf / m;
+    k.w[i] = p.frozen[i] ? 0.0 : dtfrotate / (r * r * m);
+  }
+  k.dt = dt;
+  k.inertia_factor = inertia_factor;
+}
+
+void initial_integrate(Particles& p, const KickFactors& k, std::size_t begin, std::size_t end) {
+  const double dt = k.dt;
   double* x = p.x.data();
   double* y = p.y.data();
   double* vx = p.vx.data();
@@ -19,41 +33,30 @@ void initial_integrate(Particles& p, double dt, double inertia_factor, std::size
   const double* fx = p.fx.data();
   const double* fy = p.fy.data();
   const double* t = p.torque.data();
-  const double* m = p.mass.data();
-  const double* r = p.radius.data();
-  const std::uint8_t* frozen = p.frozen.data();
+  const double* kv = k.v.data();
+  const double* kw = k.w.data();
   for (std::size_t i = begin; i < end; ++i) {
-    if (frozen[i]) continue;
-    const double dtfm = dtf / m[i];
-    vx[i] += dtfm * fx[i];
-    vy[i] += dtfm * fy[i];
+    vx[i] += kv[i] * fx[i];
+    vy[i] += kv[i] * fy[i];
     x[i] += dt * vx[i];
     y[i] += dt * vy[i];
-    const double dtirotate = dtfrotate / (r[i] * r[i] * m[i]);
-    w[i] += dtirotate * t[i];
+    w[i] += kw[i] * t[i];
   }
 }
 
-void final_integrate(Particles& p, double dt, double inertia_factor, std::size_t begin,
-                     std::size_t end) {
-  const double dtf = 0.5 * dt;
-  const double dtfrotate = dtf / inertia_factor;
+void final_integrate(Particles& p, const KickFactors& k, std::size_t begin, std::size_t end) {
   double* vx = p.vx.data();
   double* vy = p.vy.data();
   double* w = p.omega.data();
   const double* fx = p.fx.data();
   const double* fy = p.fy.data();
   const double* t = p.torque.data();
-  const double* m = p.mass.data();
-  const double* r = p.radius.data();
-  const std::uint8_t* frozen = p.frozen.data();
+  const double* kv = k.v.data();
+  const double* kw = k.w.data();
   for (std::size_t i = begin; i < end; ++i) {
-    if (frozen[i]) continue;
-    const double dtfm = dtf / m[i];
-    vx[i] += dtfm * fx[i];
-    vy[i] += dtfm * fy[i];
-    const double dtirotate = dtfrotate / (r[i] * r[i] * m[i]);
-    w[i] += dtirotate * t[i];
+    vx[i] += kv[i] * fx[i];
+    vy[i] += kv[i] * fy[i];
+    w[i] += kw[i] * t[i];
   }
 }
 
@@ -91,13 +94,8 @@ void wrap_periodic_x(Particles& p, double x0, double length, std::size_t begin,
   }
 }
 
-void initial_integrate(Particles& p, double dt, double inertia_factor) {
-  initial_integrate(p, dt, inertia_factor, 0, p.size());
-}
-
-void final_integrate(Particles& p, double dt, double inertia_factor) {
-  final_integrate(p, dt, inertia_factor, 0, p.size());
-}
+void initial_integrate(Particles& p, const KickFactors& k) { initial_integrate(p, k, 0, p.size()); }
+void final_integrate(Particles& p, const KickFactors& k) { final_integrate(p, k, 0, p.size()); }
 
 void wrap_periodic_x(Particles& p, double x0, double length) {
   wrap_periodic_x(p, x0, length, 0, p.size());

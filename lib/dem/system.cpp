@@ -295,6 +295,7 @@ void System::setup(bool compute_forces_now) {
   for (double r : p_.radius) rmax = std::max(rmax, r);
   const double skin = cfg_.skin > 0 ? cfg_.skin : 0.5 * rmax;
   nl_->configure(box_.x0, box_.length, box_.periodic_x, box_.y_lo, box_.y_hi, skin);
+  compute_kick_factors(p_, cfg_.dt, inertia_factor(cfg_.inertia), kick_);
   radius_over_inertia_.resize(p_.size());
   for (std::size_t i = 0; i < p_.size(); ++i)
     radius_over_inertia_[i] = p_.frozen[i] ? 0.0 : p_.radius[i] / p_.inertia[i];
@@ -446,8 +447,6 @@ void System::compute_forces(bool update_history, bool kick) {
   const double gx = cfg_.gravity_x, gy = cfg_.gravity_y;
   const std::int32_t* inc_offset = P.inc_offset.data();
   const std::int32_t* inc_code = P.inc_code.data();
-  const double dt = cfg_.dt;
-  const double inertia_c = inertia_factor(cfg_.inertia);
 
   // One parallel region. Thread t owns the particles [a, b) of thread_share(n) and the pairs
   // whose i is in [a, b) (contiguous: the list is sorted by i). Forces are summed straight into
@@ -642,7 +641,7 @@ void System::compute_forces(bool update_history, bool kick) {
       fy[q] = frz[q] ? sfy : sfy + m[q] * gy;
       tq[q] = st;
     }
-    if (kick) final_integrate(p_, dt, inertia_c, share.first, share.second);
+    if (kick) final_integrate(p_, kick_, share.first, share.second);
   }  // omp parallel
   max_overlap_ratio_ = max_ratio;
 
@@ -763,7 +762,7 @@ void System::step() {
   if (walls_.size() != built_walls_)
     throw UsageError("dem: walls were added after setup(); call setup() again");
   const double dt = cfg_.dt;
-  const double c = inertia_factor(cfg_.inertia);
+  if (kick_.dt != dt) compute_kick_factors(p_, dt, inertia_factor(cfg_.inertia), kick_);
   for (RigidBody& b : bodies_) initial_integrate(b, dt);
   time_ += dt;
   ++step_;
@@ -777,7 +776,7 @@ void System::step() {
 #pragma omp parallel num_threads(threads()) reduction(min : bad) reduction(| : moved) if (static_cast<long>(n) >= kParallelMin)
   {
     const auto share = thread_share(n);
-    initial_integrate(p_, dt, c, share.first, share.second);
+    initial_integrate(p_, kick_, share.first, share.second);
     const std::size_t b = first_bad_particle(share.first, share.second);
     if (b < share.second) {
       bad = b;

@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "dem/contact_law.hpp"
+#include "dem/integrator.hpp"
 #include "dem/material.hpp"
 #include "dem/neighbor.hpp"
 #include "dem/state.hpp"
@@ -178,6 +179,7 @@ class System {
   // Per particle R/I (0 for frozen disks): the tangential inverse mass of a pair is
   // inv_mass_n + (R_i - delta/2) R_i/I_i + (R_j - delta/2) R_j/I_j without a division.
   std::vector<double> radius_over_inertia_;
+  KickFactors kick_;  // per-particle (dt/2)/m and rotational factor, for cfg_.dt
   std::int64_t coef_builds_ = -1;  // neighbour build and dt the coefficients were made for
   double coef_dt_ = 0;
   double max_overlap_ratio_ = 0;
