@@ -1,7 +1,8 @@
 # granseis — top-level build.
 #
 #   make            optimised build of every tool into bin/
-#   make test       build and run the GoogleTest suite (the README's and CI's test command)
+#   make test       build and run the GoogleTest suite, then the ci pipeline from scratch
+#                   (test-pipeline; the README's and CI's test command)
 #   make asan       the same suite under AddressSanitizer + UBSan (build/asan)
 #   make test-MOD   only the tests of one library module (core io cli dem scene seismic tools)
 #   make deps       install the Debian packages the build needs (idempotent)
@@ -123,7 +124,12 @@ test-$(1): $(BUILD)/tests/test_$(1) $(if $(filter tools,$(1)),$(TOOLS))
 endef
 $(foreach m,$(TEST_MODULES),$(eval $(call TEST_RULE,$(m))))
 
-# `make test` runs every module's suite even when one fails, then fails if any did.
+# `make test` runs every module's suite even when one fails, then, in release builds, the ci
+# case end to end from nothing: make test-pipeline with its own empty RUNS, so every stage to
+# every figure runs, pipelines/check-ci.sh checks the produced files and
+# pipelines/check-incremental.sh the incremental rebuilds (20-40 s on 2 cores); it fails if
+# any of these did. flock serialises two `make test` of one tree (the incremental checks touch
+# shared sources); the pipeline's directory is removed when it passes, kept when it fails.
 test: $(TEST_BINS) $(TOOLS)
 	@fail=0; total_pass=0; total_fail=0; \
 	for t in $(TEST_BINS); do \
@@ -136,6 +142,13 @@ test: $(TEST_BINS) $(TOOLS)
 	  if [ -n "$$(grep -E 'FAILED|ERROR|Sanitizer' $$t.log | head -1)" ]; then grep -E '^\[  FAILED  \]|ERROR|Sanitizer|Failure' $$t.log | head -40; fi; \
 	done; \
 	echo "$$total_pass passed, $$total_fail failed"; \
+	if [ $(MODE) = release ]; then \
+	  echo "== make test-pipeline (the ci case from scratch)"; \
+	  runs=$$(mktemp -d build/test-runs.XXXXXX); \
+	  if flock build/.test-pipeline.lock $(MAKE) --no-print-directory RUNS=$$runs test-pipeline > $$runs.log 2>&1; then \
+	    grep -E '^check-(ci|incremental): ' $$runs.log; rm -rf $$runs $$runs.log; \
+	  else fail=1; tail -n 30 $$runs.log; echo "test-pipeline: FAILED (files in $$runs, log $$runs.log)"; fi; \
+	fi; \
 	exit $$fail
 
 asan:

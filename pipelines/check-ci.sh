@@ -31,6 +31,15 @@ for t in sizes duration interevent_tau interevent_tau_w ratio correlation produc
   [ "${n:-0}" -gt 0 ] || bad "$dir/tables/$t.txt has no rows"
 done
 grep -q '^beta ' "$dir/tables/summary.txt" || bad "summary.txt has no beta"
+# configs/analysis-ci is sized so that every statistic runs: none skipped, the fitted
+# exponents and the member-by-member comparison are numbers (not nan; an Omori class may
+# hold too few mainshocks for its own fit).
+skipped=$(grep '^# skipped' "$dir/tables/summary.txt" || true)
+[ -z "$skipped" ] || bad "summary.txt: statistics skipped: $skipped"
+for q in beta gamma alpha alpha_shuffled productivity_vs_shuffled_chi2_p; do
+  v=$(awk -v q=$q '$1 == q { print $2 }' "$dir/tables/summary.txt")
+  [[ "$v" =~ ^-?[0-9] ]] || bad "summary.txt: $q is '${v:-missing}', not a number"
+done
 grep -q 'beta' "$dir/exponents.txt" || bad "exponents.txt has no beta"
 for f in series spectrum setup; do
   [ "$(rows "$dir/r1/$f.txt")" -gt 0 ] || bad "$dir/r1/$f.txt has no rows"

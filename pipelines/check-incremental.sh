@@ -4,11 +4,18 @@
 #   2. touching a figure script redraws that figure only;
 #   3. touching the events config re-runs gs-events and what follows, never a simulation;
 #   4. touching the shared figure style redraws figures only.
-# Each step then rebuilds, so the tree ends up to date. Usage: check-incremental.sh MAKE TARGETS...
+# Each step then rebuilds, so the tree ends up to date. The touched sources get their
+# modification times back at the end (a `make test` must not leave every other study's
+# figures looking out of date). Usage: check-incremental.sh MAKE TARGETS...
 set -eu -o pipefail
 make=$1; shift
 targets=("$@")
 fail=0
+touched=(figures/omori.gp configs/analysis-ci/events.toml figures/common.gp)
+saved=$(mktemp -d)
+for f in "${touched[@]}"; do touch -r "$f" "$saved/$(basename "$f")"; done
+restore() { for f in "${touched[@]}"; do touch -r "$saved/$(basename "$f")" "$f"; done; rm -rf "$saved"; }
+trap restore EXIT
 bad() { echo "check-incremental: FAIL: $*" >&2; fail=1; }
 plan() { $make -n "${targets[@]}" 2>/dev/null | grep -E '^(bin/gs-|gnuplot|pipelines/)' || true; }
 
