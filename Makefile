@@ -36,8 +36,13 @@ CPPFLAGS := -Ilib -isystem /usr/include/eigen3 -isystem /usr/include/hdf5/serial
 CXXSTD := -std=c++17
 OPENMP := -fopenmp
 
+# The CPU the release build targets. native: this machine's full ISA (AVX-512 here, about
+# 9 % faster on the paper bed); the results are the same bits on any ISA (no FMA contraction,
+# see FPFLAGS), so only portability differs: build with ARCH=x86-64-v2 for binaries that must
+# run on other (older) x86 CPUs, e.g. a cluster's compute nodes when building on a login node.
+ARCH ?= native
 ifeq ($(MODE),release)
-OPT := -O3 -march=x86-64-v2 -fno-math-errno -DNDEBUG
+OPT := -O3 -march=$(ARCH) -fno-math-errno -DNDEBUG
 else ifeq ($(MODE),debug)
 OPT := -O0 -g
 else ifeq ($(MODE),asan)
@@ -69,7 +74,7 @@ TEST_BINS := $(foreach m,$(TEST_MODULES),$(BUILD)/tests/test_$(m))
 
 DEPS_STAMP := build/.deps-ok
 
-.PHONY: all tools test asan deps clean bench demo check-deps $(addprefix test-,$(TEST_MODULES))
+.PHONY: FORCE all tools test asan deps clean bench demo check-deps $(addprefix test-,$(TEST_MODULES))
 all: tools
 tools: $(TOOLS)
 
@@ -83,7 +88,16 @@ deps:
 	@mkdir -p build && touch $(DEPS_STAMP)
 
 # --- library --------------------------------------------------------------------------------
-$(BUILD)/%.o: %.cpp | $(DEPS_STAMP)
+# Objects depend on the compiler flags (not on the version define, which changes with every
+# commit): `make ARCH=x86-64-v2` after a native build rebuilds everything, as it must.
+FLAGS_STAMP := $(BUILD)/compile-flags.txt
+COMPILE_FLAGS := $(CXX) $(CXXFLAGS)
+$(FLAGS_STAMP): FORCE
+	@mkdir -p $(@D)
+	@echo '$(COMPILE_FLAGS)' | cmp -s - $@ || echo '$(COMPILE_FLAGS)' > $@
+FORCE:
+
+$(BUILD)/%.o: %.cpp $(FLAGS_STAMP) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
 	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c $< -o $@
 

@@ -25,7 +25,7 @@ lib="$root/build/bench/proflib"
 [ -f "$root/build/release/libgranseis.a" ] || { echo "profile.sh: make first" >&2; exit 2; }
 mkdir -p "$out" "$lib"
 flags=(-Ilib -isystem /usr/include/eigen3 -isystem /usr/include/hdf5/serial -std=c++17 -O3
-       -march=x86-64-v2 -fno-math-errno -DNDEBUG -ffp-contract=off -fopenmp -g -fno-omit-frame-pointer)
+       -march=native -fno-math-errno -DNDEBUG -ffp-contract=off -fopenmp -g -fno-omit-frame-pointer)
 cd "$root"
 objs=()
 for f in lib/dem/*.cpp bench/dem_bench.cpp; do
