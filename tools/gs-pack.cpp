@@ -4,6 +4,7 @@
 
 #include "cli/tool.hpp"
 #include "scene/bed.hpp"
+#include "scene/renumber.hpp"
 #include "scene/state_file.hpp"
 
 namespace {
@@ -57,7 +58,9 @@ int main(int argc, char** argv) {
     spec.damping = gs::dem::damping_mode_from_string(damping);
     spec.inertia = gs::dem::inertia_convention_from_string(inertia);
     tool.provenance().set_seed(spec.seed);
-    const auto scene = gs::scene::make_bed(spec);
+    auto scene = gs::scene::make_bed(spec);
+    // Written in spatial order (gs-pack places grains in a shuffled order; scene/renumber.hpp).
+    gs::scene::renumber_spatially(scene);
     gs::scene::save_state(out, scene, tool.provenance());
     char line[160];
     const std::size_t frozen = gs::scene::frozen_count(scene.system.particles());

@@ -6,6 +6,7 @@
 #include "cli/tool.hpp"
 #include "scene/loads.hpp"
 #include "scene/relax.hpp"
+#include "scene/renumber.hpp"
 #include "scene/state_file.hpp"
 
 int main(int argc, char** argv) {
@@ -52,6 +53,8 @@ int main(int argc, char** argv) {
       shown = phase;
       last = now;
     });
+    // The pour moved the grains: written in spatial order again (scene/renumber.hpp).
+    gs::scene::renumber_spatially(scene);
     gs::scene::save_state(out, scene, tool.provenance());
     char line[256];
     std::snprintf(line, sizeof line,
