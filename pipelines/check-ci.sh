@@ -25,7 +25,7 @@ schema "$dir/stats.h5" granseis.stats
 schema "$dir/r1/spectrum.h5" granseis.spectrum
 replicas=$(ls -d "$dir"/r* | wc -l)
 grep -q "@replicas = $replicas " <<<"$("$bin/gs-info" "$dir/catalog.h5")" || bad "catalog does not pool $replicas replicas"
-for t in sizes duration interevent_tau interevent_tau_w ratio correlation productivity_actual \
+for t in sizes duration interevent_tau interevent_tau_w ratio correlation size_rest productivity_actual \
          productivity_shuffled omori_actual omori_shuffled bath_actual events events_shuffled; do
   n=$(rows "$dir/tables/$t.txt")
   [ "${n:-0}" -gt 0 ] || bad "$dir/tables/$t.txt has no rows"

@@ -1,6 +1,7 @@
 // Size / rest-time cross-correlation c(n); see correlation.hpp.
 #include "seismic/correlation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -109,6 +110,25 @@ CrossCorrelation cross_correlation(const Catalog& catalog, double s_c, int max_l
                        : kNaN);
   }
   return cc;
+}
+
+SizeRestBinned rest_after_size(const Catalog& catalog, double s_c, std::size_t bins_per_decade) {
+  const Selection sel = select_events(catalog, s_c);
+  std::vector<double> x, y;
+  for (std::size_t k = 0; k + 1 < sel.count(); ++k) {
+    if (sel.replica[k + 1] != sel.replica[k] || !(sel.tau_w[k + 1] > 0)) continue;
+    x.push_back(sel.size[k]);
+    y.push_back(std::log10(sel.tau_w[k + 1]));
+  }
+  if (x.size() < 2)
+    throw InputError("rest_after_size: " + std::to_string(x.size()) +
+                     " (size, next positive rest time) pairs, need at least 2");
+  const auto [lo, hi] = std::minmax_element(sel.size.begin(), sel.size.end());
+  SizeRestBinned r;
+  r.s_c = s_c;
+  r.pairs = x.size();
+  r.bins = bin_means(covering_bins(*lo, *hi, bins_per_decade), x, y);
+  return r;
 }
 
 CorrelationStream::CorrelationStream(const Catalog& catalog, double s_c, int max_lag)

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "seismic/binning.hpp"
 #include "seismic/catalog.hpp"
 #include "seismic/stats_select.hpp"
 
@@ -37,6 +38,20 @@ struct CrossCorrelation {
 
 CrossCorrelation cross_correlation(const Catalog& catalog, double s_c, int max_lag,
                                    const std::vector<Catalog>& shuffled = {});
+
+// The scatter of the paper's fig. crltnFunction a), binned (its "binning average"): for
+// consecutive selected events k, k+1 (S > S_c, same replica) the rest time tau_w,k+1 that
+// follows event k, against its size S_k, averaged on a log scale over log bins of S
+// (bins_per_decade from the smallest selected size): per bin the mean of log10 tau_w,k+1 and
+// its standard error (bin_means of binning.hpp; the geometric mean is 10^mean). Pairs with
+// tau_w,k+1 <= 0 (touching events) have no logarithm and are left out. Throws InputError
+// for fewer than 2 pairs.
+struct SizeRestBinned {
+  double s_c = 0;
+  BinnedMeans bins;  // x = S_k [J], y = log10(tau_w,k+1 / 1 s)
+  std::size_t pairs = 0;
+};
+SizeRestBinned rest_after_size(const Catalog& catalog, double s_c, std::size_t bins_per_decade);
 
 // cross_correlation against an ensemble streamed member by member (each member's selection
 // with S > S_c, in member order): the same sums in the same order, so the same bits; the

@@ -74,6 +74,7 @@ StatsReport compute_stats_pooled(const Catalog& catalog, const std::vector<Catal
   attempt("interevent", [&] { r.interevent = interevent_statistics(catalog, o.s_c, o.interevent); });
   attempt("ratio", [&] { r.ratio = ratio_test(catalog, r.s_c, shuffles, o.ratio); });
   attempt("correlation", [&] { r.correlation = cross_correlation(catalog, r.s_c, o.max_lag, shuffles); });
+  attempt("size_rest", [&] { r.size_rest = rest_after_size(catalog, r.s_c, o.bins_per_decade); });
   const Estimate beta = r.sizes.fit.beta;
   attempt("aftershocks", [&] { r.aftershocks = aftershock_report(catalog, o, beta, r.sizes.fit.x_min); });
   if (!shuffles.empty()) {
@@ -96,7 +97,8 @@ namespace {
 
 // The order in which compute_stats_pooled meets (and lists) the statistics it skips.
 const char* const kStatOrder[] = {"duration",    "interevent",          "ratio",
-                                  "correlation", "aftershocks",         "interevent_shuffled",
+                                  "correlation", "size_rest",           "aftershocks",
+                                  "interevent_shuffled",
                                   "aftershocks_shuffled", "productivity_significance",
                                   "omori_significance"};
 
@@ -217,13 +219,13 @@ class PooledAftershocks {
       omori_error_ = e.what();
     }
   }
-  void add(const Catalog& member, const MemberSelection& m) {
+  // seq: find_sequences(m.sel) when m.ok
+  void add(const Catalog& member, const MemberSelection& m, const AftershockSequences& seq) {
     events_ += member.count();
     if (!m.ok) {
       if (!m.none && sel_error_.empty()) sel_error_ = m.error;
       return;
     }
-    const AftershockSequences seq = find_sequences(m.sel);
     selected_ += seq.count();
     censored_ += seq.n_censored;
     prod_.add(seq);
@@ -334,6 +336,7 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
   attempt("duration", [&] { r.duration = duration_vs_size(catalog, r.s_c, o.duration); });
   attempt("interevent", [&] { r.interevent = interevent_statistics(catalog, o.s_c, o.interevent); });
   const Estimate beta = r.sizes.fit.beta;
+  attempt("size_rest", [&] { r.size_rest = rest_after_size(catalog, r.s_c, o.bins_per_decade); });
   attempt("aftershocks", [&] { r.aftershocks = aftershock_report(catalog, o, beta, r.sizes.fit.x_min); });
   if (K == 0) {
     attempt("ratio", [&] { r.ratio = ratio_test(catalog, r.s_c, {}, o.ratio); });
@@ -356,8 +359,8 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
       const MemberSelection m = select_member(member, r.s_c);
       interevent.add(0, member, m);
       for (std::size_t i = 1; i < o.s_c.size(); ++i) interevent.add(i, member, select_member(member, o.s_c[i]));
-      aftershocks.add(member, m);
       if (!m.ok) {
+        aftershocks.add(member, m, AftershockSequences{});
         ratio.member_error(m.error);
         corr.member_error(m.error);
         if (prod_sig) prod_sig->member_error(m.error);
@@ -366,8 +369,9 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
       }
       ratio.add(m.sel);
       corr.add(m.sel);
+      const AftershockSequences seq = find_sequences(m.sel);
+      aftershocks.add(member, m, seq);
       if (prod_sig) {
-        const AftershockSequences seq = find_sequences(m.sel);
         prod_sig->add(seq);
         omori_sig->add(seq);
       }
@@ -565,6 +569,11 @@ void write_stats(io::File& f, const StatsReport& r) {
     f.write("/correlation/shuffled_mean", c.shuffled_mean, "1");
     f.write("/correlation/shuffled_sd", c.shuffled_sd, "1");
   }
+  if (r.size_rest) {
+    write_binned(f, "/size_rest", r.size_rest->bins, "J", "1");
+    f.set_attr("/size_rest", "pairs", static_cast<std::int64_t>(r.size_rest->pairs), "1");
+    f.set_attr("/size_rest", "s_c", r.size_rest->s_c, "J");
+  }
   if (r.aftershocks) write_aftershocks(f, "/aftershocks/actual", *r.aftershocks);
   if (r.aftershocks_shuffled) write_aftershocks(f, "/aftershocks/shuffled", *r.aftershocks_shuffled);
   if (r.productivity_significance) {
@@ -700,6 +709,26 @@ std::vector<std::pair<std::string, std::vector<io::TableBlock>>> stats_tables(co
                       {"error", "1", c.error},
                       {"shuffled_mean", "1", null ? c.shuffled_mean : none},
                       {"shuffled_sd", "1", null ? c.shuffled_sd : none}}}}});
+  }
+  if (r.size_rest) {
+    const BinnedMeans& b = r.size_rest->bins;
+    std::vector<double> g(b.center.size()), lo(g.size()), hi(g.size());
+    for (std::size_t k = 0; k < g.size(); ++k) {
+      g[k] = std::pow(10.0, b.y_mean[k]);
+      lo[k] = std::pow(10.0, b.y_mean[k] - b.y_sem[k]);
+      hi[k] = std::pow(10.0, b.y_mean[k] + b.y_sem[k]);
+    }
+    out.push_back({"size_rest",
+                   {{"tau_w,i+1 vs S_i, binned on log scales: geometric mean of the next rest time per S bin "
+                     "(lo, hi: one standard error of log10), " + std::to_string(r.size_rest->pairs) + " pairs",
+                     {{"S", "J", b.center},
+                      {"S_mean", "J", b.x_mean},
+                      {"tau_w_geometric_mean", "s", g},
+                      {"tau_w_lo", "s", lo},
+                      {"tau_w_hi", "s", hi},
+                      {"log10_tau_w_mean", "1", b.y_mean},
+                      {"log10_tau_w_sem", "1", b.y_sem},
+                      {"count", "1", as_double(b.count)}}}}});
   }
   if (r.aftershocks) add_aftershock_tables(out, *r.aftershocks, "actual");
   if (r.aftershocks_shuffled) add_aftershock_tables(out, *r.aftershocks_shuffled, "shuffled");

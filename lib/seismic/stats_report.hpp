@@ -60,6 +60,7 @@ struct StatsReport {
   std::vector<IntereventStatistics> interevent, interevent_shuffled;
   std::optional<RatioTest> ratio;
   std::optional<CrossCorrelation> correlation;
+  std::optional<SizeRestBinned> size_rest;  // fig. crltnFunction a)'s binning average
   std::optional<AftershockReport> aftershocks, aftershocks_shuffled;
   // Member-by-member significance of productivity and Omori rates against the ensemble.
   std::optional<ProductivityComparison> productivity_significance;

@@ -17,7 +17,7 @@ fig_tables.events = $(RUNS)/$(call simof,$1)/r1/zoom.txt $(RUNS)/$(call simof,$1
 fig_tables.size-duration = $(RUNS)/$1/tables/events.txt $(RUNS)/$1/tables/duration.txt $(RUNS)/$1/tables/sizes.txt $(RUNS)/$1/tables/summary.txt
 fig_tables.waiting = $(RUNS)/$1/tables/interevent_tau.txt $(RUNS)/$1/tables/interevent_tau_w.txt $(RUNS)/$1/tables/summary.txt
 fig_tables.ratio = $(RUNS)/$1/tables/ratio.txt
-fig_tables.correlation = $(RUNS)/$1/tables/events.txt $(RUNS)/$1/tables/correlation.txt $(RUNS)/$1/tables/summary.txt
+fig_tables.correlation = $(RUNS)/$1/tables/events.txt $(RUNS)/$1/tables/size_rest.txt $(RUNS)/$1/tables/correlation.txt $(RUNS)/$1/tables/summary.txt
 fig_tables.productivity = $(RUNS)/$1/tables/events.txt $(RUNS)/$1/tables/events_shuffled.txt \
   $(RUNS)/$1/tables/productivity_actual.txt $(RUNS)/$1/tables/productivity_shuffled.txt $(RUNS)/$1/tables/summary.txt
 fig_tables.omori = $(RUNS)/$1/tables/omori_actual.txt $(RUNS)/$1/tables/omori_shuffled.txt

@@ -2,7 +2,7 @@
 # stats (per study), plus the exports the figures draw. Each output depends on its inputs,
 # its config files and the binary that makes it; simulations run through $(LAUNCH).
 
-STATS_TABLES := sizes magnitudes duration interevent_tau interevent_tau_w ratio correlation \
+STATS_TABLES := sizes magnitudes duration interevent_tau interevent_tau_w ratio correlation size_rest \
   productivity_actual productivity_shuffled omori_actual omori_shuffled bath_actual \
   bath_shuffled summary
 

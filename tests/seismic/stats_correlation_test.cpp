@@ -88,5 +88,57 @@ TEST(CrossCorrelation, BadInputIsAnInputError) {
   EXPECT_THROW(cross_correlation(same, 0.0, 1), InputError);
 }
 
+// The binned scatter of fig. crltnFunction a): the next rest time is a known function of the
+// size (tau_w,i+1 = 10^4 S_i 10^(±0.1)), so each decade bin's mean of log10 tau_w is known:
+// 4 + the mean of log10 S over its pairs ± 0.1 (sizes 1e-6, 1e-5, 1e-4 always get +0.1, the
+// others −0.1: the size cycle has period 6, the sign period 2).
+TEST(RestAfterSize, BinMeansOfTheNextRestTime) {
+  const std::vector<double> sizes = {1e-6, 3e-6, 1e-5, 2e-5, 1e-4, 5e-4};
+  std::vector<double> S, T, tw;
+  for (int i = 0; i < 600; ++i) S.push_back(sizes[static_cast<std::size_t>(i) % sizes.size()]);
+  tw.push_back(0.0);
+  for (std::size_t i = 1; i < S.size(); ++i) tw.push_back(1e4 * S[i - 1] * std::pow(10.0, i % 2 ? 0.1 : -0.1));
+  T.assign(S.size(), 0.0);
+  const SizeRestBinned r = rest_after_size(testing::catalog_from_rest_times(tw, T, S), 0.0, 1);
+  EXPECT_EQ(r.pairs, S.size() - 1);
+  ASSERT_EQ(r.bins.center.size(), 3u);  // decades from 1e-6: [1e-6, 1e-5), [1e-5, 1e-4), [1e-4, 1e-3]
+  // bin k: 100 pairs of the +0.1 size 10^(k−6) and 100 (bin 2: 99, the last event has no
+  // successor) of the −0.1 size 3e-6, 2e-5, 5e-4.
+  const double other[3] = {3e-6, 2e-5, 5e-4};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double n_other = k == 2 ? 99 : 100;
+    const double expect = 4.0 + (100 * (k - 6.0 + 0.1) + n_other * (std::log10(other[k]) - 0.1)) / (100 + n_other);
+    EXPECT_EQ(r.bins.count[k], static_cast<std::size_t>(100 + n_other)) << k;
+    EXPECT_NEAR(r.bins.y_mean[k], expect, 1e-12) << k;
+    EXPECT_GT(r.bins.y_sem[k], 0.0);
+  }
+}
+
+TEST(RestAfterSize, LeavesOutTouchingEventsAndSeams) {
+  Catalog c;
+  // replica 0: rest times 1, 0 (touching), 2; replica 1: 4
+  c.push_back(0.0, 0.0, 1e-6, 0, 0);
+  c.push_back(1.0, 0.0, 2e-6, 0, 0);
+  c.push_back(1.0, 0.0, 3e-6, 0, 0);
+  c.push_back(3.0, 0.0, 4e-6, 0, 0);
+  c.push_back(0.0, 0.0, 5e-6, 0, 1);
+  c.push_back(4.0, 0.0, 6e-6, 0, 1);
+  const SizeRestBinned r = rest_after_size(c, 0.0, 5);
+  EXPECT_EQ(r.pairs, 3u);  // (1e-6, 1), (3e-6, 2), (5e-6, 4): no pair over the seam, no zero
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < r.bins.count.size(); ++k)
+    if (r.bins.count[k] > 0) {
+      sum += r.bins.y_mean[k] * static_cast<double>(r.bins.count[k]);
+      n += r.bins.count[k];
+    }
+  EXPECT_EQ(n, 3u);
+  EXPECT_NEAR(sum, std::log10(1.0) + std::log10(2.0) + std::log10(4.0), 1e-12);
+  Catalog two;
+  two.push_back(0.0, 0.0, 1e-6, 0, 0);
+  two.push_back(1.0, 0.0, 2e-6, 0, 0);
+  EXPECT_THROW(rest_after_size(two, 0.0, 5), InputError);  // one pair
+}
+
 }  // namespace
 }  // namespace gs::seismic

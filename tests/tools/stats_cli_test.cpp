@@ -2,6 +2,9 @@
 // difference for independent events and a clear one for genuine (ETAS) triggering.
 #include <gtest/gtest.h>
 
+#include <hdf5.h>
+
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -43,7 +46,7 @@ TEST_F(StatsCli, ShuffleTestSeesNothingInIndependentEvents) {
   EXPECT_LT(std::abs(z), 4.0);
   EXPECT_GT(omori_p0, 1e-4);
   // Every statistic has its table, and the summary lists the fitted numbers.
-  for (const char* t : {"sizes", "duration", "interevent_tau", "ratio", "correlation", "productivity_actual",
+  for (const char* t : {"sizes", "duration", "interevent_tau", "ratio", "correlation", "size_rest", "productivity_actual",
                         "omori_actual", "bath_actual", "productivity_shuffled", "summary"}) {
     EXPECT_TRUE(std::filesystem::exists(path(std::string("tables/") + t + ".txt"))) << t;
   }
@@ -60,6 +63,55 @@ TEST_F(StatsCli, ShuffleTestFindsEtasTriggering) {
   EXPECT_LT(z, -5.0);
   // Aftershocks arrive early after their mainshock: the Omori rate is far from the null's.
   EXPECT_LT(omori_p0, 1e-10);
+  // ... so the binned next rest time (fig. crltnFunction a) falls with the size: the geometric
+  // mean after the largest well-filled S bin is well below that after the smallest.
+  const auto f = gs::io::File::open(path("st.h5"), gs::io::Mode::read);
+  const auto count = f.read_doubles("/size_rest/count"), mean = f.read_doubles("/size_rest/y_mean"),
+             sem = f.read_doubles("/size_rest/y_sem");
+  std::size_t first = count.size(), last = 0;
+  for (std::size_t k = 0; k < count.size(); ++k)
+    if (count[k] >= 20) {
+      first = std::min(first, k);
+      last = k;
+    }
+  ASSERT_LT(first, last);
+  EXPECT_LT(mean[last] + 3 * sem[last], mean[first] - 3 * sem[first]) << "log10 tau_w: " << mean[first] << " -> " << mean[last];
+}
+
+// gs-stats streams the shuffles file member by member: a member that cannot be read or is
+// invalid is a bad input (exit 2, one line naming the file and the member), never a
+// statistic quietly skipped; a file for another catalog is refused before any statistic.
+TEST_F(StatsCli, BadShuffleMemberIsABadInput) {
+  ASSERT_EQ(run_tool("gs-synth", "-q --events 300 --seed 2 -o " + path("c.h5"), path("")).exit_code, 0);
+  ASSERT_EQ(run_tool("gs-shuffle", "-q -k 6 -i " + path("c.h5") + " -o " + path("s.h5"), path("")).exit_code, 0);
+  {  // NaN at member 4, event 7
+    const hid_t file = H5Fopen(path("s.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    const hid_t d = H5Dopen2(file, "/shuffles/size", H5P_DEFAULT);
+    const hid_t space = H5Dget_space(d);
+    const hsize_t start[2] = {4, 7}, one[2] = {1, 1};
+    H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, one, nullptr);
+    const hid_t mem = H5Screate_simple(2, one, nullptr);
+    const double nan = std::nan("");
+    EXPECT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT, &nan), 0);
+    H5Sclose(mem);
+    H5Sclose(space);
+    H5Dclose(d);
+    H5Fclose(file);
+  }
+  const auto r = run_tool("gs-stats", "-q --min-tail 10 -i " + path("c.h5") + " --shuffles " + path("s.h5") + " -o " +
+                                          path("out.h5"), path(""));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(is_one_line_error(r, "gs-stats")) << r.err;
+  EXPECT_NE(r.err.find(path("s.h5") + ": /shuffles member 4: catalog: non-finite value at event 7"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(path("out.h5")));
+
+  ASSERT_EQ(run_tool("gs-synth", "-q --events 301 --seed 2 -o " + path("c301.h5"), path("")).exit_code, 0);
+  const auto other = run_tool("gs-stats", "-q -i " + path("c301.h5") + " --shuffles " + path("s.h5") + " -o " +
+                                              path("out.h5"), path(""));
+  EXPECT_EQ(other.exit_code, 2) << other.err;
+  EXPECT_NE(other.err.find("shuffles have 300 events, the catalog " + path("c301.h5") + " has 301"), std::string::npos)
+      << other.err;
 }
 
 TEST_F(StatsCli, EmptyOrTinyCatalogIsAClearError) {
