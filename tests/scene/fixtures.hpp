@@ -1,15 +1,19 @@
 // Relaxed scenes shared by the scene tests: built once per test process (pack + relax take
-// seconds), written to a temporary state file that each test loads afresh.
+// seconds), written to a temporary state file that each test loads afresh. Built as the tools
+// build them: gs-pack's bed renumbered in spatial order, relaxed, renumbered again (gs-relax).
 #pragma once
 
 #include <unistd.h>
 
 #include <filesystem>
+#include <map>
 #include <string>
+#include <utility>
 
 #include "io/provenance.hpp"
 #include "scene/bed.hpp"
 #include "scene/relax.hpp"
+#include "scene/renumber.hpp"
 #include "scene/state_file.hpp"
 
 namespace gs::scene::testing {
@@ -33,9 +37,11 @@ inline Scene make_relaxed(const FixtureSpec& f, std::uint64_t seed = 1) {
   spec.seed = seed;
   spec.threads = 1;
   Scene s = make_bed(spec);
+  renumber_spatially(s);
   RelaxOptions o;
   o.slider.length = f.slider_length;
   relax(s, o);
+  renumber_spatially(s);
   return s;
 }
 
@@ -49,13 +55,14 @@ inline std::string fixture_dir() {
   return dir;
 }
 
-// Path of the relaxed state file of fixture f (built on first use).
-inline const std::string& relaxed_state(const FixtureSpec& f) {
-  static std::string small, medium;
-  std::string& path = f.grains == kSmall.grains ? small : medium;
+// Path of the relaxed state file of fixture f packed with `seed` (built on first use).
+inline const std::string& relaxed_state(const FixtureSpec& f, std::uint64_t seed = 1) {
+  static std::map<std::pair<std::size_t, std::uint64_t>, std::string> paths;
+  std::string& path = paths[{f.grains, seed}];
   if (path.empty()) {
-    const std::string p = fixture_dir() + "/relaxed-" + std::to_string(f.grains) + ".h5";
-    save_state(p, make_relaxed(f), io::Provenance::begin("test", 0, nullptr));
+    const std::string p = fixture_dir() + "/relaxed-" + std::to_string(f.grains) + "-seed" +
+                          std::to_string(seed) + ".h5";
+    save_state(p, make_relaxed(f, seed), io::Provenance::begin("test", 0, nullptr));
     path = p;
   }
   return path;

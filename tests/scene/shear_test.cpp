@@ -157,51 +157,92 @@ TEST_F(Shear, SeriesRowsAreTheSpringAndSlider) {
   EXPECT_LT(std::fabs(c[1][0]), 1e-3);  // attached with F = 0, then relaxed at rest
 }
 
-// Velocity statistics of the slider over the second half of a run.
+// The paper's transition from stick-slip to steady sliding, on a reduced bed (240 grains in a
+// 12 cm box, a 6 cm slider with 6 grooves), checked on three independent bed realisations.
+//
+// What the reduced bed does (measured on 32 realisations, not one: seeds 1-16 numbered as
+// packed, and again in spatial order; the numbers below are their ranges): the slider never
+// comes to rest, because its contacts with the grains are a very soft tangential spring
+// (k_t = 1 N/m) with strong damping, so "stuck" is a creep and a stuck-time fraction is
+// useless (a few % of the time below 0.2 c). Pulled slowly from rest, the bed's shear compliance
+// is about the spring's (the slider creeps at ~0.5 c while the force rises at ~k c/2), and the
+// force needs ~10 s at 1 mm/s to reach the level where the bed yields (0.2-0.4 N, depending
+// on the realisation): the former test, an 8 s pull from rest calibrated on seed 1, had 0-2
+// slips in its second half (p99/median 2.5-19 on 8 seeds, against 1.3-2.1 at 100 mm/s; CV
+// 0.31 against 0.21 on seed 2). So the spring is first loaded at 5 mm/s for 3 s (to 0.2-0.38
+// N), then pulled at c = 1 mm/s for 12 s, and the statistics skip its first 2 s. The slider
+// then creeps at a median 0.5-0.73 c and slips a few times at 3-23 c, each slip lasting tens
+// of ms, so the speed's 99.9th percentile (the fastest ~10 ms of the 10 s) lies in a slip:
+// 4.3-42 times the median, CV 0.59-2.2. At c = 100 mm/s (0.15 m from rest, second half) the
+// slider follows the drive (median 0.81-1.06 c) with the modulation of the grooves passing
+// (CV 0.12-0.34) and at most one excursion to 2.1 c: p99.9/median 1.21-2.15.
+// The threshold 3.0 is a factor 1.43 below the weakest stick-slip of the 32 realisations and
+// 1.40 above the most irregular steady sliding; the slow pull's CV exceeds the fast pull's by
+// a factor >= 3.06 on every realisation (asserted: 1.75). A trajectory changed at the bit
+// level (renumbering, rounding) is another draw from these statistics. Seeds 1-3 (in spatial
+// order) measure p99.9/median 11.5, 20.9, 14.7 slow and 1.75, 1.24, 1.35 fast.
+// (Longer or faster pulls are not usable on this bed: 0.3 m at 100 mm/s, or 300 mm/s, tilt
+// the free slider by up to ~0.3 rad and crush a grain against a groove corner beyond the
+// DEM's overlap check.)
 struct VelocityStats {
   double cv = 0;          // std(v) / |mean(v)|
-  double peak_ratio = 0;  // 99th percentile / median of v: how far slips exceed the creep
+  double peak_ratio = 0;  // 99.9th percentile / median of v: how far slips exceed the creep
 };
 
-VelocityStats velocity_stats(const std::string& path) {
-  const auto c = read_series(path);
-  std::vector<double> v(c[4].begin() + static_cast<std::ptrdiff_t>(c[4].size() / 2), c[4].end());
+VelocityStats velocity_stats(const std::string& path, double skip_fraction) {
+  const auto all = read_series(path)[4];
+  const std::vector<double> v(all.begin() + static_cast<std::ptrdiff_t>(skip_fraction * static_cast<double>(all.size())), all.end());
   double m = 0, q = 0;
   for (double x : v) m += x;
   m /= static_cast<double>(v.size());
   for (double x : v) q += (x - m) * (x - m);
-  std::sort(v.begin(), v.end());
-  const auto at = [&](double f) { return v[static_cast<std::size_t>(f * static_cast<double>(v.size() - 1))]; };
-  return {std::sqrt(q / static_cast<double>(v.size())) / std::fabs(m), at(0.99) / at(0.5)};
+  std::vector<double> s = v;
+  std::sort(s.begin(), s.end());
+  const auto at = [&](double f) { return s[static_cast<std::size_t>(f * static_cast<double>(s.size() - 1))]; };
+  return {std::sqrt(q / static_cast<double>(v.size())) / std::fabs(m), at(0.999) / at(0.5)};
 }
 
-// The paper's transition on a reduced bed (240 grains, 6 cm slider): at c = 1 mm/s the
-// slider creeps at ~0.6 c (elastic loading of the thin, soft bed) and slips abruptly at 2-3 c;
-// at c = 100 mm/s it slides with a quasi-periodic modulation about c. Measured (seed 1):
-// slow CV 0.47, p99/median 3.8; fast CV 0.23, p99/median 1.6. The peak ratio is the sharper
-// discriminator (slips far above the creep); CV only roughly doubles.
-TEST_F(Shear, SlowPullingIsIntermittentFastPullingSlidesSteadily) {
-  ShearOptions slow = options("slow");
-  slow.speed = 1e-3;
-  slow.duration = 8.0;
-  slow.sample_every = 10;
-  slow.chunk_rows = 4096;
-  ShearOptions fast = slow;
-  fast.speed = 0.1;
-  fast.duration = 0;
-  fast.distance = 0.15;
-  fast.sample_every = 5;
-  fast.out = path("fast.h5");
-  fast.state_out = path("fast.state.h5");
-  for (const ShearOptions* o : {&slow, &fast}) {
-    Scene s = load_state(relaxed_state(kMedium), 2);
-    ASSERT_EQ(run_shear(s, *o, prov).status, ShearStatus::finished);
+class Transition : public ScratchDir, public ::testing::WithParamInterface<std::uint64_t> {
+ protected:
+  ShearOptions pull(const std::string& name, double speed, int sample_every) const {
+    ShearOptions o;
+    o.speed = speed;
+    o.sample_every = sample_every;
+    o.checkpoint_every_s = 0;
+    o.progress_every_s = 0;
+    o.out = path(name + ".h5");
+    o.state_out = path(name + ".state.h5");
+    return o;
   }
-  const auto a = velocity_stats(slow.out), b = velocity_stats(fast.out);
-  EXPECT_GT(a.cv, 1.5 * b.cv) << "slow " << a.cv << ", fast " << b.cv;
-  EXPECT_GT(a.peak_ratio, 2.5);
-  EXPECT_LT(b.peak_ratio, 2.0);
+};
+
+TEST_P(Transition, SlowPullingIsIntermittentFastPullingSlidesSteadily) {
+  const io::Provenance prov = io::Provenance::begin("test", 0, nullptr);
+  const std::string relaxed = relaxed_state(kMedium, GetParam());
+  ShearOptions load = pull("load", 5e-3, 100);
+  load.duration = 3.0;
+  ShearOptions slow = pull("slow", 1e-3, 10);
+  slow.duration = 12.0;
+  ShearOptions fast = pull("fast", 0.1, 5);
+  fast.distance = 0.15;
+  for (const auto& [o, from] : {std::pair{&load, relaxed}, std::pair{&slow, load.state_out},
+                                std::pair{&fast, relaxed}}) {
+    Scene s = load_state(from, 1);
+    ASSERT_EQ(run_shear(s, *o, prov).status, ShearStatus::finished) << o->out;
+  }
+  const auto a = velocity_stats(slow.out, 2.0 / 12.0);
+  const auto b = velocity_stats(fast.out, 0.5);
+  // The measured values, for the record (--gtest_output=xml), whether or not they pass.
+  RecordProperty("slow_peak_ratio", std::to_string(a.peak_ratio));
+  RecordProperty("fast_peak_ratio", std::to_string(b.peak_ratio));
+  RecordProperty("slow_cv", std::to_string(a.cv));
+  RecordProperty("fast_cv", std::to_string(b.cv));
+  EXPECT_GT(a.peak_ratio, 3.0) << "slow: p99.9/median " << a.peak_ratio;
+  EXPECT_LT(b.peak_ratio, 3.0) << "fast: p99.9/median " << b.peak_ratio;
+  EXPECT_GT(a.cv, 1.75 * b.cv) << "slow CV " << a.cv << ", fast CV " << b.cv;
 }
+
+INSTANTIATE_TEST_SUITE_P(BedSeeds, Transition, ::testing::Values(1u, 2u, 3u));
 
 }  // namespace
 }  // namespace gs::scene
