@@ -36,6 +36,7 @@
 #include "io/provenance.hpp"
 #include "scene/bed.hpp"
 #include "scene/relax.hpp"
+#include "scene/renumber.hpp"
 #include "scene/state_file.hpp"
 
 namespace {
@@ -94,12 +95,13 @@ double cpu_seconds() {
          static_cast<double>(ru.ru_stime.tv_sec) + 1e-6 * static_cast<double>(ru.ru_stime.tv_usec);
 }
 
-// Particle order of the built System. `state`: as in the file, copy after copy (gs-pack
-// places grains in a shuffled order, so a paper bed has no spatial locality in its
-// indices; a tiled bed keeps each copy's grains contiguous). `random`: a seeded permutation
-// of all grains, what gs-pack would give for a bed of that size. `sorted`: column-major over
-// a grid of 2 R_max cells (x column, then y), so neighbours are close in memory — what a
-// spatial sort in lib/dem would give (LAMMPS sorts atoms spatially every 1000 steps).
+// Particle order of the built System. `state`: as in the file, copy after copy (gs-pack and
+// gs-relax write grains in spatial order, scene/renumber.hpp, so a bed of theirs is sorted
+// within each copy; `tile` beds and states written before keep gs-pack's shuffled placement
+// order, with no spatial locality in their indices). `random`: a seeded permutation of all
+// grains, the shuffled placement order of a bed that size. `sorted`: scene::spatial_order
+// over the whole tiled bed (x columns of width 2 R_max, by y within a column), so neighbours
+// are close in memory (LAMMPS sorts atoms spatially every 1000 steps).
 enum class Order { state, random, sorted };
 
 Order order_from_string(const std::string& o) {
@@ -137,13 +139,14 @@ System tiled_system(const gs::scene::Scene& src, int tiles, gs::dem::DampingMode
   } else if (order == Order::sorted) {
     double rmax = 0;
     for (double r : p.radius) rmax = std::max(rmax, r);
-    const double h = 2 * rmax;
-    auto key = [&](std::size_t k) {
-      return std::make_pair(static_cast<long>(std::floor((src_x(k) - box.x0) / h)),
-                            static_cast<long>(std::floor((p.y[k % n] - box.y_lo) / h)));
-    };
-    std::stable_sort(by_slot.begin(), by_slot.end(),
-                     [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+    std::vector<double> xs(total), ys(total);
+    std::vector<std::int64_t> ks(total);
+    for (std::size_t k = 0; k < total; ++k) {
+      xs[k] = src_x(k);
+      ys[k] = p.y[k % n];
+      ks[k] = static_cast<std::int64_t>(k);
+    }
+    by_slot = gs::scene::spatial_order(xs, ys, ks, box.x0, 2 * rmax);
   }
   std::vector<std::int64_t> slot(total);
   for (std::size_t q = 0; q < total; ++q) slot[by_slot[q]] = static_cast<std::int64_t>(q);
