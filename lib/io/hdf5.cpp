@@ -207,6 +207,35 @@ void File::write_matrix(const std::string& name, const std::vector<std::int64_t>
   write_raw(name, H5T_NATIVE_INT64, H5T_STD_I64LE, v.data(), {rows, cols}, unit);
 }
 
+void File::create_matrix(const std::string& name, std::size_t rows, std::size_t cols,
+                         const std::string& unit) {
+  if (unit.empty()) fail(name, "refusing to write a dataset without a unit (use \"1\")");
+  ensure_parent(name);
+  const hsize_t dims[2] = {rows, cols};
+  Handle space(H5Screate_simple(2, dims, nullptr));
+  Handle dset(H5Dcreate2(file_.get(), name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
+                         H5P_DEFAULT, H5P_DEFAULT));
+  if (!dset.valid()) fail(name, "cannot create dataset (exists already?)");
+  set_attr(name, "unit", unit);
+}
+
+void File::write_matrix_row(const std::string& name, std::size_t row, const std::vector<double>& v) {
+  Handle d = open_dataset(name);
+  Handle file_space(H5Dget_space(d.get()));
+  hsize_t dims[2] = {0, 0};
+  if (H5Sget_simple_extent_ndims(file_space.get()) != 2) fail(name, "not a matrix");
+  H5Sget_simple_extent_dims(file_space.get(), dims, nullptr);
+  if (row >= dims[0] || v.size() != dims[1]) fail(name, "row " + std::to_string(row) + " of " + std::to_string(v.size()) +
+                                                          " values does not fit shape " + shape_text({dims[0], dims[1]}));
+  if (v.empty()) return;
+  const hsize_t start[2] = {static_cast<hsize_t>(row), 0}, count[2] = {1, dims[1]};
+  Handle mem_space(H5Screate_simple(2, count, nullptr));
+  if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
+      H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), H5P_DEFAULT, v.data()) < 0) {
+    fail(name, "write failed (disk full?)");
+  }
+}
+
 void File::write_string(const std::string& name, const std::string& text) {
   ensure_parent(name);
   Handle type(H5Tcopy(H5T_C_S1));

@@ -73,6 +73,10 @@ class File {
   void write_matrix(const std::string& name, const std::vector<std::int64_t>& v,
                     std::size_t rows, std::size_t cols, const std::string& unit);
   void write_string(const std::string& name, const std::string& text);  // unit-less text
+  // A rows x cols float dataset filled one row at a time (an ensemble written member by
+  // member): create_matrix, then write_matrix_row for each row; same layout as write_matrix.
+  void create_matrix(const std::string& name, std::size_t rows, std::size_t cols, const std::string& unit);
+  void write_matrix_row(const std::string& name, std::size_t row, const std::vector<double>& v);
 
   // expected_size < 0: any length.
   std::vector<double> read_doubles(const std::string& name, long long expected_size = -1) const;
