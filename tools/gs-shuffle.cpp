@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
     prov.set_seed(seed);
     const auto catalog = gs::seismic::load_catalog(in);
     if (catalog.count() < 2) throw gs::InputError(in + ": /events: fewer than 2 events, nothing to shuffle");
-    const auto shuffles = gs::seismic::shuffle_ensemble(catalog, seed, count);
+    // Generated and written one member at a time: memory is one catalog, whatever K is.
+    const gs::seismic::ShuffledEnsemble shuffles(catalog, seed, count);
     gs::io::write_output(out, gs::io::kShufflesSchema, prov,
                          [&](gs::io::File& f) { gs::seismic::write_shuffles(f, shuffles); });
     tool.note(std::to_string(count) + " shuffles of " + std::to_string(catalog.count()) + " events -> " + out);

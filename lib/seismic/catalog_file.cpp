@@ -40,20 +40,30 @@ Catalog load_catalog(const std::string& path) {
 }
 
 void write_shuffles(io::File& file, const std::vector<Catalog>& shuffles) {
-  if (shuffles.empty()) throw UsageError("no shuffles to write");
-  const std::size_t K = shuffles.size(), n = shuffles.front().count();
-  std::vector<double> onset, duration, size, peak;
-  for (const auto& s : shuffles) {
-    onset.insert(onset.end(), s.onset.begin(), s.onset.end());
-    duration.insert(duration.end(), s.duration.begin(), s.duration.end());
-    size.insert(size.end(), s.size.begin(), s.size.end());
-    peak.insert(peak.end(), s.peak.begin(), s.peak.end());
-  }
-  file.write_matrix("/shuffles/onset", onset, K, n, "s");
-  file.write_matrix("/shuffles/duration", duration, K, n, "s");
-  file.write_matrix("/shuffles/size", size, K, n, "J");
-  file.write_matrix("/shuffles/peak", peak, K, n, "W");
-  file.write("/shuffles/replica", shuffles.front().replica, "1");
+  write_shuffles(file, EnsembleView(shuffles));
+}
+
+void write_shuffles(io::File& file, const Ensemble& shuffles) {
+  if (shuffles.size() == 0) throw UsageError("no shuffles to write");
+  const std::size_t K = shuffles.size();
+  std::size_t n = 0;
+  shuffles.for_each([&](std::size_t k, const Catalog& s) {
+    if (k == 0) {
+      n = s.count();
+      file.create_matrix("/shuffles/onset", K, n, "s");
+      file.create_matrix("/shuffles/duration", K, n, "s");
+      file.create_matrix("/shuffles/size", K, n, "J");
+      file.create_matrix("/shuffles/peak", K, n, "W");
+      file.write("/shuffles/replica", s.replica, "1");
+    } else if (s.count() != n) {
+      throw UsageError("write_shuffles: shuffle " + std::to_string(k) + " has " + std::to_string(s.count()) +
+                       " events, shuffle 0 has " + std::to_string(n));
+    }
+    file.write_matrix_row("/shuffles/onset", k, s.onset);
+    file.write_matrix_row("/shuffles/duration", k, s.duration);
+    file.write_matrix_row("/shuffles/size", k, s.size);
+    file.write_matrix_row("/shuffles/peak", k, s.peak);
+  });
   file.set_attr("/shuffles", "count", static_cast<std::int64_t>(K), "1");
 }
 

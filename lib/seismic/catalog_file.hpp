@@ -23,6 +23,9 @@ Catalog load_catalog(const std::string& path);
 // An ensemble of K shuffles: /shuffles/{onset,duration,size,peak} of shape (K, n) and
 // /shuffles/replica of shape (n,) (replica blocks are not permuted).
 void write_shuffles(io::File& file, const std::vector<Catalog>& shuffles);
+// The same file from an ensemble streamed member by member (one row written at a time):
+// gs-shuffle's memory is one catalog, whatever K is. Members must have equal lengths.
+void write_shuffles(io::File& file, const Ensemble& shuffles);
 std::vector<Catalog> load_shuffles(const std::string& path);
 
 // A granseis.shuffles file as an Ensemble: the constructor opens it and checks the schema

@@ -317,5 +317,30 @@ TEST(StreamedStats, PeakHeapDoesNotGrowWithTheNumberOfShuffles) {
   EXPECT_LT(s40, m40 / 4);
 }
 
+TEST(StreamedShuffles, WritingTheFileHoldsOneMember) {
+  const Catalog c = independent(20000, 1, 4);
+  const long long catalog_bytes = static_cast<long long>(c.count() * (4 * sizeof(double) + sizeof(std::int32_t)));
+  const std::string path = ::testing::TempDir() + "stats_stream_write.h5";
+  auto write = [&](std::size_t K) {
+    return peak_bytes([&] {
+      auto f = io::File::open(path, io::Mode::write);
+      io::write_schema(f, io::kShufflesSchema);
+      write_shuffles(f, ShuffledEnsemble(c, 3, K));
+      f.close();
+    });
+  };
+  const long long w4 = write(4), w40 = write(40);
+  EXPECT_LT(w40 - w4, catalog_bytes / 4) << w4 << " -> " << w40 << " bytes";
+  const std::vector<Catalog> back = load_shuffles(path);
+  ASSERT_EQ(back.size(), 40u);
+  const std::vector<Catalog> direct = shuffle_ensemble(c, 3, 40);
+  for (std::size_t k : {std::size_t{0}, std::size_t{17}, std::size_t{39}}) {
+    EXPECT_EQ(back[k].onset, direct[k].onset) << k;
+    EXPECT_EQ(back[k].size, direct[k].size) << k;
+    EXPECT_EQ(back[k].duration, direct[k].duration) << k;
+  }
+  std::remove(path.c_str());
+}
+
 }  // namespace
 }  // namespace gs::seismic
