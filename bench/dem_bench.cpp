@@ -7,7 +7,7 @@
 //       pour, settle, no slider) -> granseis.state. The size sweep tiles this bed.
 //   dem_bench run   --state F [--tile K] [--steps S] [--warmup W] [--threads T]
 //                   [--mode stable|exact|state] [--gamma-r G] [--safety S] [--keep-history]
-//                   [--order state|random|sorted]
+//                   [--order state|random|sorted] [--scalar]
 //       Builds a System from the grains of a state (slider dropped; floor kept), repeated K
 //       times along x (box K·L, still periodic; seam pairs map onto the neighbouring copy),
 //       runs W untimed and S timed steps at the state's dt, prints one JSON line. --gamma-r
@@ -21,6 +21,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -67,7 +68,7 @@ Args parse(int argc, char** argv, int first) {
     std::string k = argv[i];
     if (k.rfind("--", 0) != 0) throw gs::UsageError("unexpected argument " + k);
     k = k.substr(2);
-    if (k == "keep-history") {
+    if (k == "keep-history" || k == "scalar") {  // flags without a value
       a.kv[k] = "1";
       continue;
     }
@@ -114,7 +115,7 @@ Order order_from_string(const std::string& o) {
 // The grains of `src` (slider and its walls dropped), K copies along x, floor line wall.
 System tiled_system(const gs::scene::Scene& src, int tiles, gs::dem::DampingMode mode,
                     bool override_mode, double gamma_r, double safety, int threads,
-                    bool keep_history, Order order) {
+                    bool keep_history, Order order, bool batched_pairs) {
   const System& s = src.system;
   const auto& p = s.particles();
   const std::size_t n = p.size();
@@ -124,6 +125,7 @@ System tiled_system(const gs::scene::Scene& src, int tiles, gs::dem::DampingMode
   box.length = L * tiles;
   gs::dem::SystemConfig cfg = s.config();
   cfg.threads = threads;
+  cfg.batched_pairs = batched_pairs;
   if (override_mode) cfg.law.damping_mode = mode;
   if (safety > 0) cfg.law.stable_safety = safety;
   gs::dem::PairMaterial sub = s.materials().at(gs::scene::kSubstrateMaterial);
@@ -230,7 +232,7 @@ int cmd_run(const Args& a) {
   const double rss1 = proc_status_kb("VmRSS:");
   System sys = tiled_system(scene, tiles, mode, override_mode, a.num("gamma-r", -1),
                             a.num("safety", 0), threads, a.has("keep-history"),
-                            order_from_string(a.str("order", "state")));
+                            order_from_string(a.str("order", "state")), !a.has("scalar"));
   sys.setup();
   const double rss2 = proc_status_kb("VmRSS:");
   sys.run(warmup);
@@ -246,19 +248,27 @@ int cmd_run(const Args& a) {
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   const auto& m = sys.materials().at(gs::scene::kSubstrateMaterial);
+  // FNV-1a over the final kinematics: equal hashes = the same bits (threads, builds, ISAs).
+  std::uint64_t hash = 1469598103934665603ull;
+  const auto& fp = sys.particles();
+  for (const auto* v : {&fp.x, &fp.y, &fp.vx, &fp.vy, &fp.omega}) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(v->data());
+    for (std::size_t b = 0; b < v->size() * sizeof(double); ++b) hash = (hash ^ bytes[b]) * 1099511628211ull;
+  }
   std::printf(
       "{\"engine\": \"granseis\", \"n\": %.0f, \"tiles\": %d, \"threads\": %d, \"mode\": \"%s\", "
-      "\"order\": \"%s\", \"gamma_r\": %g, \"stable_safety\": %g, \"dt\": %.6g, \"steps\": %ld, \"warmup\": %ld, "
+      "\"order\": \"%s\", \"batched\": %s, \"gamma_r\": %g, \"stable_safety\": %g, \"dt\": %.6g, \"steps\": %ld, \"warmup\": %ld, "
       "\"wall_s\": %.6g, \"particle_steps_per_s\": %.6g, \"neighbor_builds\": %lld, "
       "\"contacts\": %zu, \"ke_per_grain\": %.4g, \"max_overlap_ratio\": %.4g, "
       "\"rss_base_kb\": %.0f, \"rss_state_kb\": %.0f, \"rss_setup_kb\": %.0f, "
       "\"rss_run_kb\": %.0f, \"peak_rss_kb\": %ld, \"bytes_per_particle\": %.1f, "
-      "\"loop_cpu_s\": %.6g, \"particle_steps_per_cpu_s\": %.6g}\n",
-      n, tiles, threads, gs::dem::to_string(mode), a.str("order", "state").c_str(), m.gamma_r, sys.config().law.stable_safety,
+      "\"loop_cpu_s\": %.6g, \"particle_steps_per_cpu_s\": %.6g, \"state_hash\": \"%016llx\"}\n",
+      n, tiles, threads, gs::dem::to_string(mode), a.str("order", "state").c_str(), sys.config().batched_pairs && gs::dem::kPairBatchAvailable ? "true" : "false", m.gamma_r, sys.config().law.stable_safety,
       sys.config().dt, steps, warmup, wall, n * static_cast<double>(steps) / wall,
       static_cast<long long>(sys.neighbor_builds() - b0), sys.contact_count(),
       sys.kinetic_energy() / n, sys.max_overlap_ratio(), rss0, rss1, rss2, rss3, ru.ru_maxrss,
-      (rss3 - rss1) * 1024.0 / n, cpu, n * static_cast<double>(steps) / cpu);
+      (rss3 - rss1) * 1024.0 / n, cpu, n * static_cast<double>(steps) / cpu,
+      static_cast<unsigned long long>(hash));
   return 0;
 }
 

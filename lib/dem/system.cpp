@@ -381,7 +381,7 @@ void System::update_pair_coefficients(const ContactStep& cs) {
   const std::uint8_t* frz = p_.frozen.data();
   for (std::size_t k = 0; k < np; ++k) {
     const std::size_t i = static_cast<std::size_t>(P.i[k]), j = static_cast<std::size_t>(P.j[k]);
-    PairCoefficients& c = pair_coef_[k];
+    PairConstants& c = pair_coef_[k];
     const double radsum = rad[i] + rad[j];
     c.r_eff = rad[i] * rad[j] / radsum;
     // pair_granular's freeze rule: against a frozen disk m_eff is the mobile disk's mass.
@@ -431,7 +431,7 @@ void System::compute_forces(bool update_history, bool kick) {
   PairList& P = nl_->pairs;
   const std::int32_t* pi = P.i.data();
   const std::int32_t* pj = P.j.data();
-  const PairCoefficients* coef = pair_coef_.data();
+  const PairConstants* coef = pair_coef_.data();
   ContactHistory* hist = P.history.data();
   std::uint8_t* touch = P.touch.data();
   PairForce* pforce = P.force.data();
@@ -456,6 +456,16 @@ void System::compute_forces(bool update_history, bool kick) {
   // later thread ("cross" pair) goes through the per-pair array: it is evaluated first, and
   // j's owner starts j's sum with it (its partner i < a comes before all of j's own pairs).
   const std::int32_t* first_of = P.first_of.data();
+  const bool batched = kPairBatchAvailable && cfg_.batched_pairs;
+  PairBatchInput batch_input;
+  batch_input.vx = vx;
+  batch_input.vy = vy;
+  batch_input.omega = w;
+  batch_input.radius = rad;
+  batch_input.radius_over_inertia = arm_ii;
+  batch_input.constants = pair_coef_.data();
+  batch_input.history = P.history.data();
+  batch_input.step = cs;
   double max_ratio = 0;
 #pragma omp parallel num_threads(nt) reduction(max : max_ratio) if (static_cast<long>(n) >= kParallelMin)
   {
@@ -464,13 +474,15 @@ void System::compute_forces(bool update_history, bool kick) {
     const std::size_t ka = static_cast<std::size_t>(first_of[pa]);
     const std::size_t kb = static_cast<std::size_t>(first_of[pb]);
 
-    // Evaluates pair k; false (history and force zeroed) if the disks are apart.
-    auto evaluate_pair = [&](std::size_t sk, std::size_t i, std::size_t j,
-                             PairForce& out) __attribute__((always_inline)) {
-      const double delx = nl.dx(x[i], x[j]);
-      const double dely = y[i] - y[j];
-      const double rsq = delx * delx + dely * dely;
-      const double radsum = rad[i] + rad[j];
+    // The contact test of pair k: its minimum-image separation; false (and the history and
+    // force of a pair that was touching zeroed) if the disks are apart.
+    auto contact_test = [&](std::size_t sk, std::size_t i, std::size_t j, double& delx,
+                            double& dely, double& rsq, double& radsum)
+                            __attribute__((always_inline)) {
+      delx = nl.dx(x[i], x[j]);
+      dely = y[i] - y[j];
+      rsq = delx * delx + dely * dely;
+      radsum = rad[i] + rad[j];
       if (!(rsq < radsum * radsum)) {
         if (touch[sk]) {
           touch[sk] = 0;
@@ -479,7 +491,14 @@ void System::compute_forces(bool update_history, bool kick) {
         }
         return false;
       }
-      const PairCoefficients& c = coef[sk];
+      touch[sk] = 1;
+      return true;
+    };
+    // The law for pair k in touch, one pair at a time.
+    auto evaluate_touching = [&](std::size_t sk, std::size_t i, std::size_t j, double delx,
+                                 double dely, double rsq, double radsum,
+                                 PairForce& out) __attribute__((always_inline)) {
+      const PairConstants& c = coef[sk];
       const double r = std::sqrt(rsq);
       const double rinv = 1.0 / r;
       ContactGeometry g;
@@ -511,13 +530,18 @@ void System::compute_forces(bool update_history, bool kick) {
       d.gamma_r = c.gamma_r;
       const ContactForce f = evaluate_contact(g, kin, mat, d, hist[sk], cs);
       hist[sk] = f.history;
-      touch[sk] = 1;
       out = PairForce{f.fx, f.fy, f.torque_i(), f.torque_j()};
       const double rmin = std::min(rad[i], rad[j]);
       if (g.delta > max_ratio * rmin * (1 - 1e-12)) {
         const double ratio = g.delta / rmin;
         if (ratio > max_ratio) max_ratio = ratio;
       }
+    };
+    auto evaluate_pair = [&](std::size_t sk, std::size_t i, std::size_t j,
+                             PairForce& out) __attribute__((always_inline)) {
+      double delx, dely, rsq, radsum;
+      if (!contact_test(sk, i, j, delx, dely, rsq, radsum)) return false;
+      evaluate_touching(sk, i, j, delx, dely, rsq, radsum, out);
       return true;
     };
 
@@ -607,18 +631,80 @@ void System::compute_forces(bool update_history, bool kick) {
       fy[q] = sfy;
       tq[q] = st;
     }
+    // Pairs in touch are queued and evaluated eight at a time where the CPU allows
+    // (pair_batch.hpp, same bits); the queue is summed in pair order before anything else is.
+    PairQueue queue;
+    PairBatchResult res;
+    auto flush = [&]() {
+      const int nq = queue.count;
+      if (nq == 0) return;
+      const std::int32_t mat0 = coef[static_cast<std::size_t>(queue.k[0])].material;
+      bool one_material = true;
+      for (int l = 1; l < nq; ++l)
+        one_material &= coef[static_cast<std::size_t>(queue.k[l])].material == mat0;
+      if (one_material) {
+        for (int l = nq; l < kPairBatch; ++l) {  // idle lanes repeat lane 0 (not written back)
+          queue.k[l] = queue.k[0];
+          queue.i[l] = queue.i[0];
+          queue.j[l] = queue.j[0];
+          queue.delx[l] = queue.delx[0];
+          queue.dely[l] = queue.dely[0];
+          queue.rsq[l] = queue.rsq[0];
+          queue.radsum[l] = queue.radsum[0];
+        }
+        evaluate_pair_batch(batch_input, mats[mat0], queue, res);
+        if (res.max_ratio > max_ratio) max_ratio = res.max_ratio;
+      } else {
+        for (int l = 0; l < nq; ++l) {
+          PairForce f;
+          evaluate_touching(static_cast<std::size_t>(queue.k[l]), static_cast<std::size_t>(queue.i[l]),
+                            static_cast<std::size_t>(queue.j[l]), queue.delx[l], queue.dely[l],
+                            queue.rsq[l], queue.radsum[l], f);
+          res.fx[l] = f.fx;
+          res.fy[l] = f.fy;
+          res.ti[l] = f.ti;
+          res.tj[l] = f.tj;
+        }
+      }
+      for (int l = 0; l < nq; ++l) {
+        const std::size_t i = static_cast<std::size_t>(queue.i[l]);
+        const std::size_t j = static_cast<std::size_t>(queue.j[l]);
+        fx[i] += res.fx[l];
+        fy[i] += res.fy[l];
+        tq[i] += res.ti[l];
+        fx[j] -= res.fx[l];
+        fy[j] -= res.fy[l];
+        tq[j] += res.tj[l];
+      }
+      queue.count = 0;
+    };
     for (std::size_t k = ka; k < kb; ++k) {
       const std::size_t i = static_cast<std::size_t>(pi[k]);
       const std::size_t j = static_cast<std::size_t>(pj[k]);
       if (j >= pb) {  // cross pair: evaluated above, its j belongs to a later thread
         if (!touch[k]) continue;
+        flush();
         fx[i] += pforce[k].fx;
         fy[i] += pforce[k].fy;
         tq[i] += pforce[k].ti;
         continue;
       }
+      double delx, dely, rsq, radsum;
+      if (!contact_test(k, i, j, delx, dely, rsq, radsum)) continue;
+      if (batched) {
+        const int l = queue.count++;
+        queue.k[l] = static_cast<std::int64_t>(k);
+        queue.i[l] = static_cast<std::int64_t>(i);
+        queue.j[l] = static_cast<std::int64_t>(j);
+        queue.delx[l] = delx;
+        queue.dely[l] = dely;
+        queue.rsq[l] = rsq;
+        queue.radsum[l] = radsum;
+        if (queue.count == kPairBatch) flush();
+        continue;
+      }
       PairForce f;
-      if (!evaluate_pair(k, i, j, f)) continue;
+      evaluate_touching(k, i, j, delx, dely, rsq, radsum, f);
       fx[i] += f.fx;
       fy[i] += f.fy;
       tq[i] += f.ti;
@@ -626,6 +712,7 @@ void System::compute_forces(bool update_history, bool kick) {
       fy[j] -= f.fy;
       tq[j] += f.tj;
     }
+    flush();
     // --- then walls (by element) and gravity, per particle ---
     for (std::size_t q = pa; q < pb; ++q) {
       double sfx = fx[q], sfy = fy[q], st = tq[q];

@@ -40,6 +40,7 @@
 #include "dem/integrator.hpp"
 #include "dem/material.hpp"
 #include "dem/neighbor.hpp"
+#include "dem/pair_batch.hpp"
 #include "dem/state.hpp"
 #include "dem/walls.hpp"
 
@@ -65,6 +66,9 @@ struct SystemConfig {
   ContactLawOptions law;            // damping_mode exact | stable
   double max_overlap_fraction = 0.5;  // error if delta > this · min(R_i, R_j) (walls: R_i)
   int threads = 0;                  // OpenMP threads for the force loop; 0 = OpenMP default
+  // Evaluate pairs eight at a time where the build targets AVX-512 (pair_batch.hpp). Same
+  // bits either way; false only to compare the two paths.
+  bool batched_pairs = true;
 };
 
 // One stored contact history entry, as the IO layer writes it.
@@ -140,16 +144,7 @@ class System {
   double max_overlap_ratio() const;   // max delta/min(R) at the last force evaluation
 
  private:
-  // Per-pair constants of the contact law, valid between neighbour builds (and for one dt):
-  // the same expressions evaluate_contact would compute from the particles every step.
-  struct PairCoefficients {
-    double r_eff = 0;       // R_i R_j / (R_i + R_j)
-    double m_eff = 0;       // m_i m_j / (m_i + m_j)
-    double inv_mass_n = 0;  // 1/m_i + 1/m_j
-    double cap_n = 0;       // stable cap of eta_n, 1/(safety dt inv_mass_n)
-    double gamma_r = 0;     // gamma_r after its stable cap (0 without rolling)
-    std::int32_t material = 0;
-  };
+  // Per-pair constants (pair_batch.hpp), valid between neighbour builds and for one dt.
   void update_pair_coefficients(const ContactStep& cs);
   // Contact forces, gravity, body wrenches; with kick, also the particles' second half kick.
   void compute_forces(bool update_history, bool kick);
@@ -175,7 +170,7 @@ class System {
   std::vector<WallLab> wall_lab_;
   std::vector<double> body_cos_, body_sin_;
   std::vector<double> arc_const_;  // per element: cos, sin of the mid angle, cos(half opening)
-  std::vector<PairCoefficients> pair_coef_;
+  std::vector<PairConstants> pair_coef_;
   // Per particle R/I (0 for frozen disks): the tangential inverse mass of a pair is
   // inv_mass_n + (R_i - delta/2) R_i/I_i + (R_j - delta/2) R_j/I_j without a division.
   std::vector<double> radius_over_inertia_;

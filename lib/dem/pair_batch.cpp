@@ -1,0 +1,149 @@
+#include "dem/pair_batch.hpp"
+
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+// GCC 12's AVX-512 headers start gathers and abs from _mm512_undefined_pd(), which its own
+// -Wuninitialized then reports (a known false positive).
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+
+#include <cstddef>
+
+namespace gs::dem {
+
+namespace {
+
+// GCC vector-extension operators on __m512d are the lane-wise IEEE operations; comparisons
+// give lane masks (-1 / 0) that `m ? a : b` selects with.
+using V = __m512d;
+using I = __m512i;
+
+inline V splat(double v) { return _mm512_set1_pd(v); }
+inline V vsqrt(V a) { return _mm512_sqrt_pd(a); }
+inline V vabs(V a) { return _mm512_abs_pd(a); }
+inline V vload(const double* p) { return _mm512_load_pd(p); }
+inline I iload(const std::int64_t* p) { return _mm512_load_si512(p); }
+inline V gather(const double* base, I idx) { return _mm512_i64gather_pd(idx, base, 8); }
+inline V gather_bytes(const void* base, I byte_offset) {
+  return _mm512_i64gather_pd(byte_offset, base, 1);
+}
+// std::min / detail::apply_cap semantics: a < b ? a : b.
+inline V vmin(V a, V b) { return a < b ? a : b; }
+
+// detail::project_history + the integration + the spring force and its Coulomb cap
+// (detail::history_spring), lane-wise, same operations in the same order.
+inline void spring(V& hx, V& hy, V vx, V vy, double k, V eta, V crit, V nx, V ny,
+                   const ContactStep& s, V& fx, V& fy) {
+  if (s.update_history) {
+    const V hn = hx * nx + hy * ny;
+    const auto rotate = vabs(hn) * k > detail::kFrameEpsilon * crit;
+    const V mag2 = hx * hx + hy * hy;
+    const V px = hx - hn * nx;
+    const V py = hy - hn * ny;
+    const V prj2 = px * px + py * py;
+    const V scale = prj2 > splat(0.0) ? vsqrt(mag2 / prj2) : splat(0.0);
+    hx = rotate ? px * scale : hx;
+    hy = rotate ? py * scale : hy;
+    hx = hx + vx * s.dt;
+    hy = hy + vy * s.dt;
+  }
+  fx = -k * hx - eta * vx;
+  fy = -k * hy - eta * vy;
+  const V f2 = fx * fx + fy * fy;
+  const auto capped = f2 > crit * crit;
+  const auto has_history = hx * hx + hy * hy != splat(0.0);
+  const V scale = crit / vsqrt(f2);
+  const V fxs = fx * scale, fys = fy * scale;
+  const V hxc = -((fxs + eta * vx) / k);
+  const V hyc = -((fys + eta * vy) / k);
+  const auto reset = capped & has_history;
+  hx = reset ? hxc : hx;
+  hy = reset ? hyc : hy;
+  fx = capped ? (has_history ? fxs : splat(0.0)) : fx;
+  fy = capped ? (has_history ? fys : splat(0.0)) : fy;
+}
+
+}  // namespace
+
+void evaluate_pair_batch(const PairBatchInput& in, const PairMaterial& mat, const PairQueue& q,
+                         PairBatchResult& out) {
+  const ContactStep& cs = in.step;
+  const I vk = iload(q.k), vi = iload(q.i), vj = iload(q.j);
+  const I k_coef = vk * 48, k_hist = vk * 32;  // byte offsets (sizeof PairConstants, ContactHistory)
+  static_assert(sizeof(PairConstants) == 48 && sizeof(ContactHistory) == 32, "layout");
+
+  // Geometry (System::compute_forces' pair branch).
+  const V delx = vload(q.delx), dely = vload(q.dely), rsq = vload(q.rsq), radsum = vload(q.radsum);
+  const V r = vsqrt(rsq);
+  const V rinv = 1.0 / r;
+  const V nx = delx * rinv, ny = dely * rinv;
+  const V delta = radsum - r;
+  const V ri = gather(in.radius, vi), rj = gather(in.radius, vj);
+  const V r_eff = gather_bytes(in.constants, k_coef);
+  const V m_eff = gather_bytes(reinterpret_cast<const char*>(in.constants) + 8, k_coef);
+  // Kinematics.
+  const V vx = gather(in.vx, vi) - gather(in.vx, vj);
+  const V vy = gather(in.vy, vi) - gather(in.vy, vj);
+  const V wi = gather(in.omega, vi), wj = gather(in.omega, vj);
+  const V wsum = ri * wi + rj * wj;
+  const V wrel = wi - wj;
+  // Damping (contact_damping with the per-pair constants).
+  const V a = vsqrt(delta * r_eff);
+  const V eta_n_exact = mat.eta_n0 * (a * m_eff);
+  V eta_n = eta_n_exact, eta_t = mat.x_gammat * eta_n_exact;
+  if (cs.damping_mode == DampingMode::stable) {
+    const char* cb = reinterpret_cast<const char*>(in.constants);
+    const V inv_mass_n = gather_bytes(cb + 16, k_coef);
+    const V cap_n = gather_bytes(cb + 24, k_coef);
+    eta_n = vmin(eta_n_exact, cap_n);
+    const V inv_mass_t = inv_mass_n + (ri - 0.5 * delta) * gather(in.radius_over_inertia, vi) +
+                         (rj - 0.5 * delta) * gather(in.radius_over_inertia, vj);
+    const V cap_t = 1.0 / (cs.stable_safety * cs.dt * inv_mass_t);
+    eta_t = inv_mass_t <= splat(0.0) ? eta_t : vmin(eta_t, cap_t);
+  }
+  const V gamma_r = gather_bytes(reinterpret_cast<const char*>(in.constants) + 32, k_coef);
+
+  // The law (evaluate_contact).
+  const char* hb = reinterpret_cast<const char*>(in.history);
+  V xt = gather_bytes(hb, k_hist), yt = gather_bytes(hb + 8, k_hist);
+  V xr = gather_bytes(hb + 16, k_hist), yr = gather_bytes(hb + 24, k_hist);
+  const V vnn = vx * nx + vy * ny;
+  const V fne = mat.k_n * delta * a;
+  const V fntot = fne + (-eta_n * vnn);
+  const V fncrit = vabs(fntot);
+  const V vtx = vx - nx * vnn;
+  const V vty = vy - ny * vnn;
+  const V vtrx = vtx + ny * wsum;
+  const V vtry = vty - nx * wsum;
+  V fsx, fsy;
+  spring(xt, yt, vtrx, vtry, mat.k_t, eta_t, mat.mu_t * fncrit, nx, ny, cs, fsx, fsy);
+  V frx = splat(0.0), fry = splat(0.0);
+  if (mat.has_rolling()) {
+    const V vrlx = -r_eff * (wrel * ny);
+    const V vrly = r_eff * (wrel * nx);
+    spring(xr, yr, vrlx, vrly, mat.k_r, gamma_r, mat.mu_r * fncrit, nx, ny, cs, frx, fry);
+  }
+  const V fx = nx * fntot + fsx;
+  const V fy = ny * fntot + fsy;
+  const V nxft = nx * fsy - ny * fsx;
+  const V tsi = -((ri - 0.5 * delta) * nxft);
+  const V tsj = -((rj - 0.5 * delta) * nxft);
+  const V troll = r_eff * (nx * fry - ny * frx);
+
+  const __mmask8 live = static_cast<__mmask8>((1u << q.count) - 1u);
+  char* hw = reinterpret_cast<char*>(in.history);
+  _mm512_mask_i64scatter_pd(hw, live, k_hist, xt, 1);
+  _mm512_mask_i64scatter_pd(hw + 8, live, k_hist, yt, 1);
+  _mm512_mask_i64scatter_pd(hw + 16, live, k_hist, xr, 1);
+  _mm512_mask_i64scatter_pd(hw + 24, live, k_hist, yr, 1);
+  _mm512_store_pd(out.fx, fx);
+  _mm512_store_pd(out.fy, fy);
+  _mm512_store_pd(out.ti, tsi + troll);
+  _mm512_store_pd(out.tj, tsj - troll);
+  const V ratio = delta / vmin(rj, ri) ;  // std::min(R_i, R_j) = R_j < R_i ? R_j : R_i
+  out.max_ratio = _mm512_mask_reduce_max_pd(live, ratio);
+}
+
+}  // namespace gs::dem
+
+#endif
