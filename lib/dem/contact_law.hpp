@@ -159,13 +159,14 @@ inline double apply_cap(double eta, double cap) { return eta < cap ? eta : cap; 
   const double f2 = fx * fx + fy * fy;
   if (!(f2 > crit * crit)) return false;
   if (hx * hx + hy * hy != 0.0) {
-    // One division for the rescale (LAMMPS divides three times: crit F_x/|F|, crit F_y/|F|
-    // and 1/k; equal to an ulp).
+    // One division per contact for the rescale (LAMMPS divides four times: crit F_x/|F|,
+    // crit F_y/|F| and twice by k; equal to an ulp).
     const double scale = crit / std::sqrt(f2);
     fx *= scale;
     fy *= scale;
-    hx = -((fx + eta * vx) / k);
-    hy = -((fy + eta * vy) / k);
+    const double inv_k = 1.0 / k;  // (so the eight-wide path divides once per batch)
+    hx = -((fx + eta * vx) * inv_k);
+    hy = -((fy + eta * vy) * inv_k);
   } else {
     fx = fy = 0.0;
   }

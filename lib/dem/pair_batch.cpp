@@ -54,8 +54,9 @@ inline void spring(V& hx, V& hy, V vx, V vy, double k, V eta, V crit, V nx, V ny
   const auto has_history = hx * hx + hy * hy != splat(0.0);
   const V scale = crit / vsqrt(f2);
   const V fxs = fx * scale, fys = fy * scale;
-  const V hxc = -((fxs + eta * vx) / k);
-  const V hyc = -((fys + eta * vy) / k);
+  const double inv_k = 1.0 / k;
+  const V hxc = -((fxs + eta * vx) * inv_k);
+  const V hyc = -((fys + eta * vy) * inv_k);
   const auto reset = capped & has_history;
   hx = reset ? hxc : hx;
   hy = reset ? hyc : hy;
