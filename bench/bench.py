@@ -280,11 +280,12 @@ def section_paper(res, a, bed):
         log("paper bed: repetition %d/%d (load %s)" % (rep + 1, reps, loadavg()))
         for name, t in order:
             if name == "granseis_exact_reduced":
-                r = granseis_run(bed, steps, t, mode="exact", gamma_r=gr)
+                r = granseis_run(bed, steps, t, mode="exact", gamma_r=gr, order="sorted")
             elif name == "granseis_stable_paper":
-                r = granseis_run(bed, steps, t, mode="stable", safety=cfg["stable_safety"])
+                r = granseis_run(bed, steps, t, mode="stable", safety=cfg["stable_safety"], order="sorted")
             elif name == "granseis_stable_paper_passive":
-                r = granseis_run(bed, steps, t, mode="stable", safety=cfg["stable_safety"], wait_policy="passive")
+                r = granseis_run(bed, steps, t, mode="stable", safety=cfg["stable_safety"], wait_policy="passive",
+                                 order="sorted")
             else:
                 r = lammps_run(bed, steps, t, gr)
             runs.setdefault("%s_%d" % (name, t), []).append(r)
@@ -344,10 +345,11 @@ def section_shear(res, a, bed):
 
 
 def section_sweep(res, a, tile):
-    """The settled tile repeated along x. granseis in two particle orders: `random` (a seeded
-    permutation: what gs-pack gives for a bed of any size, since it places grains in shuffled
-    order) and `sorted` (column-major over 2 R_max cells: what a spatial sort would give);
-    LAMMPS sorts its atoms itself (atom_modify sort, default every 1000 steps)."""
+    """The settled tile repeated along x. granseis in two particle orders: `sorted`
+    (scene::spatial_order, x columns of 2 R_max: the order gs-pack and gs-relax write beds in)
+    and `random` (a seeded permutation: the shuffled placement order gs-pack wrote before
+    07ff24b, kept to show what locality is worth); LAMMPS sorts its atoms itself
+    (atom_modify sort, default every 1000 steps)."""
     cfg = res["config"]
     out = []
     for k in cfg["sweep_tiles"]:
@@ -554,7 +556,8 @@ def report(res):
     P = res.get("paper")
     if P:
         r0 = P["granseis_stable_paper_1"]["runs"][0]
-        L.append("== Paper bed: %d disks + floor (slider dropped), from rest, zero contact history" % r0["n"])
+        L.append("== Paper bed: %d disks + floor (slider dropped), from rest, zero contact history, granseis in the "
+                 "spatial order gs-pack/gs-relax write (dem_bench --order sorted)" % r0["n"])
         L.append("   dt = %.4g s (the bed's 0.05/omega_n, stiffest contact), %d timed steps after %d warm-up steps" % (
             r0["dt"], cfg["paper_steps"], r0["warmup"]))
         L.append("   'reduced': the paper's substrate table with gamma_r = %g kg/s instead of 1e4 (LAMMPS is unstable "
@@ -608,15 +611,15 @@ def report(res):
     if W:
         L.append("== Size sweep: the settled %d-disk tile (%.3g m wide, bed ~0.1 m deep, floor, no slider) repeated "
                  "along x; stable mode, paper table, 1 thread unless said" % (cfg["tile_grains"], 1.5 * cfg["tile_grains"] / PAPER_N))
-        L.append("   granseis particle order: random = as gs-pack makes beds (shuffled placement order); sorted = "
-                 "column-major over 2 R_max cells (a spatial sort); LAMMPS sorts its atoms itself")
+        L.append("   granseis particle order: sorted = as gs-pack/gs-relax write beds (x columns of 2 R_max, by y); "
+                 "random = shuffled placement order (what gs-pack wrote before 07ff24b); LAMMPS sorts its atoms itself")
         L.append("   %9s %6s  %-34s %7s %6s %7s  %-34s %7s %6s  %-34s  %-34s %7s" % (
             "disks", "steps", "granseis random [p-steps/s]", "ns/p-s", "vs med", "CPU ns", "granseis sorted", "ns/p-s",
-            "vs med", "granseis random, 2 threads", "LAMMPS 1 core", "ns/p-s"))
+            "vs med", "granseis sorted, 2 threads", "LAMMPS 1 core", "ns/p-s"))
         for r in W:
             g = r.get("granseis_random_1")
             so = r.get("granseis_sorted_1")
-            g2 = r.get("granseis_random_2")
+            g2 = r.get("granseis_sorted_2")
             l1 = r.get("lammps_1", {})
             L.append("   %9d %6d  %-34s %7.0f %6.2f %7.0f  %-34s %7s %6s  %-34s  %-34s %7s" % (
                 r["n"], r["steps"], fmt_rate(g["particle_steps_per_s"]), g["ns_per_particle_step"], g["cost_vs_median"],
@@ -716,7 +719,7 @@ def main():
     q = a.quick
     cfg = {"quick": q, "reps": a.reps or (2 if q else 3), "paper_steps": a.steps or (500 if q else 2000),
            "gamma_r_reduced": a.gamma_r, "shear_steps": 500 if q else 2000, "shear_reps": 1 if q else 2,
-           "tile_grains": 1000, "sweep_tiles": [1, 10, 100, 1000], "sweep_variants": [("random", 1), ("sorted", 1)] + ([] if q else [("random", 2)]),
+           "tile_grains": 1000, "sweep_tiles": [1, 10, 100, 1000], "sweep_variants": [("random", 1), ("sorted", 1)] + ([] if q else [("sorted", 2)]),
            "sweep_reps": 1 if q else 2, "sweep_work": 2.5e6 if q else 1e7, "sweep_min_steps": 10 if q else 20,
            "sweep_max_steps": 5000, "sweep_lammps_max": 100000 if q else 1000000,
            "series_samples": 10**7 if q else 10**8, "catalog_events": 10**5 if q else 10**6, "analysis_reps": 1,
