@@ -160,19 +160,21 @@ void System::validate() const {
     materials_[m].validate("dem: material " + std::to_string(m));
   double rmax = 0;
   for (std::size_t i = 0; i < p_.size(); ++i) {
-    const std::string who = "dem: " + describe_particle(p_, i);
-    if (!(p_.radius[i] > 0 && std::isfinite(p_.radius[i]))) throw UsageError(who + ": radius must be > 0");
-    if (!(p_.mass[i] > 0 && std::isfinite(p_.mass[i]))) throw UsageError(who + ": mass must be > 0");
+    // The name is built only for the message (formatting it for every disk costs ~1 s at
+    // 10^6 disks on every setup and resume).
+    auto who = [&] { return "dem: " + describe_particle(p_, i); };
+    if (!(p_.radius[i] > 0 && std::isfinite(p_.radius[i]))) throw UsageError(who() + ": radius must be > 0");
+    if (!(p_.mass[i] > 0 && std::isfinite(p_.mass[i]))) throw UsageError(who() + ": mass must be > 0");
     if (p_.frozen[i] && (p_.vx[i] != 0 || p_.vy[i] != 0 || p_.omega[i] != 0))
-      throw UsageError(who + ": frozen but moving (a frozen disk must be at rest)");
+      throw UsageError(who() + ": frozen but moving (a frozen disk must be at rest)");
     if (p_.type[i] < 0 || p_.type[i] >= ntypes_)
-      throw UsageError(who + ": type " + std::to_string(p_.type[i]) + " has no pair material");
+      throw UsageError(who() + ": type " + std::to_string(p_.type[i]) + " has no pair material");
     if (!(std::isfinite(p_.x[i]) && std::isfinite(p_.y[i]) && std::isfinite(p_.vx[i]) &&
           std::isfinite(p_.vy[i]) && std::isfinite(p_.omega[i])))
-      throw InputError(who + ": non-finite position or velocity");
+      throw InputError(who() + ": non-finite position or velocity");
     if (p_.y[i] < box_.y_lo || p_.y[i] > box_.y_hi ||
         (!box_.periodic_x && (p_.x[i] < box_.x0 || p_.x[i] > box_.x0 + box_.length)))
-      throw InputError(who + ": outside the box");
+      throw InputError(who() + ": outside the box");
     rmax = std::max(rmax, p_.radius[i]);
   }
   // Every type pair that occurs needs a material.
