@@ -66,6 +66,36 @@ inline void spring(V& hx, V& hy, V vx, V vy, double k, V eta, V crit, V nx, V ny
 
 }  // namespace
 
+unsigned contact_test_batch(const ContactTestInput& in, std::size_t k0, PairQueue& q) {
+  const __m256i i32 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(in.pi + k0));
+  const __m256i j32 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(in.pj + k0));
+  const I vi = _mm512_cvtepi32_epi64(i32), vj = _mm512_cvtepi32_epi64(j32);
+  const V d = gather(in.x, vi) - gather(in.x, vj);
+  const double half = 0.5 * in.box_length;  // NeighborList::dx, as selects
+  const V wrapped = d < splat(-half) ? d + in.box_length : (d > splat(half) ? d - in.box_length : d);
+  const V delx = in.periodic ? wrapped : d;
+  const V dely = gather(in.y, vi) - gather(in.y, vj);
+  const V rsq = delx * delx + dely * dely;
+  const V radsum = gather(in.radius, vi) + gather(in.radius, vj);
+  const __mmask8 touching = _mm512_cmp_pd_mask(rsq, radsum * radsum, _CMP_LT_OQ);
+  const int c = q.count;
+  const I vk = _mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(k0)),
+                                _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0));
+  _mm512_mask_compressstoreu_epi64(q.k + c, touching, vk);
+  _mm512_mask_compressstoreu_epi64(q.i + c, touching, vi);
+  _mm512_mask_compressstoreu_epi64(q.j + c, touching, vj);
+  _mm512_mask_compressstoreu_pd(q.delx + c, touching, delx);
+  _mm512_mask_compressstoreu_pd(q.dely + c, touching, dely);
+  _mm512_mask_compressstoreu_pd(q.rsq + c, touching, rsq);
+  _mm512_mask_compressstoreu_pd(q.radsum + c, touching, radsum);
+  q.count = c + __builtin_popcount(touching);
+  unsigned was = 0;
+  for (int l = 0; l < kPairBatch; ++l) was |= (in.touch[k0 + static_cast<std::size_t>(l)] != 0 ? 1u : 0u) << l;
+  for (int l = 0; l < kPairBatch; ++l)
+    in.touch[k0 + static_cast<std::size_t>(l)] = static_cast<std::uint8_t>((touching >> l) & 1u);
+  return was & ~static_cast<unsigned>(touching) & 0xffu;
+}
+
 void evaluate_pair_batch(const PairBatchInput& in, const PairMaterial& mat, const PairQueue& q,
                          PairBatchResult& out) {
   const ContactStep& cs = in.step;
@@ -131,7 +161,8 @@ void evaluate_pair_batch(const PairBatchInput& in, const PairMaterial& mat, cons
   const V tsj = -((rj - 0.5 * delta) * nxft);
   const V troll = r_eff * (nx * fry - ny * frx);
 
-  const __mmask8 live = static_cast<__mmask8>((1u << q.count) - 1u);
+  const int lanes = q.count < kPairBatch ? q.count : kPairBatch;
+  const __mmask8 live = static_cast<__mmask8>((1u << lanes) - 1u);
   char* hw = reinterpret_cast<char*>(in.history);
   _mm512_mask_i64scatter_pd(hw, live, k_hist, xt, 1);
   _mm512_mask_i64scatter_pd(hw + 8, live, k_hist, yt, 1);
@@ -148,3 +179,21 @@ void evaluate_pair_batch(const PairBatchInput& in, const PairMaterial& mat, cons
 }  // namespace gs::dem
 
 #endif
+
+namespace gs::dem {
+
+void PairQueue::pop_batch() {
+  const int rest = count > kPairBatch ? count - kPairBatch : 0;
+  for (int l = 0; l < rest; ++l) {
+    k[l] = k[l + kPairBatch];
+    i[l] = i[l + kPairBatch];
+    j[l] = j[l + kPairBatch];
+    delx[l] = delx[l + kPairBatch];
+    dely[l] = dely[l + kPairBatch];
+    rsq[l] = rsq[l + kPairBatch];
+    radsum[l] = radsum[l + kPairBatch];
+  }
+  count = rest;
+}
+
+}  // namespace gs::dem

@@ -50,10 +50,15 @@ struct PairBatchInput {
 // The queue: pair index k, disks i and j, and the geometry the contact test computed
 // (minimum-image dx, dy, |dx|^2, R_i + R_j). All queued pairs are in touch and share one
 // material. Lanes count..7 are ignored.
+// Room for two batches: the eight-wide contact test may append up to eight at once.
+inline constexpr int kQueueCapacity = 2 * kPairBatch;
 struct PairQueue {
-  alignas(64) std::int64_t k[kPairBatch], i[kPairBatch], j[kPairBatch];
-  alignas(64) double delx[kPairBatch], dely[kPairBatch], rsq[kPairBatch], radsum[kPairBatch];
+  alignas(64) std::int64_t k[kQueueCapacity], i[kQueueCapacity], j[kQueueCapacity];
+  alignas(64) double delx[kQueueCapacity], dely[kQueueCapacity], rsq[kQueueCapacity],
+      radsum[kQueueCapacity];
   int count = 0;
+  // Drops the first kPairBatch lanes (after they were evaluated), keeping the rest in order.
+  void pop_batch();
 };
 
 // Results per lane: force on i (j gets minus it) and the torques on i and j.
@@ -62,8 +67,22 @@ struct PairBatchResult {
   double max_ratio = 0;  // max delta / min(R_i, R_j) over the lanes
 };
 
-// Evaluates the queued pairs with material `mat`, writes their history, fills `out`.
-// Only callable where kPairBatchAvailable.
+// The contact test of eight consecutive pairs k0 .. k0+7 of the list (the scalar test's
+// operations: minimum image dx, dy, |d|^2 < (R_i + R_j)^2): appends those in touch to the
+// queue in pair order (count must be <= kPairBatch on entry), sets their touch flags, clears
+// the others', and returns a bit mask of the pairs that were in touch and are now apart
+// (whose history and force the caller zeroes).
+struct ContactTestInput {
+  const double *x, *y, *radius;
+  const std::int32_t *pi, *pj;
+  std::uint8_t* touch;
+  double box_length = 1;
+  bool periodic = true;
+};
+unsigned contact_test_batch(const ContactTestInput& in, std::size_t k0, PairQueue& q);
+
+// Evaluates the first min(count, 8) queued pairs with material `mat`, writes their history,
+// fills `out`. Only callable where kPairBatchAvailable.
 void evaluate_pair_batch(const PairBatchInput& in, const PairMaterial& mat, const PairQueue& q,
                          PairBatchResult& out);
 

@@ -468,6 +468,15 @@ void System::compute_forces(bool update_history, bool kick) {
   batch_input.constants = pair_coef_.data();
   batch_input.history = P.history.data();
   batch_input.step = cs;
+  ContactTestInput test_input;
+  test_input.x = x;
+  test_input.y = y;
+  test_input.radius = rad;
+  test_input.pi = pi;
+  test_input.pj = pj;
+  test_input.touch = touch;
+  test_input.box_length = box_.length;
+  test_input.periodic = box_.periodic_x;
   double max_ratio = 0;
 #pragma omp parallel num_threads(nt) reduction(max : max_ratio) if (static_cast<long>(n) >= kParallelMin)
   {
@@ -637,8 +646,9 @@ void System::compute_forces(bool update_history, bool kick) {
     // (pair_batch.hpp, same bits); the queue is summed in pair order before anything else is.
     PairQueue queue;
     PairBatchResult res;
-    auto flush = [&]() {
-      const int nq = queue.count;
+    // Evaluates and sums the first (up to eight) queued pairs.
+    auto flush_batch = [&]() {
+      const int nq = queue.count < kPairBatch ? queue.count : kPairBatch;
       if (nq == 0) return;
       const std::int32_t mat0 = coef[static_cast<std::size_t>(queue.k[0])].material;
       bool one_material = true;
@@ -678,9 +688,32 @@ void System::compute_forces(bool update_history, bool kick) {
         fy[j] -= res.fy[l];
         tq[j] += res.tj[l];
       }
-      queue.count = 0;
+      queue.pop_batch();
     };
-    for (std::size_t k = ka; k < kb; ++k) {
+    auto flush = [&]() {
+      while (queue.count > 0) flush_batch();
+    };
+    std::size_t k = ka;
+    if (batched) {
+      // Eight pairs at a time through the contact test too, except a group holding a cross
+      // pair (only next to another thread's particles), which the scalar loop below takes.
+      std::size_t kg = ka;
+      for (; kg + kPairBatch <= kb; kg += kPairBatch) {
+        bool cross = false;
+        if (pb < n)
+          for (int l = 0; l < kPairBatch; ++l) cross |= static_cast<std::size_t>(pj[kg + l]) >= pb;
+        if (cross) break;
+        unsigned apart = contact_test_batch(test_input, kg, queue);
+        for (; apart != 0; apart &= apart - 1) {
+          const std::size_t ks = kg + static_cast<std::size_t>(__builtin_ctz(apart));
+          hist[ks] = ContactHistory{};
+          pforce[ks] = PairForce{};
+        }
+        if (queue.count >= kPairBatch) flush_batch();
+      }
+      k = kg;
+    }
+    for (; k < kb; ++k) {
       const std::size_t i = static_cast<std::size_t>(pi[k]);
       const std::size_t j = static_cast<std::size_t>(pj[k]);
       if (j >= pb) {  // cross pair: evaluated above, its j belongs to a later thread
@@ -719,11 +752,11 @@ void System::compute_forces(bool update_history, bool kick) {
     for (std::size_t q = pa; q < pb; ++q) {
       double sfx = fx[q], sfy = fy[q], st = tq[q];
       for (std::int32_t c = W.offset[q]; c < W.offset[q + 1]; ++c) {
-        const std::size_t k = static_cast<std::size_t>(c);
-        if (!W.touch[k]) continue;
-        sfx += W.fx[k];
-        sfy += W.fy[k];
-        st += W.t[k];
+        const std::size_t e = static_cast<std::size_t>(c);
+        if (!W.touch[e]) continue;
+        sfx += W.fx[e];
+        sfy += W.fy[e];
+        st += W.t[e];
       }
       // A frozen disk's force is the contact load it carries (no gravity: it is held).
       fx[q] = frz[q] ? sfx : sfx + m[q] * gx;
