@@ -90,12 +90,12 @@ deps:
 # --- library --------------------------------------------------------------------------------
 # Objects depend on the compiler flags (not on the version define, which changes with every
 # commit): `make ARCH=x86-64-v2` after a native build rebuilds everything, as it must.
+# The stamp is rewritten when the flags differ, at parse time rather than by a FORCE rule, so
+# that `make -q` and `make -n` see it unchanged (a FORCE prerequisite makes every object, tool
+# and pipeline output look out of date to them: pipelines/check-incremental.sh).
 FLAGS_STAMP := $(BUILD)/compile-flags.txt
 COMPILE_FLAGS := $(CXX) $(CXXFLAGS)
-$(FLAGS_STAMP): FORCE
-	@mkdir -p $(@D)
-	@echo '$(COMPILE_FLAGS)' | cmp -s - $@ || echo '$(COMPILE_FLAGS)' > $@
-FORCE:
+$(shell mkdir -p $(BUILD) && { echo '$(COMPILE_FLAGS)' | cmp -s - $(FLAGS_STAMP) || echo '$(COMPILE_FLAGS)' > $(FLAGS_STAMP); })
 
 $(BUILD)/%.o: %.cpp $(FLAGS_STAMP) | $(DEPS_STAMP)
 	@mkdir -p $(@D)
