@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   app.add_option("--drop-gap", o.drop_gap, "slider base above the highest grain [m]")->check(gs::cli::finite_range(0, 10))->capture_default_str();
   app.add_option("--omega-basis", o.omega_basis, "contacts that set dt: stiffest | median")->check(CLI::IsMember({"stiffest", "median"}))->capture_default_str();
   app.add_option("--reference-speed", o.reference_speed, "c for the reported c/R_s [m/s]")->check(gs::cli::positive())->capture_default_str();
+  app.add_option("--slider-rest-speed", o.slider_rest_speed, "rest and attach phases: slider speed below [m/s] (0: off)")->check(gs::cli::finite_range(0, 1e3))->capture_default_str();
   return tool.run(argc, argv, [&] {
     tool.provenance().add_input(in);
     auto scene = gs::scene::load_state(in, threads);
@@ -59,9 +60,10 @@ int main(int argc, char** argv) {
     char line[256];
     std::snprintf(line, sizeof line,
                   "at rest after %lld steps: pour %.3g s, settle %.3g s, drop %.3g s, rest %.3g s, "
-                  "attach %.3g s; KE/grain %.3g J; floor load %.4g N vs weight %.4g N -> %s",
+                  "attach %.3g s; KE/grain %.3g J, slider %.2g m/s; floor load %.4g N vs weight %.4g N -> %s",
                   static_cast<long long>(rep.steps), rep.pour_time, rep.settle_time, rep.drop_time,
-                  rep.rest_time, rep.attach_time, rep.ke_per_grain, gs::scene::floor_load(scene.system),
+                  rep.rest_time, rep.attach_time, rep.ke_per_grain, rep.slider_speed,
+                  gs::scene::floor_load(scene.system),
                   gs::scene::bed_weight(scene.system) + o.slider.mass * std::fabs(scene.system.config().gravity_y),
                   out.c_str());
     tool.note(line);

@@ -20,6 +20,8 @@ void RelaxOptions::validate() const {
   if (quiet_checks < 1) throw UsageError("relax: quiet_checks must be >= 1");
   if (!positive(max_phase_time)) throw UsageError("relax: max_phase_time must be finite and > 0");
   if (!(std::isfinite(drop_gap) && drop_gap >= 0)) throw UsageError("relax: drop_gap must be >= 0");
+  if (!(std::isfinite(slider_rest_speed) && slider_rest_speed >= 0))
+    throw UsageError("relax: slider_rest_speed must be finite and >= 0");
   if (omega_basis != "stiffest" && omega_basis != "median")
     throw UsageError("relax: omega_basis must be stiffest or median");
 }
@@ -30,16 +32,22 @@ double body_ke(const dem::RigidBody& b) {
   return 0.5 * b.mass * (b.vx * b.vx + b.vy * b.vy) + 0.5 * b.inertia * b.omega * b.omega;
 }
 
+double body_speed(const dem::RigidBody& b) { return std::hypot(b.vx, b.vy); }
+
 class Relaxer {
  public:
   Relaxer(Scene& s, const RelaxOptions& o, const RelaxProgress& p) : s_(s), o_(o), progress_(p) {}
 
-  // The default end of a phase: grains (and the slider) at rest.
+  // The default end of a phase: grains (and the slider, by its kinetic energy and its speed)
+  // at rest.
   double phase(const char* name, bool drag, bool watch_slider) {
     return phase(name, drag, watch_slider, [&](double ke, double ske) {
-      return ke < o_.ke_threshold && ske < o_.ke_threshold;
+      return ke < o_.ke_threshold && ske < o_.ke_threshold &&
+             (!watch_slider || o_.slider_rest_speed <= 0 || slider_speed() < o_.slider_rest_speed);
     });
   }
+
+  double slider_speed() const { return body_speed(s_.system.body(s_.info.slider_body)); }
 
   // Runs one phase until done(KE per grain, slider KE) holds at quiet_checks consecutive
   // checks; returns its simulated duration.
@@ -65,7 +73,10 @@ class Relaxer {
         std::ostringstream m;
         m << "relax: the " << name << " phase did not come to rest within " << o_.max_phase_time
           << " s of simulated time (kinetic energy per grain " << ke << " J, slider " << ske
-          << " J, threshold " << o_.ke_threshold << " J); raise max_phase_time or check the parameters";
+          << " J, threshold " << o_.ke_threshold << " J";
+        if (watch_slider)
+          m << "; slider speed " << slider_speed() << " m/s, slider_rest_speed " << o_.slider_rest_speed << " m/s";
+        m << "); raise max_phase_time or check the parameters";
         throw NumericalError(m.str());
       }
     }
@@ -154,6 +165,7 @@ RelaxReport relax(Scene& s, const RelaxOptions& opt, const RelaxProgress& progre
     s.info.spring = attach_spring(sys, body, opt.spring_k);
     rep.attach_time = r.phase("attach", false, true);
     rep.slider_ke = body_ke(sys.body(body));
+    rep.slider_speed = body_speed(sys.body(body));
   }
   r.measure_and_set_dt();
   sys.setup();  // forces at the recorded dt (the stable damping caps depend on it)

@@ -21,6 +21,15 @@
 //   4 rest     drag off until bed and slider are at rest;
 //   5 attach   the spring (k, F = 0) is attached at the slider's centre; relax until at rest;
 //   then omega_n and dt are measured again and recorded (the shear's dt).
+// In phases 4 and 5 "at rest" also requires the slider's speed |(V_x, V_y)| below
+// slider_rest_speed (default 1e-5 m/s, a tenth of the paper's c = 0.1 mm/s) at the same
+// checks: the kinetic-energy test alone lets the slider (8.5e-2 kg) move at up to 4.9e-5 m/s,
+// half the paper's drive speed. On the full-size bed (seed 1) it ended the attach phase with
+// the slider at 1.5e-5 m/s; left alone, the slider slowed to ~2e-6 m/s within 0.7 s, then a
+// spontaneous rearrangement of the bed took it to 8.8e-5 m/s and back to 6e-6 m/s within 2 s
+// (grains up to 2.4e-3 m/s). Such a bed is never strictly at rest, so the limit is a tenth of
+// c, not a tighter one that might not be met between two rearrangements within
+// max_phase_time. 0 switches the speed test off.
 // A grain that leaves the box (below the floor by more than R_max, above the box top) or an
 // exploding overlap is a gs::NumericalError from the DEM naming the particle and the step.
 #pragma once
@@ -44,6 +53,7 @@ struct RelaxOptions {
   double drop_gap = 1e-3;          // slider base above the highest grain [m]
   std::string omega_basis = "stiffest";  // stiffest | median
   double reference_speed = 1e-4;   // c for the recorded c/R_s [m/s]
+  double slider_rest_speed = 1e-5; // rest and attach phases: slider speed below [m/s]; 0 = off
   bool with_slider = true;         // false: pour and settle only (tests)
 
   void validate() const;  // throws UsageError
@@ -54,6 +64,7 @@ struct RelaxReport {
   std::int64_t steps = 0;
   double ke_per_grain = 0;       // at the end [J]
   double slider_ke = 0;          // at the end [J]
+  double slider_speed = 0;       // at the end [m/s]
   double bed_top = 0;            // highest grain top before the slider [m]
   ContactStats contacts;         // at the end
 };

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/error.hpp"
 #include "fixtures.hpp"
@@ -77,6 +78,45 @@ TEST(Relax, ARelaxedBedStaysAtRestForAQuietSecond) {
     double dx = p.x[i] - x0[i];
     dx -= sys.box().length * std::round(dx / sys.box().length);
     EXPECT_LT(std::hypot(dx, p.y[i] - y0[i]), 0.01 * p.radius[i]) << "grain " << i;
+  }
+}
+
+// gs-relax's rest test includes the slider's speed (relax.hpp: the kinetic-energy test alone
+// admits half the paper's drive speed).
+TEST(Relax, TheRelaxedSliderMovesSlowerThanTheRestSpeed) {
+  const Scene s = load_state(relaxed_state(kSmall));
+  const auto& b = s.system.body(s.info.slider_body);
+  const double rest = RelaxOptions{}.slider_rest_speed;
+  EXPECT_EQ(rest, 1e-5);
+  EXPECT_LT(std::hypot(b.vx, b.vy), rest);
+}
+
+// The speed test is live: one the slider cannot meet keeps the rest phase going until it
+// gives up, naming the slider's speed; a negative or NaN limit is refused.
+TEST(Relax, ASliderAboveTheRestSpeedKeepsTheRestPhaseGoing) {
+  BedSpec spec;
+  spec.n = kSmall.grains;
+  spec.length = kSmall.length;
+  spec.fill_fraction = 1.0;
+  spec.threads = 1;
+  RelaxOptions o;
+  o.slider.length = kSmall.slider_length;
+  o.slider_rest_speed = 1e-30;  // below any speed a settling slider reaches
+  o.max_phase_time = 4.0;       // enough for the pour, settle and drop of this bed
+  Scene s = make_bed(spec);
+  try {
+    relax(s, o);
+    FAIL() << "no error";
+  } catch (const NumericalError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("the rest phase"), std::string::npos) << m;
+    EXPECT_NE(m.find("slider speed"), std::string::npos) << m;
+  }
+  for (double bad : {-1e-6, std::nan("")}) {
+    RelaxOptions b;
+    b.slider_rest_speed = bad;
+    Scene t = make_bed(spec);
+    EXPECT_THROW(relax(t, b), UsageError) << bad;
   }
 }
 
