@@ -179,8 +179,8 @@ TEST_F(Shear, SeriesRowsAreTheSpringAndSlider) {
 // The threshold 3.0 is a factor 1.43 below the weakest stick-slip of the 32 realisations and
 // 1.40 above the most irregular steady sliding; the slow pull's CV exceeds the fast pull's by
 // a factor >= 3.06 on every realisation (asserted: 1.75). A trajectory changed at the bit
-// level (renumbering, rounding) is another draw from these statistics. Seeds 1-3 (in spatial
-// order) measure p99.9/median 11.5, 20.9, 14.7 slow and 1.75, 1.24, 1.35 fast.
+// level (renumbering, rounding) is another draw from these statistics (the test records its
+// values: --gtest_output=xml).
 // (Longer or faster pulls are not usable on this bed: 0.3 m at 100 mm/s, or 300 mm/s, tilt
 // the free slider by up to ~0.3 rad and crush a grain against a groove corner beyond the
 // DEM's overlap check.)
