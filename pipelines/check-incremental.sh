@@ -19,6 +19,8 @@ trap restore EXIT
 bad() { echo "check-incremental: FAIL: $*" >&2; fail=1; }
 plan() { $make -n "${targets[@]}" 2>/dev/null | grep -E '^(bin/gs-|gnuplot|pipelines/)' || true; }
 
+$make -q all >/dev/null 2>&1 ||
+  echo "check-incremental: note: bin/ is out of date, so a source changed while the pipeline ran (an edit in this tree?): the checks below fail for that reason" >&2
 $make -q "${targets[@]}" || bad "a second make would do something: $(plan | head -3)"
 
 touch figures/omori.gp
