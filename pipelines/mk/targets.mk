@@ -37,8 +37,9 @@ runs-clean:
 
 # make check-configs: every study's every stage config is read by its tool (unknown keys and
 # bad values are usage errors, exit 1). Inputs point at a missing file, so a tool that
-# accepted its options stops with exit 2 (bad input); gs-pack and gs-synth have no input and
-# run on 100 disks / 10 events instead.
+# accepted its options stops with exit 2 (bad input); gs-pack and gs-synth have no input: gs-pack
+# packs the study's own bed (milliseconds even at 7770 disks; a fixed count would not fit every
+# study's box), gs-synth makes 10 events.
 CHECK_TMP := build/check-configs
 define CHECK_STUDY
 .PHONY: check-config-$1
@@ -46,7 +47,7 @@ check-config-$1: $(TOOLS)
 	@mkdir -p $(CHECK_TMP)
 	@$(if $(filter synthetic,$($1.kind)),\
 	  $(BIN)/gs-synth $(call cfgargs,$1,synth) --events 10 -q -o $(CHECK_TMP)/$1.h5,\
-	  $(BIN)/gs-pack $(call cfgargs,$1,pack) --grains 100 -q -o $(CHECK_TMP)/$1.h5; \
+	  $(BIN)/gs-pack $(call cfgargs,$1,pack) -q -o $(CHECK_TMP)/$1.h5; \
 	  pipelines/expect-exit.sh 2 $(BIN)/gs-relax $(call cfgargs,$1,relax) -q -i $(CHECK_TMP)/none.h5 -o $(CHECK_TMP)/x.h5; \
 	  pipelines/expect-exit.sh 2 $(BIN)/gs-shear $(call cfgargs,$1,shear) -q -i $(CHECK_TMP)/none.h5 -o $(CHECK_TMP)/x.h5 --state-out $(CHECK_TMP)/y.h5; \
 	  pipelines/expect-exit.sh 2 $(BIN)/gs-spectrum $(call cfgargs,$1,spectrum) -q -i $(CHECK_TMP)/none.h5 -o $(CHECK_TMP)/x.h5; \
