@@ -46,7 +46,7 @@ OPT := -O3 -march=$(ARCH) -fno-math-errno -DNDEBUG
 else ifeq ($(MODE),debug)
 OPT := -O0 -g
 else ifeq ($(MODE),asan)
-OPT := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined
+OPT := -O1 -g -march=$(ARCH) -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined
 SAN_LDFLAGS := -fsanitize=address,undefined
 endif
 
@@ -162,6 +162,10 @@ test: $(TEST_BINS) $(TOOLS)
 	  if flock build/.test-pipeline.lock $(MAKE) --no-print-directory RUNS=$$runs test-pipeline > $$runs.log 2>&1; then \
 	    grep -E '^check-(ci|incremental): ' $$runs.log; rm -rf $$runs $$runs.log; \
 	  else fail=1; tail -n 30 $$runs.log; echo "test-pipeline: FAILED (files in $$runs, log $$runs.log)"; fi; \
+	  echo "== make check-configs (every study's configs read by their tools)"; \
+	  if $(MAKE) --no-print-directory check-configs > build/check-configs.log 2>&1; then \
+	    echo "check-configs: $$(grep -c ' ok$$' build/check-configs.log) studies ok"; \
+	  else fail=1; grep -v ' ok$$' build/check-configs.log | tail -n 20; echo "check-configs: FAILED"; fi; \
 	fi; \
 	exit $$fail
 

@@ -178,6 +178,20 @@ void evaluate_pair_batch(const PairBatchInput& in, const PairMaterial& mat, cons
 
 }  // namespace gs::dem
 
+#else
+
+#include <cstdlib>
+
+namespace gs::dem {
+// Builds without AVX-512 (ARCH=x86-64-v2, make asan): the System never calls these
+// (kPairBatchAvailable is false); defined so that the call sites link.
+unsigned contact_test_batch(const ContactTestInput&, std::size_t, PairQueue&) { std::abort(); }
+void evaluate_pair_batch(const PairBatchInput&, const PairMaterial&, const PairQueue&,
+                         PairBatchResult&) {
+  std::abort();
+}
+}  // namespace gs::dem
+
 #endif
 
 namespace gs::dem {
