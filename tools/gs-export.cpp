@@ -34,9 +34,11 @@ gs::io::TableBlock catalog_table(const std::string& in, std::size_t member, doub
   const bool shuffles = gs::io::schema_of(file) == gs::io::kShufflesSchema.name;
   gs::seismic::Catalog c;
   if (shuffles) {
-    auto all = gs::seismic::load_shuffles(in);
-    if (member >= all.size()) throw gs::UsageError("--member " + std::to_string(member) + ": the file holds " + std::to_string(all.size()) + " shuffles");
-    c = std::move(all[member]);
+    const gs::seismic::ShufflesFile ensemble(in);  // reads only the member asked for
+    if (member >= ensemble.size())
+      throw gs::UsageError("--member " + std::to_string(member) + ": the file holds " +
+                           std::to_string(ensemble.size()) + " shuffles");
+    c = ensemble.member(member);
   } else {
     c = gs::seismic::load_catalog(in);
   }

@@ -128,24 +128,29 @@ ShufflesFile::ShufflesFile(const std::string& path) : path_(path), file_(open_sh
   }
 }
 
-void ShufflesFile::for_each(const Visitor& visit) const {
-  for (std::size_t k = 0; k < k_; ++k) {
-    Catalog c;
-    try {
-      c.onset = file_.read_matrix_row("/shuffles/onset", k);
-      c.duration = file_.read_matrix_row("/shuffles/duration", k);
-      c.size = file_.read_matrix_row("/shuffles/size", k);
-      c.peak = file_.read_matrix_row("/shuffles/peak", k);
-      c.replica = replica_;
-      c.validate();
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      // io errors already start with the file's name
-      throw ShufflesFileError(what.rfind(path_, 0) == 0 ? what
-                                                         : path_ + ": /shuffles member " + std::to_string(k) + ": " + what);
-    }
-    visit(k, c);
+Catalog ShufflesFile::member(std::size_t k) const {
+  if (k >= k_)
+    throw UsageError(path_ + ": member " + std::to_string(k) + " asked, the file holds " +
+                     std::to_string(k_) + " shuffles");
+  Catalog c;
+  try {
+    c.onset = file_.read_matrix_row("/shuffles/onset", k);
+    c.duration = file_.read_matrix_row("/shuffles/duration", k);
+    c.size = file_.read_matrix_row("/shuffles/size", k);
+    c.peak = file_.read_matrix_row("/shuffles/peak", k);
+    c.replica = replica_;
+    c.validate();
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    // io errors already start with the file's name
+    throw ShufflesFileError(what.rfind(path_, 0) == 0 ? what
+                                                       : path_ + ": /shuffles member " + std::to_string(k) + ": " + what);
   }
+  return c;
+}
+
+void ShufflesFile::for_each(const Visitor& visit) const {
+  for (std::size_t k = 0; k < k_; ++k) visit(k, member(k));
 }
 
 }  // namespace gs::seismic

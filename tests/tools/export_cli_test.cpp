@@ -3,6 +3,7 @@
 // exit codes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -207,6 +208,32 @@ TEST_F(ExportCli, CatalogRowsNeverPairAcrossReplicas) {
       EXPECT_DOUBLE_EQ(rows[i][7], rows[i + 1][6]);
     }
   }
+}
+
+// A shuffled member is the catalog's events in another order (the null model permutes),
+// read on its own (one row per dataset); a member past the end is a usage error.
+TEST_F(ExportCli, ShuffleMemberIsAPermutationOfTheCatalog) {
+  ASSERT_EQ(run_tool("gs-synth", "-q --events 60 -o " + path("c.h5"), path("")).exit_code, 0);
+  ASSERT_EQ(run_tool("gs-shuffle", "-q -k 3 -i " + path("c.h5") + " -o " + path("s.h5"), path("")).exit_code, 0);
+  auto sizes = [&](const std::string& args) {
+    const auto r = run_tool("gs-export", "catalog -q --s-c 0 -o " + path("e.txt") + " " + args, path(""));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::vector<double> s;
+    for (const auto& row : read_block(path("e.txt"))) s.push_back(row[2]);
+    return s;
+  };
+  const auto original = sizes("-i " + path("c.h5"));
+  const auto m0 = sizes("-i " + path("s.h5") + " --member 0");
+  const auto m2 = sizes("-i " + path("s.h5") + " --member 2");
+  ASSERT_EQ(original.size(), 60u);
+  EXPECT_NE(m0, original);  // reordered ...
+  EXPECT_NE(m0, m2);
+  auto sorted = [](std::vector<double> v) { std::sort(v.begin(), v.end()); return v; };
+  EXPECT_EQ(sorted(m0), sorted(original));  // ... but the same events
+  EXPECT_EQ(sorted(m2), sorted(original));
+  const auto r = run_tool("gs-export", "catalog -q -i " + path("s.h5") + " --member 3 -o " + path("e.txt"), path(""));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(is_one_line_error(r, "gs-export")) << r.err;
 }
 
 struct BadCase {
