@@ -70,6 +70,8 @@ class NeighborList {
   void configure(double x0, double length, bool periodic, double y_lo, double y_hi,
                  double skin);
   double skin() const { return skin_; }
+  double box_length() const { return length_; }
+  bool periodic() const { return periodic_; }
 
   // True if a rebuild is needed before the next force evaluation.
   bool needs_rebuild(const Particles& p, const std::vector<RigidBody>& bodies) const;

@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "dem/integrator.hpp"
+#include "dem/pair_loop.hpp"
 
 namespace gs::dem {
 
@@ -412,7 +413,6 @@ void System::compute_forces(bool update_history, bool kick) {
   cs.damping_mode = cfg_.law.damping_mode;
   cs.stable_safety = cfg_.law.stable_safety;
   if (coef_builds_ != nl_->builds || coef_dt_ != cs.dt) update_pair_coefficients(cs);
-  const bool stable = cs.damping_mode == DampingMode::stable;
 
   const double* x = p_.x.data();
   const double* y = p_.y.data();
@@ -422,21 +422,11 @@ void System::compute_forces(bool update_history, bool kick) {
   const double* rad = p_.radius.data();
   const double* m = p_.mass.data();
   const double* inert = p_.inertia.data();
-  const double* arm_ii = radius_over_inertia_.data();
   const std::uint8_t* frz = p_.frozen.data();
   const PairMaterial* mats = materials_.data();
   const NeighborList& nl = *nl_;
 
-  // --- pairs: one independent result per pair ---
-  // max delta/min(R) without a division per contact: the ratio is only formed where it can
-  // exceed the running maximum (the filter is conservative by far more than the rounding).
   PairList& P = nl_->pairs;
-  const std::int32_t* pi = P.i.data();
-  const std::int32_t* pj = P.j.data();
-  const PairConstants* coef = pair_coef_.data();
-  ContactHistory* hist = P.history.data();
-  std::uint8_t* touch = P.touch.data();
-  PairForce* pforce = P.force.data();
   WallList& W = nl_->walls;
   const long nw = static_cast<long>(W.size());
   const WallLab* lab = wall_lab_.data();
@@ -447,121 +437,32 @@ void System::compute_forces(bool update_history, bool kick) {
   double* tq = p_.torque.data();
   const std::size_t n = p_.size();
   const double gx = cfg_.gravity_x, gy = cfg_.gravity_y;
-  const std::int32_t* inc_offset = P.inc_offset.data();
-  const std::int32_t* inc_code = P.inc_code.data();
+  PairLoopData pairs;
+  pairs.x = x;
+  pairs.y = y;
+  pairs.vx = vx;
+  pairs.vy = vy;
+  pairs.omega = w;
+  pairs.radius = rad;
+  pairs.radius_over_inertia = radius_over_inertia_.data();
+  pairs.particles = n;
+  pairs.pairs = &P;
+  pairs.constants = pair_coef_.data();
+  pairs.materials = mats;
+  pairs.neighbors = nl_.get();
+  pairs.step = cs;
+  pairs.batched = kPairBatchAvailable && cfg_.batched_pairs;
 
-  // One parallel region. Thread t owns the particles [a, b) of thread_share(n) and the pairs
-  // whose i is in [a, b) (contiguous: the list is sorted by i). Forces are summed straight into
-  // the particles in pair order, which is, for every particle, ascending partner index (its
-  // pairs with smaller partners come first in the list, then its own pairs in ascending j) —
-  // the same sum in the same order for any thread count. Only a pair whose j belongs to a
-  // later thread ("cross" pair) goes through the per-pair array: it is evaluated first, and
-  // j's owner starts j's sum with it (its partner i < a comes before all of j's own pairs).
-  const std::int32_t* first_of = P.first_of.data();
-  const bool batched = kPairBatchAvailable && cfg_.batched_pairs;
-  PairBatchInput batch_input;
-  batch_input.vx = vx;
-  batch_input.vy = vy;
-  batch_input.omega = w;
-  batch_input.radius = rad;
-  batch_input.radius_over_inertia = arm_ii;
-  batch_input.constants = pair_coef_.data();
-  batch_input.history = P.history.data();
-  batch_input.step = cs;
-  ContactTestInput test_input;
-  test_input.x = x;
-  test_input.y = y;
-  test_input.radius = rad;
-  test_input.pi = pi;
-  test_input.pj = pj;
-  test_input.touch = touch;
-  test_input.box_length = box_.length;
-  test_input.periodic = box_.periodic_x;
+  // One parallel region: on each thread's share of the particles (pair_loop.hpp), the cross
+  // pairs and (split by candidate) the walls, a barrier, then the pair sums, walls and
+  // gravity per particle, in a fixed order, and in a step the second half kick.
   double max_ratio = 0;
 #pragma omp parallel num_threads(nt) reduction(max : max_ratio) if (static_cast<long>(n) >= kParallelMin)
   {
     const auto share = thread_share(n);
     const std::size_t pa = share.first, pb = share.second;
-    const std::size_t ka = static_cast<std::size_t>(first_of[pa]);
-    const std::size_t kb = static_cast<std::size_t>(first_of[pb]);
-
-    // The contact test of pair k: its minimum-image separation; false (and the history and
-    // force of a pair that was touching zeroed) if the disks are apart.
-    auto contact_test = [&](std::size_t sk, std::size_t i, std::size_t j, double& delx,
-                            double& dely, double& rsq, double& radsum)
-                            __attribute__((always_inline)) {
-      delx = nl.dx(x[i], x[j]);
-      dely = y[i] - y[j];
-      rsq = delx * delx + dely * dely;
-      radsum = rad[i] + rad[j];
-      if (!(rsq < radsum * radsum)) {
-        if (touch[sk]) {
-          touch[sk] = 0;
-          hist[sk] = ContactHistory{};
-          pforce[sk] = PairForce{};
-        }
-        return false;
-      }
-      touch[sk] = 1;
-      return true;
-    };
-    // The law for pair k in touch, one pair at a time.
-    auto evaluate_touching = [&](std::size_t sk, std::size_t i, std::size_t j, double delx,
-                                 double dely, double rsq, double radsum,
-                                 PairForce& out) __attribute__((always_inline)) {
-      const PairConstants& c = coef[sk];
-      const double r = std::sqrt(rsq);
-      const double rinv = 1.0 / r;
-      ContactGeometry g;
-      g.nx = delx * rinv;
-      g.ny = dely * rinv;
-      g.delta = radsum - r;
-      g.r_i = rad[i];
-      g.r_j = rad[j];
-      g.r_eff = c.r_eff;
-      ContactKinematics kin;
-      kin.vx = vx[i] - vx[j];
-      kin.vy = vy[i] - vy[j];
-      kin.wsum = rad[i] * w[i] + rad[j] * w[j];
-      kin.wrel = w[i] - w[j];
-      const PairMaterial& mat = mats[c.material];
-      // contact_damping() with the per-pair constants (same expressions).
-      ContactDamping d;
-      d.a = std::sqrt(g.delta * g.r_eff);
-      const double eta_n_exact = mat.eta_n0 * (d.a * c.m_eff);
-      if (stable) {
-        d.eta_n = detail::apply_cap(eta_n_exact, c.cap_n);
-        const double inv_mass_t = c.inv_mass_n + (rad[i] - 0.5 * g.delta) * arm_ii[i] +
-                                  (rad[j] - 0.5 * g.delta) * arm_ii[j];
-        d.eta_t = detail::stable_eta(mat.x_gammat * eta_n_exact, inv_mass_t, cs);
-      } else {
-        d.eta_n = eta_n_exact;
-        d.eta_t = mat.x_gammat * eta_n_exact;
-      }
-      d.gamma_r = c.gamma_r;
-      const ContactForce f = evaluate_contact(g, kin, mat, d, hist[sk], cs);
-      hist[sk] = f.history;
-      out = PairForce{f.fx, f.fy, f.torque_i(), f.torque_j()};
-      const double rmin = std::min(rad[i], rad[j]);
-      if (g.delta > max_ratio * rmin * (1 - 1e-12)) {
-        const double ratio = g.delta / rmin;
-        if (ratio > max_ratio) max_ratio = ratio;
-      }
-    };
-    auto evaluate_pair = [&](std::size_t sk, std::size_t i, std::size_t j,
-                             PairForce& out) __attribute__((always_inline)) {
-      double delx, dely, rsq, radsum;
-      if (!contact_test(sk, i, j, delx, dely, rsq, radsum)) return false;
-      evaluate_touching(sk, i, j, delx, dely, rsq, radsum, out);
-      return true;
-    };
-
-    // --- cross pairs first (none on one thread) ---
-    for (std::size_t k = ka; k < kb; ++k) {
-      const std::size_t j = static_cast<std::size_t>(pj[k]);
-      if (j < pb) continue;
-      evaluate_pair(k, static_cast<std::size_t>(pi[k]), j, pforce[k]);
-    }
+    PairLoop loop(pairs, pa, pb);
+    loop.evaluate_cross_pairs();
 
     // --- walls: one independent result per candidate ---
 #pragma omp for schedule(static)
@@ -624,130 +525,9 @@ void System::compute_forces(bool update_history, bool kick) {
         if (ratio > max_ratio) max_ratio = ratio;
       }
     }
-    // --- pairs, summed into the particles in pair order (see above) ---
-    // j's contributions from cross pairs of earlier threads: its smallest partners, first.
-    for (std::size_t q = pa; q < pb; ++q) {
-      double sfx = 0, sfy = 0, st = 0;
-      for (std::int32_t c = inc_offset[q]; pa > 0 && c < inc_offset[q + 1]; ++c) {
-        const std::int32_t code = inc_code[static_cast<std::size_t>(c)];
-        const std::size_t k = static_cast<std::size_t>(code >> 1);
-        if ((code & 1) != 0 || static_cast<std::size_t>(pi[k]) >= pa) break;  // sorted by partner
-        if (!touch[k]) continue;
-        const PairForce& f = pforce[k];
-        sfx -= f.fx;
-        sfy -= f.fy;
-        st += f.tj;
-      }
-      fx[q] = sfx;
-      fy[q] = sfy;
-      tq[q] = st;
-    }
-    // Pairs in touch are queued and evaluated eight at a time where the CPU allows
-    // (pair_batch.hpp, same bits); the queue is summed in pair order before anything else is.
-    PairQueue queue;
-    PairBatchResult res;
-    // Evaluates and sums the first (up to eight) queued pairs.
-    auto flush_batch = [&]() {
-      const int nq = queue.count < kPairBatch ? queue.count : kPairBatch;
-      if (nq == 0) return;
-      const std::int32_t mat0 = coef[static_cast<std::size_t>(queue.k[0])].material;
-      bool one_material = true;
-      for (int l = 1; l < nq; ++l)
-        one_material &= coef[static_cast<std::size_t>(queue.k[l])].material == mat0;
-      if (one_material) {
-        for (int l = nq; l < kPairBatch; ++l) {  // idle lanes repeat lane 0 (not written back)
-          queue.k[l] = queue.k[0];
-          queue.i[l] = queue.i[0];
-          queue.j[l] = queue.j[0];
-          queue.delx[l] = queue.delx[0];
-          queue.dely[l] = queue.dely[0];
-          queue.rsq[l] = queue.rsq[0];
-          queue.radsum[l] = queue.radsum[0];
-        }
-        evaluate_pair_batch(batch_input, mats[mat0], queue, res);
-        if (res.max_ratio > max_ratio) max_ratio = res.max_ratio;
-      } else {
-        for (int l = 0; l < nq; ++l) {
-          PairForce f;
-          evaluate_touching(static_cast<std::size_t>(queue.k[l]), static_cast<std::size_t>(queue.i[l]),
-                            static_cast<std::size_t>(queue.j[l]), queue.delx[l], queue.dely[l],
-                            queue.rsq[l], queue.radsum[l], f);
-          res.fx[l] = f.fx;
-          res.fy[l] = f.fy;
-          res.ti[l] = f.ti;
-          res.tj[l] = f.tj;
-        }
-      }
-      for (int l = 0; l < nq; ++l) {
-        const std::size_t i = static_cast<std::size_t>(queue.i[l]);
-        const std::size_t j = static_cast<std::size_t>(queue.j[l]);
-        fx[i] += res.fx[l];
-        fy[i] += res.fy[l];
-        tq[i] += res.ti[l];
-        fx[j] -= res.fx[l];
-        fy[j] -= res.fy[l];
-        tq[j] += res.tj[l];
-      }
-      queue.pop_batch();
-    };
-    auto flush = [&]() {
-      while (queue.count > 0) flush_batch();
-    };
-    std::size_t k = ka;
-    if (batched) {
-      // Eight pairs at a time through the contact test too, except a group holding a cross
-      // pair (only next to another thread's particles), which the scalar loop below takes.
-      std::size_t kg = ka;
-      for (; kg + kPairBatch <= kb; kg += kPairBatch) {
-        bool cross = false;
-        if (pb < n)
-          for (int l = 0; l < kPairBatch; ++l) cross |= static_cast<std::size_t>(pj[kg + l]) >= pb;
-        if (cross) break;
-        unsigned apart = contact_test_batch(test_input, kg, queue);
-        for (; apart != 0; apart &= apart - 1) {
-          const std::size_t ks = kg + static_cast<std::size_t>(__builtin_ctz(apart));
-          hist[ks] = ContactHistory{};
-          pforce[ks] = PairForce{};
-        }
-        if (queue.count >= kPairBatch) flush_batch();
-      }
-      k = kg;
-    }
-    for (; k < kb; ++k) {
-      const std::size_t i = static_cast<std::size_t>(pi[k]);
-      const std::size_t j = static_cast<std::size_t>(pj[k]);
-      if (j >= pb) {  // cross pair: evaluated above, its j belongs to a later thread
-        if (!touch[k]) continue;
-        flush();
-        fx[i] += pforce[k].fx;
-        fy[i] += pforce[k].fy;
-        tq[i] += pforce[k].ti;
-        continue;
-      }
-      double delx, dely, rsq, radsum;
-      if (!contact_test(k, i, j, delx, dely, rsq, radsum)) continue;
-      if (batched) {
-        const int l = queue.count++;
-        queue.k[l] = static_cast<std::int64_t>(k);
-        queue.i[l] = static_cast<std::int64_t>(i);
-        queue.j[l] = static_cast<std::int64_t>(j);
-        queue.delx[l] = delx;
-        queue.dely[l] = dely;
-        queue.rsq[l] = rsq;
-        queue.radsum[l] = radsum;
-        if (queue.count == kPairBatch) flush();
-        continue;
-      }
-      PairForce f;
-      evaluate_touching(k, i, j, delx, dely, rsq, radsum, f);
-      fx[i] += f.fx;
-      fy[i] += f.fy;
-      tq[i] += f.ti;
-      fx[j] -= f.fx;
-      fy[j] -= f.fy;
-      tq[j] += f.tj;
-    }
-    flush();
+    // (the walls loop's barrier: every thread's cross pairs are done)
+    loop.sum_into(fx, fy, tq);
+    if (loop.max_overlap_ratio() > max_ratio) max_ratio = loop.max_overlap_ratio();
     // --- then walls (by element) and gravity, per particle ---
     for (std::size_t q = pa; q < pb; ++q) {
       double sfx = fx[q], sfy = fy[q], st = tq[q];
