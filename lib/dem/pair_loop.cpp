@@ -176,6 +176,36 @@ void PairLoop::flush(double* fx, double* fy, double* tq) {
   while (queue_.count > 0) flush_batch(fx, fy, tq);
 }
 
+// Pair k on its own: a cross pair's force on i (evaluated before the barrier), or the contact
+// test and then the queue (eight-wide path) or the law and the sums.
+inline void PairLoop::one_pair(std::size_t k, double* fx, double* fy, double* tq) {
+  const PairList& P = *d_.pairs;
+  const std::size_t i = static_cast<std::size_t>(P.i[k]);
+  const std::size_t j = static_cast<std::size_t>(P.j[k]);
+  if (j >= pb_) {  // cross pair: j belongs to a later thread
+    if (!P.touch[k]) return;
+    flush(fx, fy, tq);
+    fx[i] += P.force[k].fx;
+    fy[i] += P.force[k].fy;
+    tq[i] += P.force[k].ti;
+    return;
+  }
+  double delx, dely, rsq, radsum;
+  if (!contact_test(k, i, j, delx, dely, rsq, radsum)) return;
+  if (d_.batched) {
+    queue_pair(k, i, j, delx, dely, rsq, radsum);
+    if (queue_.count == kPairBatch) flush(fx, fy, tq);
+    return;
+  }
+  const PairForce f = evaluate(k, i, j, delx, dely, rsq, radsum);
+  fx[i] += f.fx;
+  fy[i] += f.fy;
+  tq[i] += f.ti;
+  fx[j] -= f.fx;
+  fy[j] -= f.fy;
+  tq[j] += f.tj;
+}
+
 void PairLoop::sum_into(double* fx, double* fy, double* tq) {
   const PairList& P = *d_.pairs;
   const std::int32_t* pi = P.i.data();
@@ -200,13 +230,16 @@ void PairLoop::sum_into(double* fx, double* fy, double* tq) {
   }
   std::size_t k = ka_;
   if (d_.batched) {
-    // Eight pairs at a time through the contact test too, except from a group holding a
-    // cross pair on (only next to another thread's particles), which the loop below takes.
+    // Eight pairs at a time through the contact test too; a group holding a cross pair (only
+    // next to another thread's particles) goes pair by pair.
     for (; k + kPairBatch <= kb_; k += kPairBatch) {
       bool cross = false;
       if (pb_ < d_.particles)
         for (int l = 0; l < kPairBatch; ++l) cross |= static_cast<std::size_t>(pj[k + l]) >= pb_;
-      if (cross) break;
+      if (cross) {
+        for (int l = 0; l < kPairBatch; ++l) one_pair(k + static_cast<std::size_t>(l), fx, fy, tq);
+        continue;
+      }
       unsigned apart = contact_test_batch(test_, k, queue_);
       for (; apart != 0; apart &= apart - 1) {
         const std::size_t ks = k + static_cast<std::size_t>(__builtin_ctz(apart));
@@ -216,32 +249,7 @@ void PairLoop::sum_into(double* fx, double* fy, double* tq) {
       if (queue_.count >= kPairBatch) flush_batch(fx, fy, tq);
     }
   }
-  for (; k < kb_; ++k) {
-    const std::size_t i = static_cast<std::size_t>(pi[k]);
-    const std::size_t j = static_cast<std::size_t>(pj[k]);
-    if (j >= pb_) {  // cross pair: evaluated before the barrier, j belongs to a later thread
-      if (!touch[k]) continue;
-      flush(fx, fy, tq);
-      fx[i] += pforce[k].fx;
-      fy[i] += pforce[k].fy;
-      tq[i] += pforce[k].ti;
-      continue;
-    }
-    double delx, dely, rsq, radsum;
-    if (!contact_test(k, i, j, delx, dely, rsq, radsum)) continue;
-    if (d_.batched) {
-      queue_pair(k, i, j, delx, dely, rsq, radsum);
-      if (queue_.count == kPairBatch) flush(fx, fy, tq);
-      continue;
-    }
-    const PairForce f = evaluate(k, i, j, delx, dely, rsq, radsum);
-    fx[i] += f.fx;
-    fy[i] += f.fy;
-    tq[i] += f.ti;
-    fx[j] -= f.fx;
-    fy[j] -= f.fy;
-    tq[j] += f.tj;
-  }
+  for (; k < kb_; ++k) one_pair(k, fx, fy, tq);
   flush(fx, fy, tq);
 }
 

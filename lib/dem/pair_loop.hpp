@@ -52,6 +52,7 @@ class PairLoop {
                      double rsq, double radsum);
   void queue_pair(std::size_t k, std::size_t i, std::size_t j, double delx, double dely,
                   double rsq, double radsum);
+  void one_pair(std::size_t k, double* fx, double* fy, double* tq);
   void flush_batch(double* fx, double* fy, double* tq);
   void flush(double* fx, double* fy, double* tq);
 
