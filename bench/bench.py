@@ -326,6 +326,12 @@ def section_ratios(res):
 
 def section_shear(res, a, bed):
     cfg = res["config"]
+    # The tool on the bed as the tools now write it: a cached bed from before gs-relax
+    # renumbered its output is renumbered once (dem_bench renumber).
+    sorted_bed = os.path.splitext(bed)[0] + ".sorted.state"
+    if not os.path.exists(sorted_bed):
+        subprocess.run([os.path.join(DRV, "dem_bench"), "renumber", "--state", bed, "--out", sorted_bed], check=True)
+    bed = sorted_bed
     dt = float(lammps_data(bed)[1]["dt"])  # the state's dt
     runs = {}
     for rep in range(cfg["shear_reps"]):

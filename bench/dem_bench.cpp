@@ -12,6 +12,8 @@
 //       times along x (box K·L, still periodic; seam pairs map onto the neighbouring copy),
 //       runs W untimed and S timed steps at the state's dt, prints one JSON line. --gamma-r
 //       and --safety override the substrate's rolling damping and the stable-mode safety.
+//   dem_bench renumber --state F --out G
+//       G = F with the grains in spatial order (what gs-pack/gs-relax write since 07ff24b).
 //   dem_bench lammps-data --state F [--tile K] --out F.data
 //       The same bed as a LAMMPS data file (atom_style sphere; diameter, density with
 //       mass = 4/3 pi R^3 rho; velocities and spins).
@@ -272,6 +274,17 @@ int cmd_run(const Args& a) {
   return 0;
 }
 
+// A copy of a state with its grains in the spatial order gs-pack and gs-relax write
+// (scene::renumber_spatially), for beds cached before they did.
+int cmd_renumber(const Args& a) {
+  auto scene = gs::scene::load_state(a.str("state"), 1);
+  const std::string out = a.str("out");
+  if (out.empty()) throw gs::UsageError("renumber: --out is required");
+  gs::scene::renumber_spatially(scene);
+  gs::scene::save_state(out, scene, gs::io::Provenance::begin("dem_bench renumber", 0, nullptr));
+  return 0;
+}
+
 int cmd_lammps_data(const Args& a) {
   const auto scene = gs::scene::load_state(a.str("state"), 1);
   const int tiles = static_cast<int>(a.num("tile", 1));
@@ -319,12 +332,13 @@ int cmd_lammps_data(const Args& a) {
 
 int main(int argc, char** argv) {
   try {
-    if (argc < 2) throw gs::UsageError("usage: dem_bench tile|run|lammps-data [--key value ...]");
+    if (argc < 2) throw gs::UsageError("usage: dem_bench tile|run|renumber|lammps-data [--key value ...]");
     const std::string cmd = argv[1];
     const Args a = parse(argc, argv, 2);
     if (cmd == "tile") return cmd_tile(a);
     if (cmd == "run") return cmd_run(a);
     if (cmd == "lammps-data") return cmd_lammps_data(a);
+    if (cmd == "renumber") return cmd_renumber(a);
     throw gs::UsageError("unknown command " + cmd);
   } catch (const gs::Error& e) {
     std::fprintf(stderr, "dem_bench: error: %s\n", e.what());
