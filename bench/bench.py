@@ -694,6 +694,16 @@ def report(res):
     return "\n".join(L) + "\n"
 
 
+def write_report(res, out):
+    """OUT.json (machine-readable) and OUT.txt (the report), the report also on stdout."""
+    text = report(res)
+    with open(out + ".json", "w") as f:
+        json.dump(res, f, indent=1, sort_keys=True)
+    with open(out + ".txt", "w") as f:
+        f.write(text)
+    sys.stdout.write(text)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="fewer repetitions, smaller sweep and analysis")
@@ -714,12 +724,7 @@ def main():
         bed = os.path.join(ROOT, res["beds"]["paper"]["path"])
         if "paper" in res or "shear" in res:
             section_estimate(res, bed)
-        text = report(res)
-        with open(a.out + ".json", "w") as f:
-            json.dump(res, f, indent=1, sort_keys=True)
-        with open(a.out + ".txt", "w") as f:
-            f.write(text)
-        sys.stdout.write(text)
+        write_report(res, a.out)
         return
     skip = set(s for s in a.skip.split(",") if s)
     q = a.quick
@@ -766,12 +771,7 @@ def main():
         section_estimate(res, bed)
     res["load_end"] = loadavg()
     res["elapsed_s"] = time.monotonic() - t_start
-    text = report(res)
-    with open(a.out + ".json", "w") as f:
-        json.dump(res, f, indent=1, sort_keys=True)
-    with open(a.out + ".txt", "w") as f:
-        f.write(text)
-    sys.stdout.write(text)
+    write_report(res, a.out)
     log("wrote %s.txt and %s.json" % (a.out, a.out))
 
 
