@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   app.add_option("--fill-fraction", spec.fill_fraction, "fill height / L")->check(gs::cli::finite_range(1e-3, 100))->capture_default_str();
   app.add_option("--gravity", spec.gravity, "|g| [m/s^2], along -y")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--floor", spec.floor, "floor: flat (line wall at y = 0) | frozen-grains (rough: one row of frozen grains of the bed's size distribution above the wall)")->check(CLI::IsMember({"flat", "frozen-grains"}))->capture_default_str();
-  app.add_option("--damping", damping, "contact-law damping mode: stable | exact")->check(CLI::IsMember({"stable", "exact"}))->capture_default_str();
+  app.add_option("--damping", damping, "contact-law damping mode: stable | stable-implicit-walls | exact")->check(CLI::IsMember({"stable", "stable-implicit-walls", "exact"}))->capture_default_str();
   app.add_option("--stable-safety", spec.stable_safety, "stable mode's safety factor")->check(gs::cli::finite_range(1, 1e6))->capture_default_str();
   app.add_option("--inertia", inertia, "grain inertia: sphere (0.4 m R^2, LAMMPS) | disc")->check(CLI::IsMember({"sphere", "disc"}))->capture_default_str();
   app.add_option("--dt-factor", spec.dt_factor, "dt = dt-factor / omega_n")->check(gs::cli::finite_range(1e-6, 0.5))->capture_default_str();

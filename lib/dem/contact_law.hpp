@@ -145,9 +145,11 @@ inline double apply_cap(double eta, double cap) { return eta < cap ? eta : cap; 
 // reset xi to -(crit F/|F| + eta v)/k (F = 0 if xi is zero, LAMMPS's set-up rule). Returns
 // whether the cap acted. Operation order is LAMMPS's except where a comment says otherwise
 // (the fixtures agree to 1e-12 or better).
+// With cap = false only the history and F are formed (an implicit dashpot caps later).
 [[gnu::always_inline]] inline bool history_spring(double& hx, double& hy, double vx, double vy, double k,
                                                   double eta, double crit, double nx, double ny,
-                                                  const ContactStep& s, double& fx, double& fy) {
+                                                  const ContactStep& s, double& fx, double& fy,
+                                                  bool cap = true) {
   if (s.update_history) {
     project_history(hx, hy, nx, ny, k, crit);
     hx += vx * s.dt;
@@ -155,6 +157,7 @@ inline double apply_cap(double eta, double cap) { return eta < cap ? eta : cap; 
   }
   fx = -k * hx - eta * vx;
   fy = -k * hy - eta * vy;
+  if (!cap) return false;
   // |F| > crit tested on the squares (crit >= 0): the square root only where the cap acts.
   const double f2 = fx * fx + fy * fy;
   if (!(f2 > crit * crit)) return false;
@@ -192,12 +195,15 @@ struct ContactDamping {
 
 // The law with its damping coefficients resolved (ContactDamping); k.m_eff and k.inv_mass_*
 // are not read. Forced inline: the pair loop keeps only the outputs it uses.
+// tangential_cap = false leaves the Coulomb cap of F_t (and its reset) to the caller: the
+// implicit wall dashpot (implicit_walls.hpp) passes eta_t = 0 and caps spring + dashpot.
 [[gnu::always_inline]] inline ContactForce evaluate_contact(const ContactGeometry& g,
                                                             const ContactKinematics& k,
                                                             const PairMaterial& p,
                                                             const ContactDamping& d,
                                                             const ContactHistory& h,
-                                                            const ContactStep& s) {
+                                                            const ContactStep& s,
+                                                            bool tangential_cap = true) {
   ContactForce out;
   ContactHistory hist = h;
   const double nx = g.nx, ny = g.ny;
@@ -217,7 +223,8 @@ struct ContactDamping {
   const double vtry = vty - nx * k.wsum;
   const double fscrit = p.mu_t * fncrit;
   double fsx = 0, fsy = 0;
-  out.sliding = detail::history_spring(hist.xt, hist.yt, vtrx, vtry, p.k_t, d.eta_t, fscrit, nx, ny, s, fsx, fsy);
+  out.sliding = detail::history_spring(hist.xt, hist.yt, vtrx, vtry, p.k_t, d.eta_t, fscrit, nx, ny, s,
+                                       fsx, fsy, tangential_cap);
 
   // Rolling.
   double frx = 0, fry = 0;

@@ -52,12 +52,21 @@ PairMaterial PairMaterial::paper_slider() {
   return m;
 }
 
-const char* to_string(DampingMode m) { return m == DampingMode::exact ? "exact" : "stable"; }
+const char* to_string(DampingMode m) {
+  switch (m) {
+    case DampingMode::exact: return "exact";
+    case DampingMode::stable: return "stable";
+    case DampingMode::stable_implicit_walls: return "stable-implicit-walls";
+  }
+  return "?";
+}
 
 DampingMode damping_mode_from_string(const std::string& s) {
   if (s == "exact") return DampingMode::exact;
   if (s == "stable") return DampingMode::stable;
-  throw UsageError("unknown damping_mode '" + s + "' (expected exact or stable)");
+  if (s == "stable-implicit-walls") return DampingMode::stable_implicit_walls;
+  throw UsageError("unknown damping_mode '" + s +
+                   "' (expected exact, stable or stable-implicit-walls)");
 }
 
 void ContactLawOptions::validate() const {

@@ -40,13 +40,18 @@ struct PairMaterial {
 //           one explicit step removes 1/safety of the contact's relative velocity of that mode
 //           (w for normal, tangential and rolling motion below). Identical to `exact` wherever
 //           eta·w·dt·safety <= 1, so it converges to `exact` as dt -> 0.
-enum class DampingMode { exact, stable };
+//   stable-implicit-walls: `stable`, except that the tangential dashpot of a disk-wall
+//           contact which the cap would bind is integrated by backward Euler with the full
+//           eta_t (implicit_walls.hpp). An overdamped dashpot (eta·w·dt >> 1, the paper's
+//           slider with x_gammat = 1e4) then creeps at F/eta as the exact law does at
+//           small dt, instead of at F/eta_cap (docs/contact-law.md, "Overdamped walls").
+enum class DampingMode { exact, stable, stable_implicit_walls };
 const char* to_string(DampingMode m);
 DampingMode damping_mode_from_string(const std::string& s);  // throws UsageError
 
 struct ContactLawOptions {
   DampingMode damping_mode = DampingMode::exact;
-  // Only for DampingMode::stable; >= 1. A disk's spin is damped by two terms per contact
+  // Only for the stable modes; >= 1. A disk's spin is damped by two terms per contact
   // (tangential and rolling), and a disk has up to 6 contacts in 2D; safety = 2 · 6 = 12 keeps
   // the fastest damped mode of any packing inside the explicit stability limit (Gershgorin
   // bound; derivation and measurements in docs/contact-law.md).

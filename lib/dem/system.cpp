@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "dem/implicit_walls.hpp"
 #include "dem/integrator.hpp"
 #include "dem/pair_loop.hpp"
 
@@ -410,7 +411,10 @@ void System::compute_forces(bool update_history, bool kick) {
   ContactStep cs;
   cs.dt = cfg_.dt;
   cs.update_history = update_history;
-  cs.damping_mode = cfg_.law.damping_mode;
+  // stable-implicit-walls is `stable` for the law; the wall loop hands the contacts whose
+  // tangential cap would bind to the implicit dashpot (implicit_walls.hpp).
+  const bool implicit_walls = cfg_.law.damping_mode == DampingMode::stable_implicit_walls;
+  cs.damping_mode = implicit_walls ? DampingMode::stable : cfg_.law.damping_mode;
   cs.stable_safety = cfg_.law.stable_safety;
   if (coef_builds_ != nl_->builds || coef_dt_ != cs.dt) update_pair_coefficients(cs);
 
@@ -429,6 +433,12 @@ void System::compute_forces(bool update_history, bool kick) {
   PairList& P = nl_->pairs;
   WallList& W = nl_->walls;
   const long nw = static_cast<long>(W.size());
+  if (implicit_walls) {
+    implicit_flag_.assign(W.size(), 0);
+    implicit_slot_.resize(W.size());
+  }
+  std::uint8_t* implicit_flag = implicit_flag_.data();
+  ImplicitWallContact* implicit_slot = implicit_slot_.data();
   const WallLab* lab = wall_lab_.data();
   const WallElement* el = walls_.elements.data();
   const RigidBody* bod = bodies_.data();
@@ -506,7 +516,29 @@ void System::compute_forces(bool update_history, bool kick) {
       kin.inv_mass_n = 1.0 / m[i] + inv_mb;
       kin.inv_mass_t = kin.inv_mass_n + rad[i] * arm / inert[i];
       kin.inv_mass_r = rad[i] * rad[i] / inert[i];
-      const ContactForce f = evaluate_contact(g, kin, mats[el[e].material], W.history[sk], cs);
+      const PairMaterial& mat = mats[el[e].material];
+      ContactDamping dmp = contact_damping(g, kin, mat, cs);
+      const double eta_t_exact = mat.x_gammat * (mat.eta_n0 * (dmp.a * kin.m_eff));
+      const bool implicit = implicit_walls && dmp.eta_t < eta_t_exact;  // the cap binds
+      if (implicit) dmp.eta_t = 0;
+      const ContactForce f = evaluate_contact(g, kin, mat, dmp, W.history[sk], cs, !implicit);
+      if (implicit) {
+        ImplicitWallContact& c = implicit_slot[sk];
+        c.entry = static_cast<std::int32_t>(k);
+        c.tx = -g.ny;
+        c.ty = g.nx;
+        c.arm = arm;
+        c.pcx = pcx;
+        c.pcy = pcy;
+        c.eta = eta_t_exact;
+        c.k = mat.k_t;
+        c.crit = mat.mu_t * std::fabs(f.fn);
+        c.spring = f.ft_x * c.tx + f.ft_y * c.ty;
+        c.hx = f.history.xt;
+        c.hy = f.history.yt;
+        c.dashpot = 0;
+        implicit_flag[sk] = 1;
+      }
       W.history[sk] = f.history;
       W.touch[sk] = 1;
       W.fx[sk] = f.fx;
@@ -543,7 +575,7 @@ void System::compute_forces(bool update_history, bool kick) {
       fy[q] = frz[q] ? sfy : sfy + m[q] * gy;
       tq[q] = st;
     }
-    if (kick) final_integrate(p_, kick_, share.first, share.second);
+    if (kick && !implicit_walls) final_integrate(p_, kick_, share.first, share.second);
   }  // omp parallel
   max_overlap_ratio_ = max_ratio;
 
@@ -570,6 +602,20 @@ void System::compute_forces(bool update_history, bool kick) {
     rb.fx = rb.contact_fx + (rb.gravity ? rb.mass * gx : 0.0) + ext.fx;
     rb.fy = rb.contact_fy + (rb.gravity ? rb.mass * gy : 0.0) + ext.fy;
     rb.torque = rb.lock_rotation ? 0.0 : rb.contact_torque + ext.torque;
+  }
+
+  if (implicit_walls) {
+    implicit_.clear();
+    for (std::size_t k = 0; k < W.size(); ++k)
+      if (implicit_flag_[k]) implicit_.push_back(implicit_slot_[k]);
+    apply_implicit_wall_dashpots(implicit_, p_, bodies_, walls_.elements, W, cfg_.dt);
+    if (kick) {
+#pragma omp parallel num_threads(nt) if (static_cast<long>(n) >= kParallelMin)
+      {
+        const auto share = thread_share(n);
+        final_integrate(p_, kick_, share.first, share.second);
+      }
+    }
   }
 
   if (max_overlap_ratio_ > cfg_.max_overlap_fraction) throw_overlap();

@@ -42,6 +42,7 @@
 #include "dem/neighbor.hpp"
 #include "dem/pair_batch.hpp"
 #include "dem/state.hpp"
+#include "dem/implicit_walls.hpp"
 #include "dem/walls.hpp"
 
 namespace gs::dem {
@@ -174,6 +175,10 @@ class System {
   // Per particle R/I (0 for frozen disks): the tangential inverse mass of a pair is
   // inv_mass_n + (R_i - delta/2) R_i/I_i + (R_j - delta/2) R_j/I_j without a division.
   std::vector<double> radius_over_inertia_;
+  // stable-implicit-walls: per wall entry, whether the implicit dashpot takes it and its
+  // record, then the records in entry order (reused between steps: no allocation).
+  std::vector<std::uint8_t> implicit_flag_;
+  std::vector<ImplicitWallContact> implicit_slot_, implicit_;
   KickFactors kick_;  // per-particle (dt/2)/m and rotational factor, for cfg_.dt
   std::int64_t coef_builds_ = -1;  // neighbour build and dt the coefficients were made for
   double coef_dt_ = 0;

@@ -1,0 +1,215 @@
+// DampingMode::stable_implicit_walls: the backward-Euler wall dashpot (implicit_walls.hpp).
+// References: the analytic solution of the contact ODE and the exact law at a step small
+// enough to resolve the dashpot (eta w dt < 0.1), i.e. an independent discretisation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dem/implicit_walls.hpp"
+#include "dem/system.hpp"
+
+namespace gs::dem {
+namespace {
+
+constexpr double kR = 2.5e-3, kRho = 2.5e4, kG = 10.0;
+
+double sphere_mass(double r) { return 4.0 / 3.0 * M_PI * r * r * r * kRho; }
+
+// --- One contact's solve ----------------------------------------------------------------
+
+ImplicitWallContact contact(double spring, double crit) {
+  ImplicitWallContact c;
+  c.tx = 1;
+  c.ty = 0;
+  c.eta = 100;
+  c.k = 2;
+  c.crit = crit;
+  c.spring = spring;
+  c.hx = -spring / c.k;
+  return c;
+}
+
+TEST(ImplicitDashpot, MakesTheNewVelocityConsistentWithTheDashpot) {
+  const double dt = 1e-3, w = 50, s_pred = 0.2;
+  const DashpotSolution d = solve_dashpot(contact(0.01, 1e9), s_pred, w, dt);
+  const double s_new = s_pred + dt * w * d.dashpot;
+  EXPECT_NEAR(d.dashpot, -100 * s_new, 1e-12);  // D = -eta s'
+  EXPECT_FALSE(d.sliding);
+  EXPECT_DOUBLE_EQ(d.force, 0.01 + d.dashpot);
+}
+
+TEST(ImplicitDashpot, CapsSpringPlusDashpotAndResetsLikePairGranular) {
+  const double dt = 1e-3, w = 50, s_pred = 0.2;
+  const ImplicitWallContact c = contact(0.01, 0.5);
+  const DashpotSolution d = solve_dashpot(c, s_pred, w, dt);
+  EXPECT_TRUE(d.sliding);
+  EXPECT_DOUBLE_EQ(d.force, -0.5);
+  EXPECT_DOUBLE_EQ(d.dashpot, -0.5 - 0.01);
+  // The reset makes -k xi - eta s' equal the capped force at the velocity the step produces.
+  const double s_new = s_pred + dt * w * d.dashpot;
+  EXPECT_NEAR(-c.k * d.hx - c.eta * s_new, -0.5, 1e-12);
+  EXPECT_EQ(d.hy, 0.0);
+}
+
+// --- A disk on a slider-material floor, pushed along the floor --------------------------
+// With g_t along the tangent t and no rolling resistance, the slip s = v·t - R w obeys
+//   xi'' + w eta xi' + w k xi = g_t,  s = xi',  w = 1/m + R^2/I,
+// so from rest s(t) = g_t (e^{r1 t} - e^{r2 t})/(r1 - r2): after a transient of 1/(w eta)
+// the contact creeps at ~ g_t/(w eta), 1e-7 m/s here, while the disk rolls at ~ cm/s.
+
+struct DiskOnFloor {
+  double eta = 0, w = 0, k = 0, g_t = 0;
+  double slip_exact(double t) const {
+    const double b = w * eta, c = w * k;
+    const double r1 = -2 * c / (b + std::sqrt(b * b - 4 * c));  // slow root, no cancellation
+    const double r2 = c / r1;
+    return g_t * (std::exp(r1 * t) - std::exp(r2 * t)) / (r1 - r2);
+  }
+};
+
+// The slip after `t_end` of the simulation, and the model it should follow.
+double simulated_slip(DampingMode mode, double dt, double t_end, DiskOnFloor* model) {
+  const double g_t = 1.0;  // t = e_z x n = (-1, 0) on a floor
+  SystemConfig cfg;
+  cfg.dt = dt;
+  cfg.gravity_x = -g_t;
+  cfg.gravity_y = -kG;
+  cfg.law.damping_mode = mode;
+  Box b;
+  b.length = 1.0;
+  b.y_lo = -0.01;
+  b.y_hi = 0.1;
+  System sys(b, cfg);
+  const PairMaterial mat = PairMaterial::paper_slider();
+  const int sli = sys.add_material(mat);
+  sys.set_pair_material(0, 0, sli);
+  sys.walls().add_line(0, 0, 0, 1, sli);
+  const double m = sphere_mass(kR);
+  const double delta = std::pow(m * kG / (mat.k_n * std::sqrt(kR)), 2.0 / 3.0);
+  sys.add_particle(0.5, kR - delta, kR, kRho, 0);
+  sys.setup();
+  const auto steps = static_cast<std::int64_t>(std::llround(t_end / dt));
+  sys.run(steps);
+  const Particles& p = sys.particles();
+  if (model != nullptr) {
+    const double inertia = p.inertia[0];
+    model->eta = mat.x_gammat * mat.eta_n0 * std::sqrt(kR * delta) * m;
+    model->w = 1 / m + kR * kR / inertia;
+    model->k = mat.k_t;
+    model->g_t = g_t;
+  }
+  return -p.vx[0] - kR * p.omega[0];
+}
+
+TEST(ImplicitWalls, TheAnalyticCreepIsWhatTheExactLawGivesAtASmallStep) {
+  // Guards the model: eta w dt = 0.06 here, the exact law resolves the dashpot.
+  DiskOnFloor model;
+  const double t = 2e-4;
+  const double s = simulated_slip(DampingMode::exact, 1e-8, t, &model);
+  EXPECT_GT(model.eta * model.w * 1e-8, 0.01);
+  EXPECT_NEAR(s, model.slip_exact(t), 0.01 * model.slip_exact(t));
+}
+
+TEST(ImplicitWalls, CreepsAtTheExactRateAtThePapersStep) {
+  const double dt = 5e-5;  // eta w dt ~ 300
+  for (double t : {2e-3, 2e-2, 0.1}) {
+    DiskOnFloor model;
+    const double s = simulated_slip(DampingMode::stable_implicit_walls, dt, t, &model);
+    ASSERT_GT(model.eta * model.w * dt, 100);
+    EXPECT_NEAR(s, model.slip_exact(t), 0.01 * model.slip_exact(t)) << "t = " << t;
+    // The cap alone creeps ~ eta w dt · safety = 3600x faster: the reason for this mode.
+    const double capped = simulated_slip(DampingMode::stable, dt, t, nullptr);
+    EXPECT_GT(capped, 1000 * model.slip_exact(t)) << "t = " << t;
+  }
+}
+
+// --- A body on a disk on a floor: contacts coupled through the disk and the body ---------
+// A locked rigid body (a segment of slider material) rests on one disk that rests on the
+// slider-material floor; a constant force pushes the body along x. The disk rolls between
+// the two surfaces; both contacts creep. Reference: the exact law at dt = 1e-8.
+
+struct Sandwich {
+  double body_vx, slip_floor, slip_body;
+};
+
+Sandwich sandwich(DampingMode mode, double dt, double t_end) {
+  SystemConfig cfg;
+  cfg.dt = dt;
+  cfg.gravity_y = -kG;
+  cfg.law.damping_mode = mode;
+  Box b;
+  b.length = 1.0;
+  b.y_lo = -0.01;
+  b.y_hi = 0.1;
+  System sys(b, cfg);
+  const PairMaterial mat = PairMaterial::paper_slider();
+  const int sli = sys.add_material(mat);
+  sys.set_pair_material(0, 0, sli);
+  sys.walls().add_line(0, 0, 0, 1, sli);
+  const double m = sphere_mass(kR), M = 2 * m;
+  // Overlaps at rest: the body's weight on top, body + disk below.
+  const double top = std::pow(M * kG / (mat.k_n * std::sqrt(kR)), 2.0 / 3.0);
+  const double bottom = std::pow((M + m) * kG / (mat.k_n * std::sqrt(kR)), 2.0 / 3.0);
+  const double yc = kR - bottom;
+  sys.add_particle(0.5, yc, kR, kRho, 0);
+  RigidBody body;
+  body.x = 0.5;
+  body.y = yc + kR - top;
+  body.mass = M;
+  body.inertia = 1;
+  body.lock_rotation = true;
+  body.ext_fx = 0.2 * M * kG;
+  const int bi = sys.add_body(body);
+  sys.walls().add_segment(-0.05, 0, 0.05, 0, sli, bi);
+  sys.setup();
+  sys.run(static_cast<std::int64_t>(std::llround(t_end / dt)));
+  const Particles& p = sys.particles();
+  const RigidBody& rb = sys.body(bi);
+  Sandwich out;
+  out.body_vx = rb.vx;
+  out.slip_floor = -p.vx[0] - kR * p.omega[0];            // floor: n = +y, t = -x
+  out.slip_body = (p.vx[0] - rb.vx) - kR * p.omega[0];    // body: n = -y, t = +x
+  return out;
+}
+
+TEST(ImplicitWalls, CoupledContactsFollowTheExactLaw) {
+  const double t = 2e-3;
+  const Sandwich ref = sandwich(DampingMode::exact, 1e-8, t);
+  const Sandwich imp = sandwich(DampingMode::stable_implicit_walls, 5e-5, t);
+  const Sandwich cap = sandwich(DampingMode::stable, 5e-5, t);
+  ASSERT_GT(std::fabs(ref.slip_floor), 0);
+  ASSERT_GT(std::fabs(ref.slip_body), 0);
+  EXPECT_NEAR(imp.body_vx, ref.body_vx, 1e-3 * std::fabs(ref.body_vx));
+  EXPECT_NEAR(imp.slip_floor, ref.slip_floor, 0.01 * std::fabs(ref.slip_floor));
+  EXPECT_NEAR(imp.slip_body, ref.slip_body, 0.01 * std::fabs(ref.slip_body));
+  EXPECT_GT(std::fabs(cap.slip_body), 100 * std::fabs(ref.slip_body));
+}
+
+// Where the cap does not bind (every contact of a soft material), the mode is `stable`.
+TEST(ImplicitWalls, SameBitsAsStableWhereTheCapDoesNotBind) {
+  auto run = [](DampingMode mode) {
+    SystemConfig cfg;
+    cfg.dt = 5e-5;
+    cfg.gravity_x = -1;
+    cfg.gravity_y = -kG;
+    cfg.law.damping_mode = mode;
+    Box b;
+    b.y_lo = -0.01;
+    b.y_hi = 0.1;
+    System sys(b, cfg);
+    PairMaterial mat = PairMaterial::paper_slider();
+    mat.x_gammat = 1e-3;  // eta w dt ~ 3e-5
+    const int id = sys.add_material(mat);
+    sys.set_pair_material(0, 0, id);
+    sys.walls().add_line(0, 0, 0, 1, id);
+    sys.add_particle(0.5, kR * 0.99, kR, kRho, 0);
+    sys.setup();
+    sys.run(2000);
+    return std::array<double, 3>{sys.particles().x[0], sys.particles().vx[0],
+                                 sys.particles().omega[0]};
+  };
+  EXPECT_EQ(run(DampingMode::stable_implicit_walls), run(DampingMode::stable));
+}
+
+}  // namespace
+}  // namespace gs::dem
