@@ -185,6 +185,45 @@ TEST(ImplicitWalls, CoupledContactsFollowTheExactLaw) {
   EXPECT_GT(std::fabs(cap.slip_body), 100 * std::fabs(ref.slip_body));
 }
 
+// --- The law's reset with an overdamped dashpot: sliding friction vanishes ---------------
+// A disk launched sliding at v0 = 0.1 m/s without spin on a slider-material floor. Coulomb
+// friction would stop the slip within v0/(3.5 mu g) = 2.9 ms and leave it rolling at v0/1.4.
+// The law's first capped step resets the history to xi = -(F_crit t + eta v)/k_t, i.e. a
+// spring of eta·v/k_t = 282 m, whose force then cancels the dashpot: F_t ~ 0 while the disk
+// keeps sliding, for ~eta/k_t = 2800 s. The exact law at a resolving step does this, and so
+// does the implicit dashpot (it is that law). The stable cap does it on a smaller scale: its
+// eta_cap·v = 0.08 N still exceeds mu F_n = 0.016 N, so the disk keeps most of its speed too
+// (0.094 m/s after 10 ms, against the 0.071 m/s of Coulomb friction).
+double speed_after_sliding(DampingMode mode, double dt) {
+  SystemConfig cfg;
+  cfg.dt = dt;
+  cfg.gravity_y = -kG;
+  cfg.law.damping_mode = mode;
+  Box b;
+  b.length = 10.0;
+  b.y_lo = -0.01;
+  b.y_hi = 0.1;
+  System sys(b, cfg);
+  const PairMaterial mat = PairMaterial::paper_slider();
+  const int sli = sys.add_material(mat);
+  sys.set_pair_material(0, 0, sli);
+  sys.walls().add_line(0, 0, 0, 1, sli);
+  const double delta = std::pow(sphere_mass(kR) * kG / (mat.k_n * std::sqrt(kR)), 2.0 / 3.0);
+  sys.add_particle(5.0, kR - delta, kR, kRho, 0, 0.1, 0, 0);
+  sys.setup();
+  sys.run(static_cast<std::int64_t>(std::llround(0.01 / dt)));
+  return sys.particles().vx[0];
+}
+
+TEST(ImplicitWalls, TheLawsResetRemovesSlidingFrictionWhenTheDashpotDominates) {
+  const double coulomb = 0.1 / 1.4;  // rolling after a Coulomb slip
+  EXPECT_GT(speed_after_sliding(DampingMode::exact, 2e-8), 0.999 * 0.1);
+  EXPECT_GT(speed_after_sliding(DampingMode::stable_implicit_walls, 5e-5), 0.99 * 0.1);
+  const double stable = speed_after_sliding(DampingMode::stable, 5e-5);
+  EXPECT_LT(stable, 0.95 * 0.1);
+  EXPECT_GT(stable, coulomb + 0.5 * (0.1 - coulomb));
+}
+
 // Where the cap does not bind (every contact of a soft material), the mode is `stable`.
 TEST(ImplicitWalls, SameBitsAsStableWhereTheCapDoesNotBind) {
   auto run = [](DampingMode mode) {
