@@ -69,5 +69,6 @@ int main(int argc, char** argv) {
                   frozen ? (" of " + std::to_string(frozen) + " frozen grains").c_str() : "", out.c_str());
     tool.note(line);
     for (const auto& l : scene.info.timescales.describe()) tool.note("estimate: " + l);
+    for (const auto& l : gs::scene::describe_friction_loss(spec, scene.info.r_small)) tool.note("estimate: " + l);
   });
 }

@@ -263,6 +263,23 @@ inline ContactDamping contact_damping(const ContactGeometry& g, const ContactKin
   return d;
 }
 
+// Slip speed above which the cap reset takes a contact's sliding friction away: a contact
+// that reaches its Coulomb cap while sliding at v gets xi = -(F_crit F^ + eta_t v)/k_t, and
+// where eta_t v > F_crit that spring then cancels the dashpot, so the contact slides on with
+// almost no friction for ~eta_t/k_t (docs/contact-law.md, "Overdamped walls"). For a contact
+// carrying the normal force f_n [N] at rest (Hertz overlap), with the exact law's damping:
+//   v* = mu_t f_n / eta_t,  eta_t = x_gammat eta_n0 a m_eff,  a = sqrt(R_eff delta),
+//   delta = (f_n / (k_n sqrt(R_eff)))^(2/3).
+// Infinite without tangential damping. The rolling analogue is mu_r f_n / gamma_r.
+inline double friction_loss_speed(const PairMaterial& p, double r_eff, double m_eff, double f_n) {
+  const double delta = std::cbrt((f_n / (p.k_n * std::sqrt(r_eff))) * (f_n / (p.k_n * std::sqrt(r_eff))));
+  const double eta_t = p.x_gammat * p.eta_n0 * std::sqrt(r_eff * delta) * m_eff;
+  return eta_t > 0 ? p.mu_t * f_n / eta_t : HUGE_VAL;
+}
+inline double rolling_friction_loss_speed(const PairMaterial& p, double f_n) {
+  return p.gamma_r > 0 ? p.mu_r * f_n / p.gamma_r : HUGE_VAL;
+}
+
 // Evaluates one contact (delta > 0 assumed; the caller tests contact and zeroes history).
 inline ContactForce evaluate_contact(const ContactGeometry& g, const ContactKinematics& k,
                                      const PairMaterial& p, const ContactHistory& h,

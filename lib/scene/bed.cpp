@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "core/error.hpp"
 #include "core/random.hpp"
+#include "dem/contact_law.hpp"
 #include "scene/pack.hpp"
 
 namespace gs::scene {
@@ -126,6 +128,25 @@ Scene make_bed(const BedSpec& spec) {
   s.info.timescales = ts;
   s.system.setup();
   return s;
+}
+
+std::vector<std::string> describe_friction_loss(const BedSpec& spec, double r_small) {
+  const double m = 4.0 / 3.0 * M_PI * r_small * r_small * r_small * spec.density;
+  const double f_n = m * spec.gravity;
+  std::vector<std::string> out;
+  for (const auto& [name, mat] : {std::pair{"substrate", &spec.substrate}, std::pair{"slider", &spec.slider}}) {
+    const double v = dem::friction_loss_speed(*mat, r_small, m, f_n);
+    const double vr = dem::rolling_friction_loss_speed(*mat, f_n);
+    char rolling[64] = "";
+    if (mat->gamma_r > 0) std::snprintf(rolling, sizeof rolling, ", rolling above %.2g m/s", vr);
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "%s contacts lose their sliding friction when they slip faster than %.2g m/s%s "
+                  "(the cap reset with eta v > mu F_n; docs/contact-law.md)",
+                  name, v, rolling);
+    out.emplace_back(line);
+  }
+  return out;
 }
 
 }  // namespace gs::scene

@@ -63,6 +63,11 @@ Scene make_bed(const BedSpec& spec);
 std::vector<double> floor_radii(const SizeDistribution& d, double length);
 
 // Number of frozen disks (the rough floor's grains) and of mobile ones.
+// One line per material (substrate, slider): the slip speed above which the law's cap reset
+// takes its sliding friction away (dem::friction_loss_speed), and the rolling analogue, for
+// the smallest grain (r_small) resting under its weight on a wall of that material.
+std::vector<std::string> describe_friction_loss(const BedSpec& spec, double r_small);
+
 std::size_t frozen_count(const dem::Particles& p);
 std::size_t mobile_count(const dem::Particles& p);
 

@@ -224,6 +224,40 @@ TEST(ImplicitWalls, TheLawsResetRemovesSlidingFrictionWhenTheDashpotDominates) {
   EXPECT_GT(stable, coulomb + 0.5 * (0.1 - coulomb));
 }
 
+// friction_loss_speed: below it a sliding disk ends rolling at v0/1.4 as with Coulomb
+// friction (the dashpot stops the slip), far above it the disk keeps sliding (exact law).
+TEST(ImplicitWalls, FrictionLossSpeedSeparatesTheTwoRegimes) {
+  const PairMaterial mat = PairMaterial::paper_slider();
+  const double m = sphere_mass(kR);
+  const double v_star = friction_loss_speed(mat, kR, m, m * kG);
+  EXPECT_NEAR(v_star, 5.8e-6, 0.1e-6);  // mu g / (x_gammat eta_n0 a), a = 3.45e-4 m
+  auto final_speed = [&](double v0) {
+    SystemConfig cfg;
+    cfg.dt = 2e-8;
+    cfg.gravity_y = -kG;
+    cfg.law.damping_mode = DampingMode::exact;
+    Box b;
+    b.length = 10.0;
+    b.y_lo = -0.01;
+    b.y_hi = 0.1;
+    System sys(b, cfg);
+    const int sli = sys.add_material(mat);
+    sys.set_pair_material(0, 0, sli);
+    sys.walls().add_line(0, 0, 0, 1, sli);
+    const double delta = std::pow(m * kG / (mat.k_n * std::sqrt(kR)), 2.0 / 3.0);
+    sys.add_particle(5.0, kR - delta, kR, kRho, 0, v0, 0, 0);
+    sys.setup();
+    sys.run(10000);  // 2e-4 s: > 10 Coulomb stopping times v0/(3.5 mu g) at 30 v*
+    return sys.particles().vx[0] / v0;
+  };
+  EXPECT_NEAR(final_speed(0.3 * v_star), 1 / 1.4, 0.02);
+  EXPECT_GT(final_speed(30 * v_star), 0.95);
+  PairMaterial undamped;
+  undamped.k_n = 1e6;
+  EXPECT_EQ(friction_loss_speed(undamped, kR, m, m * kG), HUGE_VAL);
+  EXPECT_NEAR(rolling_friction_loss_speed(PairMaterial::paper_substrate(), 0.016), 1.6e-5, 1e-9);
+}
+
 // Where the cap does not bind (every contact of a soft material), the mode is `stable`.
 TEST(ImplicitWalls, SameBitsAsStableWhereTheCapDoesNotBind) {
   auto run = [](DampingMode mode) {

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "core/error.hpp"
+#include "dem/contact_law.hpp"
 #include "dem/system.hpp"
 #include "scene/bed.hpp"
 #include "scene/pack.hpp"
@@ -142,5 +144,25 @@ TEST(Bed, MakeBedIsSeededAndRecordsTheHydrostaticStep) {
   EXPECT_EQ(a.system.config().law.damping_mode, dem::DampingMode::stable);
 }
 
+}  // namespace
+}  // namespace gs::scene
+
+namespace gs::scene {
+namespace {
+// gs-pack's friction-loss note: one line per material with the speed of dem::friction_loss_speed.
+TEST(Bed, FrictionLossNoteGivesTheLawsSpeedPerMaterial) {
+  BedSpec spec;
+  const double r = 2e-3;
+  const auto lines = describe_friction_loss(spec, r);
+  ASSERT_EQ(lines.size(), 2u);
+  const double m = 4.0 / 3.0 * M_PI * r * r * r * spec.density;
+  char v[32];
+  std::snprintf(v, sizeof v, "%.2g m/s", dem::friction_loss_speed(spec.slider, r, m, m * spec.gravity));
+  EXPECT_EQ(lines[0].rfind("substrate", 0), 0u);
+  EXPECT_NE(lines[0].find("rolling above"), std::string::npos);
+  EXPECT_EQ(lines[1].rfind("slider", 0), 0u);
+  EXPECT_NE(lines[1].find(v), std::string::npos) << lines[1];
+  EXPECT_EQ(lines[1].find("rolling"), std::string::npos);  // the slider has no rolling
+}
 }  // namespace
 }  // namespace gs::scene
