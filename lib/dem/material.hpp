@@ -44,7 +44,9 @@ struct PairMaterial {
 //           contact which the cap would bind is integrated by backward Euler with the full
 //           eta_t (implicit_walls.hpp). An overdamped dashpot (eta·w·dt >> 1, the paper's
 //           slider with x_gammat = 1e4) then creeps at F/eta as the exact law does at
-//           small dt, instead of at F/eta_cap (docs/contact-law.md, "Overdamped walls").
+//           small dt, instead of at F/eta_cap. Opt-in: it also reproduces the exact law's
+//           loss of sliding friction after a cap reset with eta·v > mu·F_n, which the cap
+//           mostly hides (docs/contact-law.md, "Overdamped walls").
 enum class DampingMode { exact, stable, stable_implicit_walls };
 const char* to_string(DampingMode m);
 DampingMode damping_mode_from_string(const std::string& s);  // throws UsageError

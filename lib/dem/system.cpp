@@ -518,7 +518,7 @@ void System::compute_forces(bool update_history, bool kick) {
       kin.inv_mass_r = rad[i] * rad[i] / inert[i];
       const PairMaterial& mat = mats[el[e].material];
       ContactDamping dmp = contact_damping(g, kin, mat, cs);
-      const double eta_t_exact = mat.x_gammat * (mat.eta_n0 * (dmp.a * kin.m_eff));
+      const double eta_t_exact = mat.x_gammat * (mat.eta_n0 * (dmp.a * kin.m_eff));  // uncapped
       const bool implicit = implicit_walls && dmp.eta_t < eta_t_exact;  // the cap binds
       if (implicit) dmp.eta_t = 0;
       const ContactForce f = evaluate_contact(g, kin, mat, dmp, W.history[sk], cs, !implicit);
