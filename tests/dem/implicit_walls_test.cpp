@@ -3,6 +3,7 @@
 // enough to resolve the dashpot (eta w dt < 0.1), i.e. an independent discretisation.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "dem/implicit_walls.hpp"
@@ -14,6 +15,38 @@ namespace {
 constexpr double kR = 2.5e-3, kRho = 2.5e4, kG = 10.0;
 
 double sphere_mass(double r) { return 4.0 / 3.0 * M_PI * r * r * r * kRho; }
+
+// Hertz overlap of a contact carrying force f [N] (R_eff = kR).
+double rest_overlap(const PairMaterial& mat, double f) {
+  return std::pow(f / (mat.k_n * std::sqrt(kR)), 2.0 / 3.0);
+}
+
+// A 10 m periodic box with a floor line y = 0 of material `mat`, gravity (gx, -kG) and no
+// particle yet (material index 0, type 0).
+System floor_system(DampingMode mode, double dt, const PairMaterial& mat, double gx = 0) {
+  SystemConfig cfg;
+  cfg.dt = dt;
+  cfg.gravity_x = gx;
+  cfg.gravity_y = -kG;
+  cfg.law.damping_mode = mode;
+  Box b;
+  b.length = 10.0;
+  b.y_lo = -0.01;
+  b.y_hi = 0.1;
+  System sys(b, cfg);
+  const int id = sys.add_material(mat);
+  sys.set_pair_material(0, 0, id);
+  sys.walls().add_line(0, 0, 0, 1, id);
+  return sys;
+}
+
+// ... with one disk resting on the floor, launched at vx.
+System disk_on_floor(DampingMode mode, double dt, const PairMaterial& mat, double gx, double vx) {
+  System sys = floor_system(mode, dt, mat, gx);
+  sys.add_particle(5.0, kR - rest_overlap(mat, sphere_mass(kR) * kG), kR, kRho, 0, vx, 0, 0);
+  sys.setup();
+  return sys;
+}
 
 // --- One contact's solve ----------------------------------------------------------------
 
@@ -70,31 +103,14 @@ struct DiskOnFloor {
 // The slip after `t_end` of the simulation, and the model it should follow.
 double simulated_slip(DampingMode mode, double dt, double t_end, DiskOnFloor* model) {
   const double g_t = 1.0;  // t = e_z x n = (-1, 0) on a floor
-  SystemConfig cfg;
-  cfg.dt = dt;
-  cfg.gravity_x = -g_t;
-  cfg.gravity_y = -kG;
-  cfg.law.damping_mode = mode;
-  Box b;
-  b.length = 1.0;
-  b.y_lo = -0.01;
-  b.y_hi = 0.1;
-  System sys(b, cfg);
   const PairMaterial mat = PairMaterial::paper_slider();
-  const int sli = sys.add_material(mat);
-  sys.set_pair_material(0, 0, sli);
-  sys.walls().add_line(0, 0, 0, 1, sli);
-  const double m = sphere_mass(kR);
-  const double delta = std::pow(m * kG / (mat.k_n * std::sqrt(kR)), 2.0 / 3.0);
-  sys.add_particle(0.5, kR - delta, kR, kRho, 0);
-  sys.setup();
-  const auto steps = static_cast<std::int64_t>(std::llround(t_end / dt));
-  sys.run(steps);
+  System sys = disk_on_floor(mode, dt, mat, -g_t, 0);
+  sys.run(static_cast<std::int64_t>(std::llround(t_end / dt)));
   const Particles& p = sys.particles();
   if (model != nullptr) {
-    const double inertia = p.inertia[0];
-    model->eta = mat.x_gammat * mat.eta_n0 * std::sqrt(kR * delta) * m;
-    model->w = 1 / m + kR * kR / inertia;
+    const double m = sphere_mass(kR);
+    model->eta = mat.x_gammat * mat.eta_n0 * std::sqrt(kR * rest_overlap(mat, m * kG)) * m;
+    model->w = 1 / m + kR * kR / p.inertia[0];
     model->k = mat.k_t;
     model->g_t = g_t;
   }
@@ -133,27 +149,16 @@ struct Sandwich {
 };
 
 Sandwich sandwich(DampingMode mode, double dt, double t_end) {
-  SystemConfig cfg;
-  cfg.dt = dt;
-  cfg.gravity_y = -kG;
-  cfg.law.damping_mode = mode;
-  Box b;
-  b.length = 1.0;
-  b.y_lo = -0.01;
-  b.y_hi = 0.1;
-  System sys(b, cfg);
   const PairMaterial mat = PairMaterial::paper_slider();
-  const int sli = sys.add_material(mat);
-  sys.set_pair_material(0, 0, sli);
-  sys.walls().add_line(0, 0, 0, 1, sli);
+  System sys = floor_system(mode, dt, mat);
+  const int sli = 0;
   const double m = sphere_mass(kR), M = 2 * m;
   // Overlaps at rest: the body's weight on top, body + disk below.
-  const double top = std::pow(M * kG / (mat.k_n * std::sqrt(kR)), 2.0 / 3.0);
-  const double bottom = std::pow((M + m) * kG / (mat.k_n * std::sqrt(kR)), 2.0 / 3.0);
-  const double yc = kR - bottom;
-  sys.add_particle(0.5, yc, kR, kRho, 0);
+  const double top = rest_overlap(mat, M * kG);
+  const double yc = kR - rest_overlap(mat, (M + m) * kG);
+  sys.add_particle(5.0, yc, kR, kRho, 0);
   RigidBody body;
-  body.x = 0.5;
+  body.x = 5.0;
   body.y = yc + kR - top;
   body.mass = M;
   body.inertia = 1;
@@ -195,22 +200,7 @@ TEST(ImplicitWalls, CoupledContactsFollowTheExactLaw) {
 // eta_cap·v = 0.08 N still exceeds mu F_n = 0.016 N, so the disk keeps most of its speed too
 // (0.094 m/s after 10 ms, against the 0.071 m/s of Coulomb friction).
 double speed_after_sliding(DampingMode mode, double dt) {
-  SystemConfig cfg;
-  cfg.dt = dt;
-  cfg.gravity_y = -kG;
-  cfg.law.damping_mode = mode;
-  Box b;
-  b.length = 10.0;
-  b.y_lo = -0.01;
-  b.y_hi = 0.1;
-  System sys(b, cfg);
-  const PairMaterial mat = PairMaterial::paper_slider();
-  const int sli = sys.add_material(mat);
-  sys.set_pair_material(0, 0, sli);
-  sys.walls().add_line(0, 0, 0, 1, sli);
-  const double delta = std::pow(sphere_mass(kR) * kG / (mat.k_n * std::sqrt(kR)), 2.0 / 3.0);
-  sys.add_particle(5.0, kR - delta, kR, kRho, 0, 0.1, 0, 0);
-  sys.setup();
+  System sys = disk_on_floor(mode, dt, PairMaterial::paper_slider(), 0, 0.1);
   sys.run(static_cast<std::int64_t>(std::llround(0.01 / dt)));
   return sys.particles().vx[0];
 }
@@ -232,21 +222,7 @@ TEST(ImplicitWalls, FrictionLossSpeedSeparatesTheTwoRegimes) {
   const double v_star = friction_loss_speed(mat, kR, m, m * kG);
   EXPECT_NEAR(v_star, 5.8e-6, 0.1e-6);  // mu g / (x_gammat eta_n0 a), a = 3.45e-4 m
   auto final_speed = [&](double v0) {
-    SystemConfig cfg;
-    cfg.dt = 2e-8;
-    cfg.gravity_y = -kG;
-    cfg.law.damping_mode = DampingMode::exact;
-    Box b;
-    b.length = 10.0;
-    b.y_lo = -0.01;
-    b.y_hi = 0.1;
-    System sys(b, cfg);
-    const int sli = sys.add_material(mat);
-    sys.set_pair_material(0, 0, sli);
-    sys.walls().add_line(0, 0, 0, 1, sli);
-    const double delta = std::pow(m * kG / (mat.k_n * std::sqrt(kR)), 2.0 / 3.0);
-    sys.add_particle(5.0, kR - delta, kR, kRho, 0, v0, 0, 0);
-    sys.setup();
+    System sys = disk_on_floor(DampingMode::exact, 2e-8, mat, 0, v0);
     sys.run(10000);  // 2e-4 s: > 10 Coulomb stopping times v0/(3.5 mu g) at 30 v*
     return sys.particles().vx[0] / v0;
   };
@@ -261,20 +237,9 @@ TEST(ImplicitWalls, FrictionLossSpeedSeparatesTheTwoRegimes) {
 // Where the cap does not bind (every contact of a soft material), the mode is `stable`.
 TEST(ImplicitWalls, SameBitsAsStableWhereTheCapDoesNotBind) {
   auto run = [](DampingMode mode) {
-    SystemConfig cfg;
-    cfg.dt = 5e-5;
-    cfg.gravity_x = -1;
-    cfg.gravity_y = -kG;
-    cfg.law.damping_mode = mode;
-    Box b;
-    b.y_lo = -0.01;
-    b.y_hi = 0.1;
-    System sys(b, cfg);
     PairMaterial mat = PairMaterial::paper_slider();
     mat.x_gammat = 1e-3;  // eta w dt ~ 3e-5
-    const int id = sys.add_material(mat);
-    sys.set_pair_material(0, 0, id);
-    sys.walls().add_line(0, 0, 0, 1, id);
+    System sys = floor_system(mode, 5e-5, mat, -1);
     sys.add_particle(0.5, kR * 0.99, kR, kRho, 0);
     sys.setup();
     sys.run(2000);
