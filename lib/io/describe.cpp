@@ -1,5 +1,7 @@
 #include "io/describe.hpp"
 
+#include <sstream>
+
 #include <H5Opublic.h>
 
 #include <algorithm>
@@ -136,7 +138,11 @@ void describe(const File& file, std::ostream& out) {
     }
     if (file.is_dataset("/provenance/inputs")) {
       const auto in = file.read_string("/provenance/inputs");
-      if (!in.empty()) out << "  inputs:\n    " << std::string(in.begin(), in.end() - 1) << "\n";
+      if (!in.empty()) {
+        out << "  inputs:\n";
+        std::istringstream lines(in);
+        for (std::string l; std::getline(lines, l);) out << "    " << l << "\n";
+      }
     }
   }
   out << "contents:\n";
