@@ -26,9 +26,8 @@ int main(int argc, char** argv) {
     for (const auto& in : inputs) prov.add_input(in);
     gs::seismic::SeriesEventsSummary sum;
     const auto catalog = gs::seismic::extract_catalog(inputs, options, chunk, &sum);
-    if (sum.events == 0) {
-      tool.note("warning: the threshold " + std::to_string(options.threshold) +
-                " W is never crossed (max power " + std::to_string(sum.max_power) + " W)");
+    if (const auto warning = gs::seismic::threshold_warning(sum, options.threshold); !warning.empty()) {
+      tool.warn(warning);
     }
     gs::io::write_output(out, gs::io::kCatalogSchema, prov, [&](gs::io::File& f) {
       gs::seismic::write_catalog(f, "/events", catalog);
@@ -36,8 +35,13 @@ int main(int argc, char** argv) {
       f.set_attr("/events", "censored_dropped", static_cast<std::int64_t>(sum.censored), "1");
       f.set_attr("/events", "samples", static_cast<std::int64_t>(sum.samples), "1");
       f.set_attr("/events", "replicas", static_cast<std::int64_t>(inputs.size()), "1");
+      f.set_attr("/events", "active_fraction", sum.active_fraction(), "1");
+      f.set_attr("/events", "power_p10", sum.power.quantile(0.1), "W");
+      f.set_attr("/events", "power_median", sum.power.quantile(0.5), "W");
+      f.set_attr("/events", "power_p90", sum.power.quantile(0.9), "W");
     });
     tool.note(std::to_string(catalog.count()) + " events from " + std::to_string(sum.samples) +
-              " samples (" + std::to_string(sum.censored) + " censored dropped) -> " + out);
+              " samples (" + std::to_string(sum.censored) + " censored dropped; Udot > Udot_c " + std::to_string(100 * sum.active_fraction()) +
+              " % of the time) -> " + out);
   });
 }

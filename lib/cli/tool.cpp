@@ -78,6 +78,8 @@ void Tool::note(const std::string& line) const {
   if (!quiet_) std::cerr << name_ << ": " << line << "\n";
 }
 
+void Tool::warn(const std::string& line) const { std::cerr << name_ << ": warning: " << line << "\n"; }
+
 int Tool::run(int argc, const char* const* argv, const std::function<void()>& body) {
   try {
     app_.parse(argc, argv);

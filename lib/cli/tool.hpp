@@ -47,6 +47,8 @@ class Tool {
 
   // Progress and notes go to stderr unless --quiet.
   void note(const std::string& line) const;
+  // "gs-<tool>: warning: <line>" on stderr, --quiet or not: a result the user should doubt.
+  void warn(const std::string& line) const;
 
  private:
   std::string name_;

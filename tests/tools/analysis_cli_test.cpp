@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "io/hdf5.hpp"
 #include "io/output.hpp"
@@ -13,9 +14,10 @@
 namespace {
 
 // A granseis.series whose power is a train of `events` triangular pulses of height 2 W on a
-// 0 W floor, each 10 samples wide, spaced 50 samples apart: with Udot_c = 1 W every pulse is
-// one event of duration 5 dt·... computed below.
-void write_pulse_series(const std::string& path, int events, double dt, double nan_at = -1) {
+// `floor` W floor (default 0), each 10 samples wide, spaced 50 samples apart: with Udot_c = 1 W
+// every pulse is one event of duration 5 dt·... computed below.
+void write_pulse_series(const std::string& path, int events, double dt, double nan_at = -1,
+                        double floor = 0) {
   gs::io::Provenance prov = gs::io::Provenance::begin("test", 0, nullptr);
   gs::io::write_output(path, gs::io::kSeriesSchema, prov, [&](gs::io::File& f) {
     std::vector<gs::io::AppendableTable::Column> cols;
@@ -25,7 +27,7 @@ void write_pulse_series(const std::string& path, int events, double dt, double n
     for (int k = 0; k < n; ++k) {
       const int phase = k % 50;
       // Pulse: 0 at phase 10, rising 0.4 per sample to 2 at phase 15, back to 0 at phase 20.
-      double p = 0;
+      double p = floor;
       if (phase > 10 && phase < 20 && k < 50 * events) p = 2.0 - 0.4 * std::abs(phase - 15);
       if (k == nan_at) p = std::nan("");
       std::vector<double> row(cols.size(), 0.0);
@@ -55,6 +57,50 @@ TEST_F(AnalysisCli, EventsFindsEveryPulseWithItsAnalyticSize) {
     EXPECT_NEAR(c.onset[i], (50.0 * i + 12.5) * dt, 1e-9);
     EXPECT_DOUBLE_EQ(c.peak[i], 2.0);
   }
+}
+
+TEST_F(AnalysisCli, EventsRecordsTheTimeAboveTheThresholdAndThePowerPercentiles) {
+  const double dt = 0.01;
+  write_pulse_series(path("s.h5"), 7, dt);
+  ASSERT_EQ(run_tool("gs-events", "-q -i " + path("s.h5") + " -o " + path("c.h5") + " --threshold 1", path("")).exit_code, 0);
+  const auto f = gs::io::File::open(path("c.h5"), gs::io::Mode::read);
+  // 7 events of 5 dt in a series of 370 samples (369 dt).
+  EXPECT_NEAR(f.attr_double("/events", "active_fraction"), 35.0 / 369.0, 1e-12);
+  EXPECT_EQ(f.attr_unit("/events", "active_fraction"), "1");
+  // 307 of the 370 samples are 0; then 14 each of 0.4, 0.8, 1.2, 1.6 and 7 of 2.0 W.
+  EXPECT_EQ(f.attr_double("/events", "power_median"), 0.0);
+  EXPECT_NEAR(f.attr_double("/events", "power_p90"), 0.8, 0.8 * 0.012);  // rank 333
+  EXPECT_EQ(f.attr_unit("/events", "power_p90"), "W");
+}
+
+TEST_F(AnalysisCli, InfoListsEveryInputOnItsOwnIndentedLine) {
+  write_pulse_series(path("a.h5"), 3, 0.01);
+  write_pulse_series(path("b.h5"), 4, 0.01);
+  ASSERT_EQ(run_tool("gs-events", "-q -i " + path("a.h5") + " " + path("b.h5") + " -o " + path("c.h5") + " --threshold 1", path("")).exit_code, 0);
+  const auto r = run_tool("gs-info", path("c.h5"), path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto at = r.out.find("  inputs:\n");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  std::istringstream lines(r.out.substr(at + 10));
+  for (const char* name : {"a.h5", "b.h5"}) {
+    std::string l;
+    std::getline(lines, l);
+    EXPECT_EQ(l.rfind("    ", 0), 0u) << l;
+    EXPECT_NE(l.find(name), std::string::npos) << l;
+  }
+}
+
+TEST_F(AnalysisCli, EventsWarnsEvenWhenQuietIfTheThresholdIsBelowTheFloor) {
+  write_pulse_series(path("s.h5"), 7, 0.01, -1, 0.5);
+  const auto r = run_tool("gs-events", "-q -i " + path("s.h5") + " -o " + path("c.h5") + " --threshold 0.1", path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("gs-events: warning: Udot > Udot_c = 0.1 W for 100.0 %"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("below the quiet floor"), std::string::npos) << r.err;
+  // The one event spans the whole series and is censored: an empty catalog, and no warning
+  // at a threshold above the floor.
+  EXPECT_EQ(gs::seismic::load_catalog(path("c.h5")).count(), 0u);
+  const auto ok = run_tool("gs-events", "-q -i " + path("s.h5") + " -o " + path("d.h5") + " --threshold 1", path(""));
+  EXPECT_EQ(ok.err, "");
 }
 
 TEST_F(AnalysisCli, ShuffleKeepsTheSizesAndIsSeeded) {
