@@ -31,9 +31,16 @@ int main(int argc, char** argv) {
   app.add_option("--checkpoint", o.checkpoint, "checkpoint file (default <out>.checkpoint.h5)");
   app.add_option("--progress-every", o.progress_every_s, "wall seconds between progress lines")->check(gs::cli::finite_range(0, 1e9))->capture_default_str();
   app.add_flag("--resume", o.resume, "continue from the checkpoint and <out>.partial");
-  double max_overlap = 0;
-  app.add_option("--max-overlap", max_overlap, "abort if an overlap exceeds this x min radius (default: the state's)")
+  gs::scene::StateOverrides overrides;
+  app.add_option("--max-overlap", overrides.max_overlap, "abort if an overlap exceeds this x min radius (default: the state's)")
       ->check(gs::cli::finite_range(0, 1));
+  std::string damping;
+  auto* damping_opt = app.add_option("--damping", damping,
+                                     "replace the state's damping mode: exact, stable or stable-implicit-walls "
+                                     "(docs/contact-law.md; default: the state's)")
+                         ->check(CLI::IsMember({"exact", "stable", "stable-implicit-walls"}));
+  auto* dt_opt = app.add_option("--dt-scale", overrides.dt_scale, "multiply the state's time step (default 1)")
+                     ->check(gs::cli::finite_range(1e-6, 1e3));
   return tool.run(argc, argv, [&] {
     o.out = out;
     auto progress = [&](const gs::scene::ShearProgress& p) {
@@ -45,13 +52,16 @@ int main(int argc, char** argv) {
     };
     gs::scene::ShearResult res;
     if (o.resume) {
+      if (damping_opt->count() > 0 || dt_opt->count() > 0)
+        throw gs::UsageError("--damping and --dt-scale cannot be combined with --resume (the checkpoint holds the run's)");
       if (in_opt->count() > 0) tool.note("--resume: ignoring --in, continuing " + o.checkpoint_path());
       tool.provenance().add_input(o.checkpoint_path());
       res = gs::scene::resume_shear(o, tool.provenance(), threads, progress).result;
     } else {
       if (in.empty()) throw gs::UsageError("--in is required (unless --resume)");
       tool.provenance().add_input(in);
-      auto scene = gs::scene::load_state(in, threads, max_overlap);
+      if (damping_opt->count() > 0) overrides.damping_mode = gs::dem::damping_mode_from_string(damping);
+      auto scene = gs::scene::load_state(in, threads, overrides);
       tool.provenance().set_seed(scene.info.seed);
       res = gs::scene::run_shear(scene, o, tool.provenance(), progress);
     }

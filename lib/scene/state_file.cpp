@@ -1,5 +1,7 @@
 #include "scene/state_file.hpp"
 
+#include <cmath>
+
 #include <sstream>
 
 #include "core/error.hpp"
@@ -305,17 +307,21 @@ void write_state(File& f, const Scene& s) {
   write_info(f, s.info);
 }
 
-Scene read_state(const File& f, int threads, double max_overlap) {
+Scene read_state(const File& f, int threads, const StateOverrides& overrides) {
+  if (!(std::isfinite(overrides.dt_scale) && overrides.dt_scale > 0))
+    throw UsageError("dt scale must be finite and > 0");
   dem::SystemConfig cfg;
   cfg.threads = threads;
-  cfg.dt = f.attr_double("/run", "dt");
+  cfg.dt = f.attr_double("/run", "dt") * overrides.dt_scale;
   cfg.gravity_x = f.attr_double("/run", "gravity_x");
   cfg.gravity_y = f.attr_double("/run", "gravity_y");
   cfg.skin = f.attr_double("/run", "skin");
-  cfg.law.damping_mode = dem::damping_mode_from_string(f.attr_string("/run", "damping_mode"));
+  cfg.law.damping_mode = overrides.damping_mode.value_or(
+      dem::damping_mode_from_string(f.attr_string("/run", "damping_mode")));
   cfg.law.stable_safety = f.attr_double("/run", "stable_safety");
   cfg.inertia = dem::inertia_convention_from_string(f.attr_string("/run", "inertia_convention"));
-  cfg.max_overlap_fraction = max_overlap > 0 ? max_overlap : f.attr_double("/run", "max_overlap_fraction");
+  cfg.max_overlap_fraction =
+      overrides.max_overlap > 0 ? overrides.max_overlap : f.attr_double("/run", "max_overlap_fraction");
 
   dem::Box box;
   box.x0 = f.attr_double("/box", "x0");
@@ -417,6 +423,8 @@ Scene read_state(const File& f, int threads, double max_overlap) {
   }
 
   Scene s{std::move(sys), read_info(f)};
+  s.info.timescales.dt *= overrides.dt_scale;
+  s.info.timescales.dt_factor *= overrides.dt_scale;
   if (s.info.spring.attached &&
       (s.info.spring.body < 0 || s.info.spring.body >= static_cast<int>(nb)))
     throw InputError(f.path() + ": /spring: body " + std::to_string(s.info.spring.body) + " does not exist");
@@ -424,17 +432,17 @@ Scene read_state(const File& f, int threads, double max_overlap) {
   s.system.set_time(f.attr_double("/run", "time"), f.attr_int("/run", "step"));
   try {
     s.system.set_contact_history(hist);
-    s.system.setup(/*compute_forces=*/false);
+    s.system.setup(/*compute_forces=*/overrides.changes_forces());
   } catch (const UsageError& e) {
     throw InputError(f.path() + ": invalid state: " + e.what());
   }
   return s;
 }
 
-Scene load_state(const std::string& path, int threads, double max_overlap) {
+Scene load_state(const std::string& path, int threads, const StateOverrides& overrides) {
   const File f = File::open(path, io::Mode::read);
   io::require_schema(f, io::kStateSchema);
-  return read_state(f, threads, max_overlap);
+  return read_state(f, threads, overrides);
 }
 
 void save_state(const std::string& path, const Scene& s, const io::Provenance& prov) {

@@ -11,6 +11,7 @@
 // calls setup(/*compute_forces=*/false), so the stored forces drive the first half kick.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "io/hdf5.hpp"
@@ -21,13 +22,27 @@ namespace gs::scene {
 
 // Writes the state groups into an open file (the caller stamps schema and provenance).
 void write_state(io::File& f, const Scene& s);
-// Reads a state from an open file whose schema has been checked.
-Scene read_state(const io::File& f, int threads = 0, double max_overlap = 0);
+// What a run may change in the state it continues from; the defaults change nothing.
+struct StateOverrides {
+  // > 0: replaces /run@max_overlap_fraction (the abort threshold only; it changes no
+  // trajectory that stays below both values).
+  double max_overlap = 0;
+  // Replaces /run@damping_mode: e.g. a bed relaxed with `stable` sheared with
+  // `stable-implicit-walls` (docs/contact-law.md).
+  std::optional<dem::DampingMode> damping_mode;
+  // Multiplies /run@dt (and /timescales dt, dt_factor), for time-step convergence studies.
+  double dt_scale = 1;
+  bool changes_forces() const { return damping_mode.has_value() || dt_scale != 1; }
+};
+
+// Reads a state from an open file whose schema has been checked. With overrides that change
+// the forces (damping mode, dt: the stable caps scale with 1/dt) the forces are evaluated
+// anew with the new law (history untouched) instead of taken from the file.
+Scene read_state(const io::File& f, int threads = 0, const StateOverrides& overrides = {});
 // Opens `path`, checks the schema (granseis.state), reads it. InputError on any problem.
 // threads: the DEM force-loop threads of the rebuilt System (0 = OpenMP default); results
-// do not depend on it. max_overlap > 0 replaces the stored /run@max_overlap_fraction (the
-// abort threshold only; it changes no trajectory that stays below both values).
-Scene load_state(const std::string& path, int threads = 0, double max_overlap = 0);
+// do not depend on it. The scene carries the overrides, so a state saved from it records them.
+Scene load_state(const std::string& path, int threads = 0, const StateOverrides& overrides = {});
 // Writes `path` atomically (schema, state, provenance).
 void save_state(const std::string& path, const Scene& s, const io::Provenance& prov);
 

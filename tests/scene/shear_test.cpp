@@ -8,11 +8,13 @@
 #include <filesystem>
 
 #include "../io/test_dir.hpp"
+#include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "fixtures.hpp"
 #include "io/hdf5.hpp"
 #include "io/schemas.hpp"
 #include "scene/shear.hpp"
+#include "scene/state_file.hpp"
 
 namespace gs::scene {
 namespace {
@@ -155,6 +157,55 @@ TEST_F(Shear, SeriesRowsAreTheSpringAndSlider) {
     EXPECT_NEAR(c[10][i] - c[10][0], o.speed * (c[0][i] - c[0][0]), 1e-12);      // X_drive
   }
   EXPECT_LT(std::fabs(c[1][0]), 1e-3);  // attached with F = 0, then relaxed at rest
+}
+
+// A run may change the state's time step and damping mode (gs-shear --dt-scale, --damping):
+// the run steps with them and the states it writes record them.
+TEST_F(Shear, OverriddenTimeStepAndDampingAreRunAndRecorded) {
+  StateOverrides ov;
+  ov.dt_scale = 0.5;
+  ov.damping_mode = dem::DampingMode::stable_implicit_walls;
+  Scene s = load_state(relaxed_state(kSmall), 1, ov);
+  const double dt = fixture_dt();
+  EXPECT_EQ(s.system.config().dt, 0.5 * dt);
+  EXPECT_EQ(s.system.config().law.damping_mode, dem::DampingMode::stable_implicit_walls);
+  const ShearOptions o = options("half");  // 3000 steps of the state's dt
+  const auto r = run_shear(s, o, prov);
+  ASSERT_EQ(r.status, ShearStatus::finished);
+  EXPECT_EQ(r.steps, 6000);
+  const auto c = read_series(o.out);
+  EXPECT_NEAR(c[0][1] - c[0][0], 7 * 0.5 * dt, 1e-12);
+  const Scene end = load_state(o.state_out);
+  EXPECT_EQ(end.system.config().dt, 0.5 * dt);
+  EXPECT_EQ(end.system.config().law.damping_mode, dem::DampingMode::stable_implicit_walls);
+  EXPECT_EQ(end.info.timescales.dt, 0.5 * load_state(relaxed_state(kSmall)).info.timescales.dt);
+}
+
+// An override that changes the law evaluates the forces anew instead of taking the file's:
+// a state whose stored force on grain 0 is wrong keeps it without overrides and gets the
+// law's back with one; on a bed at rest with the same law the fresh forces are the stored
+// ones, up to the history's last increment (v_t·dt at rest).
+TEST_F(Shear, ForcesAreEvaluatedAnewWhenTheLawIsOverridden) {
+  const Scene stored = load_state(relaxed_state(kSmall), 1);
+  Scene tampered = load_state(relaxed_state(kSmall), 1);
+  tampered.system.particles().fy[0] = 12345.0;
+  save_state(path("tampered.h5"), tampered, prov);
+  EXPECT_EQ(load_state(path("tampered.h5"), 1).system.particles().fy[0], 12345.0);
+  StateOverrides ov;
+  ov.damping_mode = stored.system.config().law.damping_mode;
+  const Scene fresh = load_state(path("tampered.h5"), 1, ov);
+  const auto& a = stored.system.particles();
+  const auto& b = fresh.system.particles();
+  double scale = 0;
+  for (double f : a.fy) scale = std::max(scale, std::fabs(f));
+  ASSERT_GT(scale, 0);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_NEAR(b.fx[i], a.fx[i], 1e-6 * scale) << i;
+    EXPECT_NEAR(b.fy[i], a.fy[i], 1e-6 * scale) << i;
+  }
+  StateOverrides bad;
+  bad.dt_scale = 0;
+  EXPECT_THROW(load_state(relaxed_state(kSmall), 1, bad), UsageError);
 }
 
 // The paper's transition from stick-slip to steady sliding, on a reduced bed (240 grains in a
