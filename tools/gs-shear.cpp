@@ -3,6 +3,7 @@
 
 #include "cli/tool.hpp"
 #include "core/error.hpp"
+#include "dem/implicit_walls.hpp"
 #include "scene/shear.hpp"
 #include "scene/state_file.hpp"
 
@@ -64,6 +65,11 @@ int main(int argc, char** argv) {
       auto scene = gs::scene::load_state(in, threads, overrides);
       tool.provenance().set_seed(scene.info.seed);
       res = gs::scene::run_shear(scene, o, tool.provenance(), progress);
+    }
+    if (res.implicit_unconverged > 0) {
+      tool.warn(std::to_string(res.implicit_unconverged) + " of " + std::to_string(res.steps) +
+                " steps' implicit wall pass did not converge in " + std::to_string(gs::dem::kMaxImplicitSweeps) +
+                " sweeps (stable-implicit-walls; docs/contact-law.md)");
     }
     if (res.status == gs::scene::ShearStatus::interrupted) {
       tool.note("interrupted: checkpoint " + o.checkpoint_path() + " written; continue with --resume");

@@ -56,13 +56,14 @@ void add_dashpot(const ImplicitWallContact& c, double dD, std::size_t i, RigidBo
 
 }  // namespace
 
-int apply_implicit_wall_dashpots(std::vector<ImplicitWallContact>& contacts, Particles& p,
-                                 std::vector<RigidBody>& bodies,
-                                 const std::vector<WallElement>& elements, WallList& W,
-                                 double dt) {
-  if (contacts.empty()) return 0;
+ImplicitSweeps apply_implicit_wall_dashpots(std::vector<ImplicitWallContact>& contacts, Particles& p,
+                                            std::vector<RigidBody>& bodies,
+                                            const std::vector<WallElement>& elements, WallList& W,
+                                            double dt) {
+  if (contacts.empty()) return {};
   int sweep = 0;
-  for (bool moved = true; moved && sweep < kMaxImplicitSweeps; ++sweep) {
+  bool moved = true;
+  for (; moved && sweep < kMaxImplicitSweeps; ++sweep) {
     moved = false;
     for (ImplicitWallContact& c : contacts) {
       const std::size_t e = static_cast<std::size_t>(c.entry);
@@ -101,7 +102,7 @@ int apply_implicit_wall_dashpots(std::vector<ImplicitWallContact>& contacts, Par
       W.history[e].yt = sol.hy;
     }
   }
-  return sweep;
+  return {sweep, !moved};
 }
 
 }  // namespace gs::dem

@@ -126,6 +126,9 @@ class System {
   std::int64_t step_count() const { return step_; }
   void set_time(double t, std::int64_t step) { time_ = t; step_ = step; }
   void set_dt(double dt);  // takes effect at the next step
+  // stable-implicit-walls: force evaluations of this System whose Gauss–Seidel pass hit
+  // kMaxImplicitSweeps unconverged (never seen: 2–4 sweeps); runs report it as a warning.
+  std::int64_t implicit_unconverged() const { return implicit_unconverged_; }
 
   // Contact history of every contact currently in touch (for checkpoints) and its restore
   // (applied at the next setup(); entries of pairs not within the neighbour cut-off are
@@ -179,6 +182,7 @@ class System {
   // record, then the records in entry order (reused between steps: no allocation).
   std::vector<std::uint8_t> implicit_flag_;
   std::vector<ImplicitWallContact> implicit_slot_, implicit_;
+  std::int64_t implicit_unconverged_ = 0;
   KickFactors kick_;  // per-particle (dt/2)/m and rotational factor, for cfg_.dt
   std::int64_t coef_builds_ = -1;  // neighbour build and dt the coefficients were made for
   double coef_dt_ = 0;

@@ -72,6 +72,7 @@ class Shear {
     const auto t_start = Clock::now();
     auto t_flush = t_start, t_ckpt = t_start, t_prog = t_start;
     const std::int64_t first = sys.step_count();
+    const std::int64_t unconverged_before = sys.implicit_unconverged();
     ShearResult res;
     while (sys.step_count() < plan_.end_step) {
       if (interrupt_requested()) {
@@ -107,6 +108,7 @@ class Shear {
       }
     }
     res.steps = sys.step_count() - first;
+    res.implicit_unconverged = sys.implicit_unconverged() - unconverged_before;
     res.wall_s = seconds(t_start, Clock::now());
     if (res.status == ShearStatus::finished) {
       if (progress) progress(report(first, t_start, Clock::now()));

@@ -72,6 +72,8 @@ struct ShearResult {
   std::int64_t rows = 0;          // series rows in the output
   double wall_s = 0;              // wall time of this call
   std::int64_t checkpoints = 0;   // written by this call
+  // stable-implicit-walls: force evaluations of this call whose implicit pass did not converge.
+  std::int64_t implicit_unconverged = 0;
 };
 
 // A fresh run from the relaxed `scene` (advanced in place). The final state goes to

@@ -249,5 +249,38 @@ TEST(ImplicitWalls, SameBitsAsStableWhereTheCapDoesNotBind) {
   EXPECT_EQ(run(DampingMode::stable_implicit_walls), run(DampingMode::stable));
 }
 
+// --- Convergence of the Gauss–Seidel pass -------------------------------------------------
+// A body pushed along on n disks couples their contacts through 1/M. With the body twice a
+// disk's mass the pass converges at every evaluation; with it 100 times lighter than a disk
+// its contacts (tiny normal forces, all at the Coulomb cap) make the sweeps cycle without
+// converging in kMaxImplicitSweeps (measured: all 21 evaluations). The paper's slider is ~50
+// disk masses over ~50 contacts: 2–4 sweeps. The System counts such evaluations rather than
+// passing them silently.
+std::int64_t unconverged_with_body_mass(double body_mass_over_disk, int disks) {
+  const PairMaterial mat = PairMaterial::paper_slider();
+  System sys = floor_system(DampingMode::stable_implicit_walls, 5e-5, mat);
+  const double m = sphere_mass(kR), M = body_mass_over_disk * m;
+  const double top = rest_overlap(mat, M * kG / disks);
+  const double yc = kR - rest_overlap(mat, (M / disks + m) * kG);
+  for (int k = 0; k < disks; ++k) sys.add_particle(5.0 + 2.2 * kR * k, yc, kR, kRho, 0);
+  RigidBody body;
+  body.x = 5.0 + 1.1 * kR * (disks - 1);
+  body.y = yc + kR - top;
+  body.mass = M;
+  body.inertia = 1;
+  body.lock_rotation = true;
+  body.ext_fx = 0.2 * M * kG;
+  const int bi = sys.add_body(body);
+  sys.walls().add_segment(-0.1, 0, 0.1, 0, 0, bi);
+  sys.setup();
+  sys.run(20);
+  return sys.implicit_unconverged();
+}
+
+TEST(ImplicitWalls, AnUnconvergedPassIsCounted) {
+  EXPECT_EQ(unconverged_with_body_mass(2.0, 2), 0);
+  EXPECT_GT(unconverged_with_body_mass(1e-2, 2), 0);
+}
+
 }  // namespace
 }  // namespace gs::dem
