@@ -210,9 +210,7 @@ void System::validate() const {
         throw UsageError(who + ": segment longer than half the periodic box (split it)");
     }
     if (w.kind == WallKind::arc) {
-      if (!(w.r >= rmax))
-        throw UsageError(who + ": concave arc radius " + std::to_string(w.r) +
-                         " m is smaller than the largest disk radius");
+      if (!(w.r > 0)) throw UsageError(who + ": arc radius must be > 0");
       if (!(w.theta_end > w.theta_begin && w.theta_end - w.theta_begin < 2 * M_PI))
         throw UsageError(who + ": arc needs theta_begin < theta_end < theta_begin + 2 pi");
     }

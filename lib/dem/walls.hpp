@@ -18,10 +18,13 @@
 //           adjacent element's interior: (x - p)·u_k <= 0 for its (up to two) directions u_k
 //           (unit vectors from p along the adjacent segments or arcs; zero = none), so a
 //           polyline corner is never counted twice.
-//   arc     concave circular arc, centre c, radius r (>= every disk radius that can enter):
-//           the disk is inside the circle, delta = R + |x - c| - r, n = -(x - c)/|x - c|; it
-//           acts only while the centre's direction from c lies within the arc's angular range
-//           [theta_begin, theta_end] (counter-clockwise, body frame) and |x - c| <= r.
+//   arc     concave circular arc, centre c, radius r: the disk is inside the circle,
+//           delta = R + |x - c| - r, n = -(x - c)/|x - c|; it acts only while the centre's
+//           direction from c lies within the arc's angular range [theta_begin, theta_end]
+//           (counter-clockwise, body frame) and |x - c| <= r. A disk with R > r (the paper's
+//           polydisperse grains, 3-7 mm, under r_i = 2.5 mm grooves) cannot reach the arc: its
+//           surface is flatter than the groove, so it rests on the groove's rim vertices, and
+//           its centre could enter the circle only by overlapping a rim by more than R - r.
 // Contact history of a wall contact is keyed by (particle index, wall element index).
 //
 // Rigid bodies integrate with velocity Verlet like the particles (integrator.hpp):

@@ -73,7 +73,7 @@ TEST(Setup, RejectsInconsistentSystems) {
     System sys(b, cfg);
     sys.set_pair_material(0, 0, sys.add_material(test::elastic_material()));
     sys.add_particle(0.5, 0.5, 2e-3, 2.5e4, 0);
-    sys.walls().add_arc(0.5, 0.2, 1e-3, 0, M_PI, 0);  // arc narrower than the disk
+    sys.walls().add_arc(0.5, 0.2, 0.0, 0, M_PI, 0);  // arc of zero radius
     EXPECT_THROW(sys.setup(), UsageError);
   }
   {

@@ -123,5 +123,45 @@ TEST(WallGeometry, GrooveOnAMovingBodyCarriesTheGrain) {
   EXPECT_LT(d, 3e-3 - R + 1e-4);
 }
 
+
+// A disk wider than the groove (R = 2 r, as the paper's 3-7 mm polydisperse grains under its
+// 2.5 mm grooves) rests on the two rim vertices and never touches the arc. Frictionless, so
+// at rest 2 F_n(delta) y/D = m g with D = sqrt(r^2 + y^2) the centre-rim distance, delta =
+// R - D and the wall Hertz force F_n = k_n sqrt(R) delta^(3/2); solved here by bisection.
+TEST(WallGeometry, ADiskWiderThanTheGrooveRestsOnItsRims) {
+  SystemConfig cfg;
+  cfg.dt = 1e-5;
+  cfg.gravity_y = -10;
+  Box box;
+  box.x0 = 0;
+  box.length = 0.05;
+  box.y_lo = -0.01;
+  box.y_hi = 0.05;
+  box.periodic_x = false;  // the 6 mm disk would make the lands too long for periodicity
+  System sys(box, cfg);
+  PairMaterial mat = test::elastic_material();
+  mat.eta_n0 = 5e5;  // normal damping only: it comes to rest, and F_n is elastic there
+  const int m = sys.add_material(mat);
+  sys.set_pair_material(0, 0, m);
+  add_pitted_floor(sys.walls(), m);  // full pit r = 3 mm at x = 0.02: elements 1 (arc), 2, 3
+  const double r = 3e-3, R = 2 * r;
+  sys.add_particle(0.02, 5.3e-3, R, kRho, 0);  // just above its contact height sqrt(R^2 - r^2)
+  sys.setup();
+  sys.run(50000);  // 0.5 s: the damped bounce has died out
+  const auto& p = sys.particles();
+  const double weight = p.mass[0] * 10;
+  auto excess = [&](double y) {
+    const double D = std::hypot(r, y), delta = R - D;
+    return 2 * mat.k_n * std::sqrt(R) * std::pow(delta, 1.5) * y / D - weight;
+  };
+  double lo = 1e-4, hi = std::sqrt(R * R - r * r);  // excess > 0 at lo, < 0 at hi
+  for (int k = 0; k < 200; ++k) (excess(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
+  EXPECT_NEAR(p.y[0], 0.5 * (lo + hi), 1e-9);
+  EXPECT_NEAR(p.x[0], 0.02, 1e-12);
+  EXPECT_EQ(sys.wall_reaction(1).fy, 0.0);  // the arc
+  EXPECT_NEAR(sys.wall_reaction(2).fy, -0.5 * weight, 1e-6 * weight);  // each rim
+  EXPECT_NEAR(sys.wall_reaction(3).fy, -0.5 * weight, 1e-6 * weight);
+}
+
 }  // namespace
 }  // namespace gs::dem
