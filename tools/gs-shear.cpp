@@ -32,6 +32,9 @@ int main(int argc, char** argv) {
   app.add_option("--checkpoint", o.checkpoint, "checkpoint file (default <out>.checkpoint.h5)");
   app.add_option("--progress-every", o.progress_every_s, "wall seconds between progress lines")->check(gs::cli::finite_range(0, 1e9))->capture_default_str();
   app.add_flag("--resume", o.resume, "continue from the checkpoint and <out>.partial");
+  double fraction = 1;
+  app.add_option("--fraction", fraction, "pull only this fraction of --distance or --duration (trial runs; make paper-smoke)")
+      ->check(gs::cli::finite_range(1e-9, 1))->capture_default_str();
   gs::scene::StateOverrides overrides;
   app.add_option("--max-overlap", overrides.max_overlap, "abort if an overlap exceeds this x min radius (default: the state's)")
       ->check(gs::cli::finite_range(0, 1));
@@ -44,6 +47,8 @@ int main(int argc, char** argv) {
                      ->check(gs::cli::finite_range(1e-6, 1e3));
   return tool.run(argc, argv, [&] {
     o.out = out;
+    o.distance *= fraction;
+    o.duration *= fraction;
     auto progress = [&](const gs::scene::ShearProgress& p) {
       const long eta = static_cast<long>(p.eta_s);
       char line[160];

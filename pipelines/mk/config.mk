@@ -36,6 +36,13 @@ NUMBERS := $(shell seq 1 10000)
 replicas = $(wordlist 1,$(or $($1.R),1),$(NUMBERS))
 # The study whose simulations study $1 analyses (itself unless it shares another's).
 simof = $(or $($1.sim),$1)
+# The value of KEY in study $1's STAGE config ($(call cfgvalue,STUDY,STAGE,KEY)): the study's own
+# file wins over its base's; empty when neither sets it.
+cfgvalue = $(shell cat $(if $($1.base),$(call basecfg,$1,$2) $(call owncfg,$1,$2),$(call cfgdeps,$1,$2)) /dev/null | awk -F= '/^[ \t]*$3[ \t]*=/ { v = $$2 } END { sub(/#.*/, "", v); gsub(/[ \t]/, "", v); print v }')
 # The events threshold Udot_c [W] a study's gs-events uses (for drawing it), default 1e-6.
-threshold_of = $(if $(__udot_$1),,$(eval __udot_$1 := $(call threshold_read,$1)))$(__udot_$1)
-threshold_read = $(or $(shell cat $(if $($1.base),$(call basecfg,$1,events) $(call owncfg,$1,events),$(call cfgdeps,$1,events)) /dev/null | awk -F= '/^[ \t]*threshold[ \t]*=/ { v = $$2 } END { sub(/#.*/, "", v); gsub(/[ \t]/, "", v); print v }'),1e-6)
+threshold_of = $(if $(__udot_$1),,$(eval __udot_$1 := $(or $(call cfgvalue,$1,events,threshold),1e-6)))$(__udot_$1)
+# SHEAR_FRACTION (make paper-smoke): every gs-shear pulls this fraction of its configured
+# distance (gs-shear --fraction). Not a file dependency: use it with a RUNS of its own
+# (paper-smoke does).
+SHEAR_FRACTION ?=
+shear_fraction_args = $(if $(SHEAR_FRACTION),--fraction $(SHEAR_FRACTION))

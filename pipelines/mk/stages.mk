@@ -16,10 +16,10 @@ $(RUNS)/$1/r$2/relaxed.h5: $(RUNS)/$1/r$2/packed.h5 $(call cfgdeps,$1,relax) $(B
 	$$(LAUNCH) $(BIN)/gs-relax $(call cfgargs,$1,relax) --threads $$(THREADS) -i $$< -o $$@ $$(Q)
 $(RUNS)/$1/r$2/series.h5 $(RUNS)/$1/r$2/final.h5 &: $(RUNS)/$1/r$2/relaxed.h5 $(call cfgdeps,$1,shear) $(BIN)/gs-shear
 	if [ -e $(RUNS)/$1/r$2/series.h5.checkpoint.h5 ] && [ -e $(RUNS)/$1/r$2/series.h5.partial ]; then \
-	  $$(LAUNCH) $(BIN)/gs-shear $(call cfgargs,$1,shear) --threads $$(THREADS) --resume \
+	  $$(LAUNCH) $(BIN)/gs-shear $(call cfgargs,$1,shear) $$(call shear_fraction_args,$1) --threads $$(THREADS) --resume \
 	    -o $(RUNS)/$1/r$2/series.h5 --state-out $(RUNS)/$1/r$2/final.h5 $$(Q); \
 	else \
-	  $$(LAUNCH) $(BIN)/gs-shear $(call cfgargs,$1,shear) --threads $$(THREADS) -i $$< \
+	  $$(LAUNCH) $(BIN)/gs-shear $(call cfgargs,$1,shear) $$(call shear_fraction_args,$1) --threads $$(THREADS) -i $$< \
 	    -o $(RUNS)/$1/r$2/series.h5 --state-out $(RUNS)/$1/r$2/final.h5 $$(Q); \
 	fi
 $(RUNS)/$1/r$2/spectrum.h5 $(RUNS)/$1/r$2/spectrum.txt &: $(RUNS)/$1/r$2/series.h5 $(call cfgdeps,$1,spectrum) $(BIN)/gs-spectrum

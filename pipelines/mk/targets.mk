@@ -31,6 +31,23 @@ paper: $(PAPER_FIGS:%=$(RUNS)/paper/figures/%.png) $(foreach s,$(PAPER_STUDIES),
 	@for s in $(PAPER_STUDIES); do cat $(RUNS)/$$s/exponents.txt; echo; done
 	@echo "paper: figures in $(RUNS)/paper/figures/"
 
+# make paper-smoke: before days of make paper, every DEM study of it at full size (N = 7770,
+# the study's own configs) as one replica pulled SMOKE_FRACTION of its distance (10 s of the
+# base's 500 s), to the figures that need no catalog (setup, series, spectrum; transition,
+# spectra) in $(RUNS)/smoke. It runs every pack, relax and shear of make paper at its real
+# size (about 1.5 h with -j2; relax dominates), so a study that cannot pack, relax or shear
+# fails here, not after a day. Too short for a catalog: the statistics and their figures are
+# what make test-pipeline checks at ci size.
+SMOKE_FRACTION ?= 0.02
+PAPER_DEM_STUDIES = $(foreach s,$(PAPER_STUDIES),$(if $($s.sim),,$s))
+SMOKE_FILES = $(foreach s,$(PAPER_DEM_STUDIES),$(foreach f,$(SIM_FIGS:events=),$(RUNS)/$s/figures/$f.png) $(RUNS)/$s/r1/sheared.txt) \
+  $(RUNS)/paper/figures/transition.png $(RUNS)/paper/figures/spectra.png
+.PHONY: paper-smoke paper-smoke-files
+paper-smoke:
+	$(MAKE) --no-print-directory RUNS=$(RUNS)/smoke PAPER_R=1 SHEAR_FRACTION=$(SMOKE_FRACTION) paper-smoke-files
+	@echo "paper-smoke: every study of make paper packed, relaxed and sheared at full size: $(RUNS)/smoke/"
+paper-smoke-files: $(SMOKE_FILES)
+
 # Remove the outputs of the pipelines (never the configs).
 runs-clean:
 	rm -rf $(RUNS)

@@ -49,6 +49,19 @@ TEST_F(SceneCli, PackRelaxShearEndToEnd) {
   EXPECT_FALSE(fs::exists(path("s.h5.checkpoint.h5")));
 }
 
+// --fraction scales the configured pull: a quarter of 8 mm is the same run as 2 mm, bit for bit.
+TEST_F(SceneCli, ShearFractionPullsThatPartOfTheDistance) {
+  pack_and_relax();
+  const std::string common = " --speed 1e-2 --threads 1 --progress-every 0 -q";
+  auto r = run_tool("gs-shear", "-i " + path("relax.h5") + " -o " + path("a.h5") + " --state-out " + path("a.state.h5") +
+                                    common + " --distance 8e-3 --fraction 0.25", path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_tool("gs-shear", "-i " + path("relax.h5") + " -o " + path("b.h5") + " --state-out " + path("b.state.h5") +
+                               common + " --distance 2e-3", path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(series(path("a.h5")), series(path("b.h5")));
+}
+
 // SIGINT and SIGTERM (a cluster's pre-emption) arrive at a seeded series row, delivered by the
 // process itself (GRANSEIS_FAULT, lib/core/fault.hpp) so the test never races a timer.
 class PreemptCli : public SceneCli, public ::testing::WithParamInterface<const char*> {};
@@ -178,6 +191,7 @@ const BadRun kBadRuns[] = {
     {"shear_unknown_damping", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1 --damping soft", 1, "--damping"},
     {"shear_zero_dt_scale", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1 --dt-scale 0", 1, "--dt-scale"},
     {"shear_resume_with_damping", "gs-shear", "--resume -o {d}/out.h5 --state-out {d}/st.h5 --duration 1 --damping stable", 1, "cannot be combined with --resume"},
+    {"shear_fraction_above_one", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1 --fraction 2", 1, "--fraction"},
     {"shear_no_state_out", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --duration 1", 1, "--state-out"},
     {"shear_no_input", "gs-shear", "-o {d}/out.h5 --state-out {d}/st.h5 --duration 1", 1, "--in is required"},
     {"shear_resume_nothing", "gs-shear", "--resume -o {d}/out.h5 --state-out {d}/st.h5 --duration 1", 2, "out.h5.checkpoint.h5: no such file"},
