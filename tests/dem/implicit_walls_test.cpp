@@ -148,24 +148,32 @@ struct Sandwich {
   double body_vx, slip_floor, slip_body;
 };
 
-Sandwich sandwich(DampingMode mode, double dt, double t_end) {
-  const PairMaterial mat = PairMaterial::paper_slider();
-  System sys = floor_system(mode, dt, mat);
-  const int sli = 0;
-  const double m = sphere_mass(kR), M = 2 * m;
-  // Overlaps at rest: the body's weight on top, body + disk below.
-  const double top = rest_overlap(mat, M * kG);
-  const double yc = kR - rest_overlap(mat, (M + m) * kG);
-  sys.add_particle(5.0, yc, kR, kRho, 0);
+// A body of mass M (rotation locked, its flat base of material `mat`) resting on `disks`
+// disks in a row on the floor, at the Hertz overlaps of rest, pushed along +x by 0.2 M g.
+// Returns the body's index; the caller sets up.
+int add_body_on_disks(System& sys, const PairMaterial& mat, int material, int disks, double M) {
+  const double m = sphere_mass(kR);
+  // Overlaps at rest: the body's weight shared on top, body share + disk below.
+  const double top = rest_overlap(mat, M * kG / disks);
+  const double yc = kR - rest_overlap(mat, (M / disks + m) * kG);
+  for (int k = 0; k < disks; ++k) sys.add_particle(5.0 + 2.2 * kR * k, yc, kR, kRho, 0);
   RigidBody body;
-  body.x = 5.0;
+  body.x = 5.0 + 1.1 * kR * (disks - 1);
   body.y = yc + kR - top;
   body.mass = M;
   body.inertia = 1;
   body.lock_rotation = true;
   body.ext_fx = 0.2 * M * kG;
   const int bi = sys.add_body(body);
-  sys.walls().add_segment(-0.05, 0, 0.05, 0, sli, bi);
+  sys.walls().add_segment(-0.1, 0, 0.1, 0, material, bi);
+  return bi;
+}
+
+Sandwich sandwich(DampingMode mode, double dt, double t_end) {
+  const PairMaterial mat = PairMaterial::paper_slider();
+  System sys = floor_system(mode, dt, mat);
+  const int sli = 0;
+  const int bi = add_body_on_disks(sys, mat, sli, 1, 2 * sphere_mass(kR));
   sys.setup();
   sys.run(static_cast<std::int64_t>(std::llround(t_end / dt)));
   const Particles& p = sys.particles();
@@ -259,19 +267,7 @@ TEST(ImplicitWalls, SameBitsAsStableWhereTheCapDoesNotBind) {
 std::int64_t unconverged_with_body_mass(double body_mass_over_disk, int disks) {
   const PairMaterial mat = PairMaterial::paper_slider();
   System sys = floor_system(DampingMode::stable_implicit_walls, 5e-5, mat);
-  const double m = sphere_mass(kR), M = body_mass_over_disk * m;
-  const double top = rest_overlap(mat, M * kG / disks);
-  const double yc = kR - rest_overlap(mat, (M / disks + m) * kG);
-  for (int k = 0; k < disks; ++k) sys.add_particle(5.0 + 2.2 * kR * k, yc, kR, kRho, 0);
-  RigidBody body;
-  body.x = 5.0 + 1.1 * kR * (disks - 1);
-  body.y = yc + kR - top;
-  body.mass = M;
-  body.inertia = 1;
-  body.lock_rotation = true;
-  body.ext_fx = 0.2 * M * kG;
-  const int bi = sys.add_body(body);
-  sys.walls().add_segment(-0.1, 0, 0.1, 0, 0, bi);
+  add_body_on_disks(sys, mat, 0, disks, body_mass_over_disk * sphere_mass(kR));
   sys.setup();
   sys.run(20);
   return sys.implicit_unconverged();
