@@ -41,6 +41,7 @@ for q in beta gamma alpha alpha_shuffled productivity_vs_shuffled_chi2_p; do
   [[ "$v" =~ ^-?[0-9] ]] || bad "summary.txt: $q is '${v:-missing}', not a number"
 done
 grep -q 'beta' "$dir/exponents.txt" || bad "exponents.txt has no beta"
+schema "$dir/exponents.h5" granseis.exponents
 for f in series spectrum setup; do
   [ "$(rows "$dir/r1/$f.txt")" -gt 0 ] || bad "$dir/r1/$f.txt has no rows"
 done

@@ -78,8 +78,7 @@ int main(int argc, char** argv) {
     const std::string summary = gs::seismic::stats_summary(report);
     if (!tables.empty()) {
       for (const auto& [name, blocks] : gs::seismic::stats_tables(report)) gs::io::write_tables(tables + "/" + name + ".txt", blocks);
-      std::ofstream(tables + "/summary.txt.partial") << summary;
-      gs::io::durable_rename(tables + "/summary.txt.partial", tables + "/summary.txt");
+      gs::io::write_text(tables + "/summary.txt", summary);
     }
     if (!tool.quiet()) std::cerr << summary;
   });

@@ -14,6 +14,7 @@ inline const Schema kCatalogSchema{"granseis.catalog", 1};  // gs-events, gs-syn
 inline const Schema kShufflesSchema{"granseis.shuffles", 1};  // gs-shuffle
 inline const Schema kStatsSchema{"granseis.stats", 1};      // gs-stats
 inline const Schema kSpectrumSchema{"granseis.spectrum", 1};  // gs-spectrum
+inline const Schema kExponentsSchema{"granseis.exponents", 1};  // gs-exponents
 
 // Columns of /series in a granseis.series file, in this order, with their units.
 struct SeriesColumn {

@@ -9,12 +9,34 @@
 
 namespace gs::io {
 
-void write_tables(const std::string& path, const std::vector<TableBlock>& blocks) {
+namespace {
+
+// Writes <path>.partial with `body`, then renames it over path; IoError naming the file.
+template <class Body>
+void write_text_file(const std::string& path, Body body) {
   make_parent_dirs(path);
   const std::string partial = partial_path(path);
   {
     std::ofstream out(partial);
-    if (!out) throw IoError(partial + ": cannot create table file");
+    if (!out) throw IoError(partial + ": cannot create text file");
+    body(out);
+    out.flush();
+    if (!out) {
+      std::remove(partial.c_str());
+      throw IoError(partial + ": write failed (disk full?)");
+    }
+  }
+  durable_rename(partial, path);
+}
+
+}  // namespace
+
+void write_text(const std::string& path, const std::string& text) {
+  write_text_file(path, [&](std::ofstream& out) { out << text; });
+}
+
+void write_tables(const std::string& path, const std::vector<TableBlock>& blocks) {
+  write_text_file(path, [&](std::ofstream& out) {
     bool first = true;
     for (const auto& b : blocks) {
       if (!first) out << "\n\n";
@@ -37,13 +59,7 @@ void write_tables(const std::string& path, const std::vector<TableBlock>& blocks
         out << "\n";
       }
     }
-    out.flush();
-    if (!out) {
-      std::remove(partial.c_str());
-      throw IoError(partial + ": write failed (disk full?)");
-    }
-  }
-  durable_rename(partial, path);
+  });
 }
 
 }  // namespace gs::io

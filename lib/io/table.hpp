@@ -24,5 +24,7 @@ struct TableBlock {
 };
 
 void write_tables(const std::string& path, const std::vector<TableBlock>& blocks);
+// Any text, written to <path>.partial and renamed when complete (parents created).
+void write_text(const std::string& path, const std::string& text);
 
 }  // namespace gs::io

@@ -516,6 +516,14 @@ void write_aftershocks(io::File& f, const std::string& g, const AftershockReport
 }  // namespace
 
 void write_stats(io::File& f, const StatsReport& r) {
+  for (const auto& row : summary_rows(r)) {
+    const std::string g = "/summary/" + row.name;
+    f.create_group(g);
+    f.set_attr(g, "value", row.value, "1");
+    f.set_attr(g, "error", row.error, "1");
+    f.set_attr(g, "range_lo", row.range_lo, row.range_unit.empty() ? "1" : row.range_unit);
+    f.set_attr(g, "range_hi", row.range_hi, row.range_unit.empty() ? "1" : row.range_unit);
+  }
   f.create_group("/catalog");
   f.set_attr("/catalog", "events", static_cast<std::int64_t>(r.events), "1");
   f.set_attr("/catalog", "replicas", static_cast<std::int64_t>(r.replicas), "1");
@@ -735,26 +743,25 @@ std::vector<std::pair<std::string, std::vector<io::TableBlock>>> stats_tables(co
   return out;
 }
 
-std::string stats_summary(const StatsReport& r) {
-  std::ostringstream s;
-  s << "# name value error range_lo range_hi   (ranges: the x-span of the points fitted; nan: none)\n";
-  auto line = [&](const std::string& name, double v, double e, double lo, double hi) {
-    s << name << " " << format_number(v) << " " << format_number(e) << " " << format_number(lo) << " "
-      << format_number(hi) << "\n";
-  };
+std::vector<SummaryRow> summary_rows(const StatsReport& r) {
+  std::vector<SummaryRow> rows;
   const double nan = kNaN;
+  // range_unit: what the fitted points' x is (S in J, t in s, tau/mean dimensionless).
+  auto line = [&](const std::string& name, double v, double e, double lo, double hi, const char* range_unit = "") {
+    rows.push_back({name, v, e, lo, hi, range_unit});
+  };
   line("events", static_cast<double>(r.events), nan, nan, nan);
-  line("beta", r.sizes.fit.beta.value, r.sizes.fit.beta.error, r.sizes.fit.x_min, nan);
+  line("beta", r.sizes.fit.beta.value, r.sizes.fit.beta.error, r.sizes.fit.x_min, nan, "J");
   line("b_value", r.sizes.gutenberg_richter.b.value, r.sizes.gutenberg_richter.b.error, nan, nan);
   if (r.duration) {
-    line("gamma", r.duration->gamma.value, r.duration->gamma.error, r.duration->fit.used_lo, r.duration->fit.used_hi);
+    line("gamma", r.duration->gamma.value, r.duration->gamma.error, r.duration->fit.used_lo, r.duration->fit.used_hi, "J");
   }
   for (std::size_t k = 0; k < r.interevent.size(); ++k) {
     const auto& ie = r.interevent[k];
     const std::string sc = "_sc" + format_number(ie.s_c);
-    line("tau_exponent" + sc, ie.tau.exponent.value, ie.tau.exponent.error, ie.tau.fit.used_lo, ie.tau.fit.used_hi);
+    line("tau_exponent" + sc, ie.tau.exponent.value, ie.tau.exponent.error, ie.tau.fit.used_lo, ie.tau.fit.used_hi, "1");
     line("tau_w_exponent" + sc, ie.tau_w.exponent.value, ie.tau_w.exponent.error, ie.tau_w.fit.used_lo,
-         ie.tau_w.fit.used_hi);
+         ie.tau_w.fit.used_hi, "1");
   }
   if (r.ratio) {
     line("ratio_R_ks_uniform_p", r.ratio->r.ks_uniform.p, nan, nan, nan);
@@ -780,30 +787,45 @@ std::string stats_summary(const StatsReport& r) {
       line("omori_vs_shuffled_chi2_p_class" + std::to_string(k), r.omori_significance->shuffled[k].p, nan, nan, nan);
     }
   }
-  for (const auto& [name, why] : r.skipped) s << "# skipped " << name << ": " << why << "\n";
-  if (!r.aftershocks) return s.str();
+  if (!r.aftershocks) return rows;
   const auto& a = *r.aftershocks;
   line("alpha", a.productivity.alpha.value, a.productivity.alpha.error, a.productivity.fit.used_lo,
-       a.productivity.fit.used_hi);
+       a.productivity.fit.used_hi, "J");
   line("alpha_independent_beta_minus_1", a.productivity.alpha_independent.value, a.productivity.alpha_independent.error,
        nan, nan);
   for (std::size_t k = 0; k < a.omori.classes.size(); ++k) {
     const auto& c = a.omori.classes[k];
-    line("omori_p_class" + std::to_string(k), c.p.value, c.p.error, c.fit.used_lo, c.fit.used_hi);
+    line("omori_p_class" + std::to_string(k), c.p.value, c.p.error, c.fit.used_lo, c.fit.used_hi, "s");
   }
   line("bath_predicted_e_pow_1_over_beta_minus_1", a.bath.predicted_asymptotic.value, a.bath.predicted_asymptotic.error,
        nan, nan);
   if (r.aftershocks_shuffled) {
     const auto& sh = *r.aftershocks_shuffled;
     line("alpha_shuffled", sh.productivity.alpha.value, sh.productivity.alpha.error, sh.productivity.fit.used_lo,
-         sh.productivity.fit.used_hi);
+         sh.productivity.fit.used_hi, "J");
     line("alpha_z_actual_vs_shuffled", z_score(a.productivity.alpha, sh.productivity.alpha), nan, nan, nan);
     for (std::size_t k = 0; k < sh.omori.classes.size() && k < a.omori.classes.size(); ++k) {
       const auto& c = sh.omori.classes[k];
-      line("omori_p_shuffled_class" + std::to_string(k), c.p.value, c.p.error, c.fit.used_lo, c.fit.used_hi);
+      line("omori_p_shuffled_class" + std::to_string(k), c.p.value, c.p.error, c.fit.used_lo, c.fit.used_hi, "s");
       line("omori_p_z_class" + std::to_string(k), z_score(a.omori.classes[k].p, c.p), nan, nan, nan);
     }
   }
+  return rows;
+}
+
+std::string stats_summary(const StatsReport& r) {
+  std::ostringstream s;
+  s << "# name value error range_lo range_hi   (ranges: the x-span of the points fitted; nan: none)\n";
+  const auto rows = summary_rows(r);
+  auto print = [&](const SummaryRow& row) {
+    s << row.name << " " << format_number(row.value) << " " << format_number(row.error) << " "
+      << format_number(row.range_lo) << " " << format_number(row.range_hi) << "\n";
+  };
+  // The skipped statistics are listed before the aftershock rows (where they always were).
+  std::size_t k = 0;
+  for (; k < rows.size() && rows[k].name != "alpha"; ++k) print(rows[k]);
+  for (const auto& [name, why] : r.skipped) s << "# skipped " << name << ": " << why << "\n";
+  for (; k < rows.size(); ++k) print(rows[k]);
   return s.str();
 }
 

@@ -93,7 +93,19 @@ void write_stats(io::File& file, const StatsReport& report);
 // One text table file per statistic: name -> blocks (gnuplot `index` per block).
 std::vector<std::pair<std::string, std::vector<io::TableBlock>>> stats_tables(const StatsReport& report);
 
-// "name value error lo hi" lines of every fitted number, for people and for figure scripts.
+// Every fitted number of a report, by name (beta, gamma, tau_exponent_sc<S_c>, c0, alpha,
+// omori_p_class<k>, ...): value, its error and the x-span of the points fitted (range_unit:
+// J for sizes, s for Omori times, 1 for tau/mean; empty when there is no range). write_stats
+// stores them as /summary/<name>.
+struct SummaryRow {
+  std::string name;
+  double value, error, range_lo, range_hi;
+  std::string range_unit;
+};
+std::vector<SummaryRow> summary_rows(const StatsReport& report);
+
+// "name value error lo hi" lines of summary_rows (and the skipped statistics), for people and
+// for figure scripts.
 std::string stats_summary(const StatsReport& report);
 
 }  // namespace gs::seismic

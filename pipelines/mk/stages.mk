@@ -34,6 +34,10 @@ $(RUNS)/$1/r$2/sheared.txt $(RUNS)/$1/r$2/sheared.xyz $(RUNS)/$1/r$2/sheared.dum
 	$$(ANALYSE) $(BIN)/gs-export state -i $$< -o $(RUNS)/$1/r$2/sheared.txt --xyz $(RUNS)/$1/r$2/sheared.xyz --lammps $(RUNS)/$1/r$2/sheared.dump $$(Q)
 endef
 
+# The spectrum whose delta a study's exponents report (its simulations' first replica; none
+# for a synthetic study).
+spectrum_of = $(if $(filter synthetic,$($1.kind)),,$(RUNS)/$(call simof,$1)/r1/spectrum.h5)
+
 # The series a study's catalog pools: one per replica of the study it takes its simulations
 # from, in replica order (gs-events numbers replicas by input order).
 series_of = $(foreach r,$(call replicas,$(call simof,$1)),$(RUNS)/$(call simof,$1)/r$r/series.h5)
@@ -60,9 +64,10 @@ $(RUNS)/$1/tables/events.txt: $(RUNS)/$1/catalog.h5 $(BIN)/gs-export
 	$$(ANALYSE) $(BIN)/gs-export catalog -i $$< -o $$@ --s-c $(call sc,$1) $$(Q)
 $(RUNS)/$1/tables/events_shuffled.txt: $(RUNS)/$1/shuffles.h5 $(BIN)/gs-export
 	$$(ANALYSE) $(BIN)/gs-export catalog -i $$< -o $$@ --s-c $(call sc,$1) --member 0 $$(Q)
-# The fitted exponents beside the paper's (pipelines/exponents.sh only formats).
-$(RUNS)/$1/exponents.txt: $(RUNS)/$1/tables/summary.txt $(if $(filter synthetic,$($1.kind)),,$(RUNS)/$(call simof,$1)/r1/spectrum.txt) pipelines/exponents.sh
-	pipelines/exponents.sh $1 $$(filter %.txt,$$^) > $$@
+# The fitted exponents beside the paper's (gs-exponents only gathers: text and HDF5).
+$(RUNS)/$1/exponents.txt $(RUNS)/$1/exponents.h5 &: $(RUNS)/$1/stats.h5 $(call spectrum_of,$1) $(BIN)/gs-exponents
+	$$(ANALYSE) $(BIN)/gs-exponents -i $(RUNS)/$1/stats.h5 --study $1 $(if $(call spectrum_of,$1),--spectrum $(call spectrum_of,$1)) \
+	  -o $(RUNS)/$1/exponents.h5 --table $(RUNS)/$1/exponents.txt $$(Q)
 .PHONY: study-$1
 study-$1: $(RUNS)/$1/exponents.txt $(RUNS)/$1/tables/events.txt $(RUNS)/$1/tables/events_shuffled.txt
 endef

@@ -90,6 +90,10 @@ PAPER_STUDIES := paper paper-fast paper-mu-1-1 paper-mu-01-01 paper-mu-slider-05
   paper-damp-half paper-damp-double paper-mono paper-poly-35-55 paper-poly-30-70 \
   paper-groove-06 paper-groove-04 paper-groove-02 paper-udot-1e-7 paper-udot-1e-5 \
   paper-sc-1e-5 paper-sc-1e-4
+# The studies with statistics: the fast case slides steadily (Udot far above any Udot_c, so its
+# catalog is empty) and the paper draws only its series and spectrum (figs. Transition,
+# powerSpectra b).
+PAPER_STAT_STUDIES := $(filter-out paper-fast,$(PAPER_STUDIES))
 # Not in the paper, so not in make paper: the base case on a rough floor (a row of frozen
 # grains, configs/paper-rough-floor; docs/scene.md "Floor"). make runs/paper-rough-floor/exponents.txt
 $(eval $(call OVERLAY,paper-rough-floor,base on a rough floor))

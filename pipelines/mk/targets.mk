@@ -26,10 +26,15 @@ synthetic-figures: $(call study_figs,synthetic) $(call study_figs,synthetic-etas
   $(SYNTH_MULTI:%=$(RUNS)/synthetic/figures/%.png) $(RUNS)/synthetic/exponents.txt $(RUNS)/synthetic-etas/exponents.txt
 	@cat $(RUNS)/synthetic/exponents.txt $(RUNS)/synthetic-etas/exponents.txt
 
-# make paper: every figure of the paper at full size (see README for the expected cost).
-paper: $(PAPER_FIGS:%=$(RUNS)/paper/figures/%.png) $(foreach s,$(PAPER_STUDIES),$(RUNS)/$s/exponents.txt)
-	@for s in $(PAPER_STUDIES); do cat $(RUNS)/$$s/exponents.txt; echo; done
-	@echo "paper: figures in $(RUNS)/paper/figures/"
+# make paper: every figure of the paper at full size (see README for the expected cost), and
+# every study's exponents beside the paper's in one table (text and HDF5).
+$(RUNS)/paper/exponents-all.txt $(RUNS)/paper/exponents-all.h5 &: $(foreach s,$(PAPER_STAT_STUDIES),$(RUNS)/$s/stats.h5 $(call spectrum_of,$s)) $(BIN)/gs-exponents
+	@mkdir -p $(RUNS)/paper
+	$(ANALYSE) $(BIN)/gs-exponents -i $(foreach s,$(PAPER_STAT_STUDIES),$(RUNS)/$s/stats.h5) --study $(PAPER_STAT_STUDIES) \
+	  --spectrum $(foreach s,$(PAPER_STAT_STUDIES),$(call spectrum_of,$s)) -o $(RUNS)/paper/exponents-all.h5 --table $(RUNS)/paper/exponents-all.txt $(Q)
+paper: $(PAPER_FIGS:%=$(RUNS)/paper/figures/%.png) $(foreach s,$(PAPER_STAT_STUDIES),$(RUNS)/$s/exponents.txt) $(RUNS)/paper/exponents-all.txt
+	@cat $(RUNS)/paper/exponents-all.txt
+	@echo "paper: figures in $(RUNS)/paper/figures/; every study's exponents in $(RUNS)/paper/exponents-all.{txt,h5}"
 
 # make paper-smoke: before days of make paper, every DEM study of it at full size (N = 7770,
 # the study's own configs) as one replica pulled SMOKE_FRACTION of its distance (10 s of the

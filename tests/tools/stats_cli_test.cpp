@@ -56,6 +56,37 @@ TEST_F(StatsCli, ShuffleTestSeesNothingInIndependentEvents) {
   EXPECT_NE(text.find("\nalpha "), std::string::npos);
 }
 
+// gs-exponents gathers what gs-stats fitted: beta of a synthetic catalog drawn with the
+// paper's beta = 1.5 is the one gs-stats stored, beside the paper's value, for every study.
+TEST_F(StatsCli, ExponentsGatherTheFittedValuesBesideThePapers) {
+  ASSERT_EQ(run_tool("gs-synth", "-q --seed 5 --beta 1.5 --events 3000 -o " + path("c.h5"), path("")).exit_code, 0);
+  ASSERT_EQ(run_tool("gs-shuffle", "-q -k 5 --seed 6 -i " + path("c.h5") + " -o " + path("s.h5"), path("")).exit_code, 0);
+  ASSERT_EQ(run_tool("gs-stats", "-q --bootstrap 10 -i " + path("c.h5") + " --shuffles " + path("s.h5") + " -o " +
+                                     path("st.h5"), path("")).exit_code, 0);
+  const auto r = run_tool("gs-exponents", "-q -i " + path("st.h5") + " " + path("st.h5") + " --study a b --spectrum - - -o " +
+                                              path("e.h5") + " --table " + path("e.txt"), path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto st = gs::io::File::open(path("st.h5"), gs::io::Mode::read);
+  const double beta = st.attr_double("/sizes", "beta");
+  EXPECT_NEAR(beta, 1.5, 0.1);  // the generator's exponent, recovered
+  const auto e = gs::io::File::open(path("e.h5"), gs::io::Mode::read);
+  EXPECT_EQ(e.read_string("/studies"), "a\nb\n");
+  EXPECT_EQ(e.read_doubles("/exponents/beta/value"), (std::vector<double>{beta, beta}));
+  EXPECT_EQ(e.attr_double("/exponents/beta", "paper"), 1.5);
+  EXPECT_EQ(e.read_doubles("/events"), (std::vector<double>{3000, 3000}));
+  std::ifstream table(path("e.txt"));
+  std::string text((std::istreambuf_iterator<char>(table)), {});
+  EXPECT_NE(text.find("# a: fitted exponents"), std::string::npos) << text;
+  EXPECT_NE(text.find("# b: fitted exponents"), std::string::npos) << text;
+  // Inputs and names must pair up; a stats file without /summary is refused, naming it.
+  const auto bad = run_tool("gs-exponents", "-q -i " + path("st.h5") + " --study a b -o " + path("x.h5"), path(""));
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("--study"), std::string::npos) << bad.err;
+  const auto wrong = run_tool("gs-exponents", "-q -i " + path("c.h5") + " -o " + path("x.h5"), path(""));
+  EXPECT_EQ(wrong.exit_code, 2);
+  EXPECT_NE(wrong.err.find("expected granseis.stats"), std::string::npos) << wrong.err;
+}
+
 TEST_F(StatsCli, ShuffleTestFindsEtasTriggering) {
   // Branching ratio K·(beta−1)/(beta−1−alpha) = 0.8: big events are followed within c..seconds by their
   // aftershocks, so log S_i and log tau_w,i+1 anticorrelate far beyond the null spread.
