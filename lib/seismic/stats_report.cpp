@@ -740,7 +740,23 @@ std::vector<std::pair<std::string, std::vector<io::TableBlock>>> stats_tables(co
   }
   if (r.aftershocks) add_aftershock_tables(out, *r.aftershocks, "actual");
   if (r.aftershocks_shuffled) add_aftershock_tables(out, *r.aftershocks_shuffled, "shuffled");
+  // A table the data could not support is still written, empty, saying why: every output a
+  // pipeline declares exists, and a figure reading it fails on "no rows", not on a missing file.
+  std::string why;
+  for (const auto& [name, reason] : r.skipped) why += (why.empty() ? "" : "; ") + name + ": " + reason;
+  for (const char* name : stats_table_names()) {
+    const bool made = std::any_of(out.begin(), out.end(), [&](const auto& t) { return t.first == name; });
+    if (!made) out.push_back({name, {{"skipped (no data for this table): " + (why.empty() ? "-" : why), {}}}});
+  }
   return out;
+}
+
+const std::vector<const char*>& stats_table_names() {
+  static const std::vector<const char*> names = {
+      "sizes",         "magnitudes",           "duration",       "interevent_tau",        "interevent_tau_w",
+      "ratio",         "correlation",          "size_rest",      "productivity_actual",   "productivity_shuffled",
+      "omori_actual",  "omori_shuffled",       "bath_actual",    "bath_shuffled"};
+  return names;
 }
 
 std::vector<SummaryRow> summary_rows(const StatsReport& r) {

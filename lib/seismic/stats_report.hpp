@@ -90,8 +90,11 @@ Catalog pool_shuffles(const std::vector<Catalog>& shuffles);
 
 void write_stats(io::File& file, const StatsReport& report);
 
-// One text table file per statistic: name -> blocks (gnuplot `index` per block).
+// One text table file per statistic: name -> blocks (gnuplot `index` per block). Every name of
+// stats_table_names() is there; one whose statistic was skipped holds a single empty block
+// whose title gives the reasons.
 std::vector<std::pair<std::string, std::vector<io::TableBlock>>> stats_tables(const StatsReport& report);
+const std::vector<const char*>& stats_table_names();
 
 // Every fitted number of a report, by name (beta, gamma, tau_exponent_sc<S_c>, c0, alpha,
 // omori_p_class<k>, ...): value, its error and the x-span of the points fitted (range_unit:

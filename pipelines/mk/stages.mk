@@ -2,6 +2,7 @@
 # stats (per study), plus the exports the figures draw. Each output depends on its inputs,
 # its config files and the binary that makes it; simulations run through $(LAUNCH).
 
+# = lib/seismic/stats_report.cpp stats_table_names() + summary (gs-stats writes every one, empty when skipped).
 STATS_TABLES := sizes magnitudes duration interevent_tau interevent_tau_w ratio correlation size_rest \
   productivity_actual productivity_shuffled omori_actual omori_shuffled bath_actual \
   bath_shuffled summary

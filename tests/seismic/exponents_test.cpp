@@ -2,12 +2,14 @@
 // order, gaps where a study lacks a number, and the HDF5 file holding exactly what was read.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "../io/test_dir.hpp"
 #include "io/output.hpp"
 #include "io/schemas.hpp"
 #include "seismic/exponents.hpp"
+#include "seismic/stats_report.hpp"
 
 namespace gs::seismic {
 namespace {
@@ -90,6 +92,28 @@ TEST_F(ExponentsFile, HoldsEveryStudyAndRowWithUnits) {
   EXPECT_EQ(f.unit("/exponents/omori_p_class2/range_hi"), "s");
   EXPECT_EQ(f.attr_double("/exponents/delta", "paper"), 2.2);
   EXPECT_EQ(f.attr_string("/exponents/c0", "paper_text"), "≈ -0.3");
+}
+
+}  // namespace
+}  // namespace gs::seismic
+
+namespace gs::seismic {
+namespace {
+
+// A statistic the data cannot support still gets its table file (empty, saying why), so every
+// output the pipeline declares exists after gs-stats.
+TEST(StatsTables, EveryTableIsWrittenAndASkippedOneSaysWhy) {
+  StatsReport r;  // nothing computed: every optional statistic absent
+  r.skipped.push_back({"duration", "only 0 usable point(s)"});
+  const auto tables = stats_tables(r);
+  for (const char* name : stats_table_names()) {
+    const auto it = std::find_if(tables.begin(), tables.end(), [&](const auto& t) { return t.first == name; });
+    ASSERT_NE(it, tables.end()) << name;
+  }
+  const auto d = std::find_if(tables.begin(), tables.end(), [](const auto& t) { return t.first == "duration"; });
+  ASSERT_EQ(d->second.size(), 1u);
+  EXPECT_NE(d->second[0].title.find("duration: only 0 usable point(s)"), std::string::npos) << d->second[0].title;
+  EXPECT_TRUE(d->second[0].columns.empty());
 }
 
 }  // namespace
