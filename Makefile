@@ -142,8 +142,9 @@ $(foreach m,$(TEST_MODULES),$(eval $(call TEST_RULE,$(m))))
 # case end to end from nothing: make test-pipeline with its own empty RUNS, so every stage to
 # every figure runs, pipelines/check-ci.sh checks the produced files and
 # pipelines/check-incremental.sh the incremental rebuilds (20-40 s on 2 cores); it fails if
-# any of these did; pipelines/check-smoke-plan.sh checks the plan of make paper-smoke (make -n). flock serialises two `make test` of one tree (the incremental checks touch
-# shared sources); the pipeline's directory is removed when it passes, kept when it fails.
+# any of these did; pipelines/check-smoke-plan.sh checks the plan of make paper-smoke (make
+# -n). flock serialises two `make test` of one tree (the incremental checks touch shared
+# sources); the pipeline's directory is removed when it passes, kept when it fails.
 test: $(TEST_BINS) $(TOOLS)
 	@fail=0; total_pass=0; total_fail=0; \
 	for t in $(TEST_BINS); do \
