@@ -40,7 +40,7 @@ paper: $(PAPER_FIGS:%=$(RUNS)/paper/figures/%.png) $(foreach s,$(PAPER_STAT_STUD
 # the study's own configs) as one replica pulled SMOKE_FRACTION of its distance (10 s of the
 # base's 500 s), to the figures that need no catalog (setup, series, spectrum; transition,
 # spectra) in $(RUNS)/smoke. It runs every pack, relax and shear of make paper at its real
-# size (about 1.5 h with -j2; relax dominates), so a study that cannot pack, relax or shear
+# size (58 min with -j2 on a 2-core machine; relax dominates), so a study that cannot pack, relax or shear
 # fails here, not after a day. Too short for a catalog: the statistics and their figures are
 # what make test-pipeline checks at ci size.
 SMOKE_FRACTION ?= 0.02
