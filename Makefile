@@ -143,8 +143,9 @@ $(foreach m,$(TEST_MODULES),$(eval $(call TEST_RULE,$(m))))
 # every figure runs, pipelines/check-ci.sh checks the produced files and
 # pipelines/check-incremental.sh the incremental rebuilds (20-40 s on 2 cores); it fails if
 # any of these did; pipelines/check-smoke-plan.sh checks the plan of make paper-smoke (make
-# -n). flock serialises two `make test` of one tree (the incremental checks touch shared
-# sources); the pipeline's directory is removed when it passes, kept when it fails.
+# -n), pipelines/check-draw.sh the placeholder of a figure whose table is empty. flock
+# serialises two `make test` of one tree (the incremental checks touch shared sources); the
+# pipeline's directory is removed when it passes, kept when it fails.
 test: $(TEST_BINS) $(TOOLS)
 	@fail=0; total_pass=0; total_fail=0; \
 	for t in $(TEST_BINS); do \
@@ -164,6 +165,7 @@ test: $(TEST_BINS) $(TOOLS)
 	    grep -E '^check-(ci|incremental): ' $$runs.log; rm -rf $$runs $$runs.log; \
 	  else fail=1; tail -n 30 $$runs.log; echo "test-pipeline: FAILED (files in $$runs, log $$runs.log)"; fi; \
 	  if ! pipelines/check-smoke-plan.sh "$(MAKE) --no-print-directory"; then fail=1; fi; \
+	  if ! pipelines/check-draw.sh; then fail=1; fi; \
 	  echo "== make check-configs (every study's configs read by their tools)"; \
 	  if $(MAKE) --no-print-directory check-configs > build/check-configs.log 2>&1; then \
 	    echo "check-configs: $$(grep -c ' ok$$' build/check-configs.log) studies ok"; \

@@ -38,7 +38,7 @@ $make -s "${targets[@]}" >/dev/null
 touch figures/common.gp
 p=$(plan)
 echo "$p" | grep -qE '^bin/gs-' && bad "figure style change runs a tool: $p"
-echo "$p" | grep -q gnuplot || bad "figure style change redraws nothing"
+echo "$p" | grep -q "pipelines/draw.sh" || bad "figure style change redraws nothing"
 $make -s "${targets[@]}" >/dev/null
 
 $make -q "${targets[@]}" || bad "not up to date after the checks"

@@ -5,7 +5,9 @@
 #   make runs/demo/figures/size-duration.png
 # Paper figures combine studies and land in runs/paper/figures/.
 
-FIGDEPS := figures/common.gp
+FIGDEPS := figures/common.gp pipelines/draw.sh figures/placeholder.gp
+# pipelines/draw.sh OUT SCRIPT ARGS TABLES: gnuplot, or a placeholder naming an empty table.
+export GNUPLOT
 # gnuplot -e "..." arguments shared by all figures: the output base and the study folders.
 figargs = out='$(basename $1)'
 
@@ -30,7 +32,7 @@ figs_of = $(if $(filter synthetic,$($1.kind)),$(ANALYSIS_FIGS),$(SIM_FIGS) $(ANA
 define STUDY_FIG
 $(RUNS)/$1/figures/$2.png $(RUNS)/$1/figures/$2.pdf &: figures/$2.gp $(FIGDEPS) $(call fig_tables.$2,$1)
 	@mkdir -p $$(@D)
-	$(GNUPLOT) -e "out='$(RUNS)/$1/figures/$2'; run='$(RUNS)/$(call simof,$1)/r1'; tables='$(RUNS)/$1/tables'; label='$($1.label)'; udot=$(call threshold_of,$1)" figures/$2.gp
+	pipelines/draw.sh $(RUNS)/$1/figures/$2 figures/$2.gp "out='$(RUNS)/$1/figures/$2'; run='$(RUNS)/$(call simof,$1)/r1'; tables='$(RUNS)/$1/tables'; label='$($1.label)'; udot=$(call threshold_of,$1)" $(call fig_tables.$2,$1)
 endef
 $(foreach s,$(STUDIES),$(foreach f,$(call figs_of,$s),$(eval $(call STUDY_FIG,$s,$f))))
 
@@ -41,7 +43,7 @@ $(foreach s,$(STUDIES),$(foreach f,$(call figs_of,$s),$(eval $(call STUDY_FIG,$s
 define MULTI_FIG
 $(RUNS)/$(or $5,paper)/figures/$1.png $(RUNS)/$(or $5,paper)/figures/$1.pdf &: figures/$2.gp $(FIGDEPS) $(foreach s,$3,$(subst %,$s,$4))
 	@mkdir -p $$(@D)
-	$(GNUPLOT) -e "out='$(RUNS)/$(or $5,paper)/figures/$1'; n=$(words $3); $(foreach i,$(wordlist 1,$(words $3),$(NUMBERS)),dir$i='$(RUNS)/$(word $i,$3)/tables'; run$i='$(RUNS)/$(call simof,$(word $i,$3))/r1'; lab$i='$($(word $i,$3).label)';)" figures/$2.gp
+	pipelines/draw.sh $(RUNS)/$(or $5,paper)/figures/$1 figures/$2.gp "out='$(RUNS)/$(or $5,paper)/figures/$1'; n=$(words $3); $(foreach i,$(wordlist 1,$(words $3),$(NUMBERS)),dir$i='$(RUNS)/$(word $i,$3)/tables'; run$i='$(RUNS)/$(call simof,$(word $i,$3))/r1'; lab$i='$($(word $i,$3).label)';)" $(foreach s,$3,$(subst %,$s,$4))
 endef
 
 COMPARE_FILES := $(RUNS)/%/tables/duration.txt $(RUNS)/%/tables/sizes.txt $(RUNS)/%/tables/summary.txt
