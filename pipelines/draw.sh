@@ -13,8 +13,9 @@ for t in "$@"; do
   if ! grep -qv -e '^#' -e '^[[:space:]]*$' "$t"; then
     why=$(grep -m1 '^# ' "$t" | sed -e 's/^# //')
     echo "draw: warning: $out: $t has no data (${why:-empty}); drawing a placeholder" >&2
-    msg="$(basename "$t"): ${why:-empty}"
-    exec "$gnuplot" -e "out='$out'; msg='${msg//\'/\'\'}'" figures/placeholder.gp
+    # gnuplot double-quoted string: escape \ and ", wrap at 70 columns with \n.
+    msg=$(printf '%s: %s' "$(basename "$t")" "${why:-empty}" | sed -e 's/[\\"]/\\&/g' | fold -s -w 70 | sed -e ':a;N;$!ba;s/\n/\\n/g')
+    exec "$gnuplot" -e "out='$out'; msg=\"$msg\"" figures/placeholder.gp
   fi
 done
 exec "$gnuplot" -e "$args" "$script"
