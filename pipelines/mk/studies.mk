@@ -97,7 +97,10 @@ PAPER_STAT_STUDIES := $(filter-out paper-fast,$(PAPER_STUDIES))
 # Not in the paper, so not in make paper: the base case on a rough floor (a row of frozen
 # grains, configs/paper-rough-floor; docs/scene.md "Floor"). make runs/paper-rough-floor/exponents.txt
 $(eval $(call OVERLAY,paper-rough-floor,base on a rough floor))
-STUDIES := ci demo synthetic synthetic-etas $(PAPER_STUDIES) paper-rough-floor
+# Not in the paper either: the base's runs at a threshold above our bed's creep floor
+# (docs/contact-law.md, "A threshold above the floor"). make study-paper-udot-2e-5
+$(eval $(call THRESHOLD,paper-udot-2e-5,Udot_c = 2e-5 W (above our floor)))
+STUDIES := ci demo synthetic synthetic-etas $(PAPER_STUDIES) paper-rough-floor paper-udot-2e-5
 
 # Primary size threshold S_c [J] of the scatter tables (gs-export catalog); the S_c studies
 # set their own (their stats.toml sets gs-stats' --s-c to match).
