@@ -1,5 +1,5 @@
 // gs-stats: every statistic of the paper for a catalog and its shuffled null model.
-#include <fstream>
+#include <iostream>
 #include <optional>
 
 #include "cli/tool.hpp"
