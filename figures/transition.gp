@@ -12,7 +12,9 @@ do for [fmt in formats] {
   do for [k = 1:n] {
     f = value("run".k)."/series.txt"
     c = hnum(f, 0, "speed")
-    set label 99 sprintf("{/:Bold %s)} c = %g mm/s   %s", substr("abcdefgh", k, k), c * 1e3, value("lab".k)) at graph 0, graph 1.08 left
+    # c from the series itself; the study label only where it says more than the speed
+    lab = value("lab".k); lab = (strstrt(lab, "mm/s") > 0 ? "" : lab)
+    set label 99 sprintf("{/:Bold %s)} c = %g mm/s   %s", substr("abcdefgh", k, k), c * 1e3, lab) at graph 0, graph 1.08 left
     set xlabel ""; set format x ""
     set ylabel "f [N]"
     plot f using 1:2 with lines lc rgb C[1] lw 1
