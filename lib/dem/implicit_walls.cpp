@@ -56,14 +56,12 @@ void add_dashpot(const ImplicitWallContact& c, double dD, std::size_t i, RigidBo
 
 }  // namespace
 
-ImplicitSweeps apply_implicit_wall_dashpots(std::vector<ImplicitWallContact>& contacts, Particles& p,
-                                            std::vector<RigidBody>& bodies,
-                                            const std::vector<WallElement>& elements, WallList& W,
-                                            double dt) {
-  if (contacts.empty()) return {};
-  int sweep = 0;
+bool apply_implicit_wall_dashpots(std::vector<ImplicitWallContact>& contacts, Particles& p,
+                                  std::vector<RigidBody>& bodies,
+                                  const std::vector<WallElement>& elements, WallList& W,
+                                  double dt) {
   bool moved = true;
-  for (; moved && sweep < kMaxImplicitSweeps; ++sweep) {
+  for (int sweep = 0; moved && sweep < kMaxImplicitSweeps; ++sweep) {
     moved = false;
     for (ImplicitWallContact& c : contacts) {
       const std::size_t e = static_cast<std::size_t>(c.entry);
@@ -102,7 +100,7 @@ ImplicitSweeps apply_implicit_wall_dashpots(std::vector<ImplicitWallContact>& co
       W.history[e].yt = sol.hy;
     }
   }
-  return {sweep, !moved};
+  return !moved;
 }
 
 }  // namespace gs::dem

@@ -60,15 +60,11 @@ constexpr int kMaxImplicitSweeps = 100;
 // Adds each contact's D to its disk (force and torque), to its wall entry (fx, fy, t and the
 // reaction bfx, bfy, bt) and to its body (contact_* and the totals that drive the kick), and
 // stores the final history. The forces on disks and bodies must be complete otherwise.
-// Returns the sweeps used and whether the last one moved no dashpot by more than 1e-12 of its
-// scale (false: kMaxImplicitSweeps reached first; the forces are those of the last sweep).
-struct ImplicitSweeps {
-  int sweeps = 0;
-  bool converged = true;
-};
-ImplicitSweeps apply_implicit_wall_dashpots(std::vector<ImplicitWallContact>& contacts, Particles& p,
-                                 std::vector<RigidBody>& bodies,
-                                 const std::vector<WallElement>& elements, WallList& walls,
-                                 double dt);
+// Returns whether the last sweep moved no dashpot by more than 1e-12 of its scale (false:
+// kMaxImplicitSweeps reached first; the forces are those of the last sweep).
+bool apply_implicit_wall_dashpots(std::vector<ImplicitWallContact>& contacts, Particles& p,
+                                  std::vector<RigidBody>& bodies,
+                                  const std::vector<WallElement>& elements, WallList& walls,
+                                  double dt);
 
 }  // namespace gs::dem

@@ -606,7 +606,7 @@ void System::compute_forces(bool update_history, bool kick) {
     implicit_.clear();
     for (std::size_t k = 0; k < W.size(); ++k)
       if (implicit_flag_[k]) implicit_.push_back(implicit_slot_[k]);
-    if (!apply_implicit_wall_dashpots(implicit_, p_, bodies_, walls_.elements, W, cfg_.dt).converged)
+    if (!apply_implicit_wall_dashpots(implicit_, p_, bodies_, walls_.elements, W, cfg_.dt))
       ++implicit_unconverged_;
     if (kick) {
 #pragma omp parallel num_threads(nt) if (static_cast<long>(n) >= kParallelMin)

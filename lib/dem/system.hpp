@@ -127,7 +127,8 @@ class System {
   void set_time(double t, std::int64_t step) { time_ = t; step_ = step; }
   void set_dt(double dt);  // takes effect at the next step
   // stable-implicit-walls: force evaluations of this System whose Gauss–Seidel pass hit
-  // kMaxImplicitSweeps unconverged (never seen: 2–4 sweeps); runs report it as a warning.
+  // kMaxImplicitSweeps unconverged (the paper's slider takes 2–4 sweeps; a body much lighter
+  // than its disks cycles at the Coulomb cap); gs-shear reports it as a warning.
   std::int64_t implicit_unconverged() const { return implicit_unconverged_; }
 
   // Contact history of every contact currently in touch (for checkpoints) and its restore
