@@ -26,12 +26,6 @@ void PowerDistribution::add(const double* udot, std::size_t n) {
   samples_ += n;
 }
 
-void PowerDistribution::merge(const PowerDistribution& other) {
-  for (std::size_t k = 0; k < counts_.size(); ++k) counts_[k] += other.counts_[k];
-  samples_ += other.samples_;
-  non_positive_ += other.non_positive_;
-}
-
 double PowerDistribution::quantile(double q) const {
   if (!(q >= 0 && q <= 1)) throw UsageError("power quantile must be in [0, 1]");
   if (samples_ == 0) return std::numeric_limits<double>::quiet_NaN();

@@ -27,7 +27,6 @@ class PowerDistribution {
   PowerDistribution();
 
   void add(const double* udot, std::size_t n);  // non-finite samples are the caller's error
-  void merge(const PowerDistribution& other);
 
   std::uint64_t samples() const { return samples_; }
   std::uint64_t non_positive() const { return non_positive_; }

@@ -51,22 +51,14 @@ TEST(PowerDistribution, NonPositiveSamplesAreTheBottomOfTheDistribution) {
   EXPECT_NEAR(d.quantile(0.41), 1e-3, 1e-3 * (kHalfBin - 1));
 }
 
-TEST(PowerDistribution, ChunksAndMergedReplicasCountTheSame) {
+TEST(PowerDistribution, ChunksCountTheSameAsTheWholeSeries) {
   Rng rng(5);
   std::vector<double> v(5000);
   for (auto& x : v) x = rng.uniform() * 1e-4 - 1e-5;
-  PowerDistribution whole, merged, chunked;
+  PowerDistribution whole, chunked;
   whole.add(v.data(), v.size());
-  PowerDistribution a, b;
-  a.add(v.data(), 1234);
-  b.add(v.data() + 1234, v.size() - 1234);
-  merged.merge(a);
-  merged.merge(b);
   for (std::size_t off = 0; off < v.size(); off += 7) chunked.add(v.data() + off, std::min<std::size_t>(7, v.size() - off));
-  for (double q = 0; q <= 1; q += 0.05) {
-    EXPECT_EQ(merged.quantile(q), whole.quantile(q));
-    EXPECT_EQ(chunked.quantile(q), whole.quantile(q));
-  }
+  for (double q = 0; q <= 1; q += 0.05) EXPECT_EQ(chunked.quantile(q), whole.quantile(q));
 }
 
 TEST(PowerDistribution, OutOfRangeSamplesAreClampedIntoTheEndBins) {
