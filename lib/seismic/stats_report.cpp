@@ -832,16 +832,11 @@ std::vector<SummaryRow> summary_rows(const StatsReport& r) {
 std::string stats_summary(const StatsReport& r) {
   std::ostringstream s;
   s << "# name value error range_lo range_hi   (ranges: the x-span of the points fitted; nan: none)\n";
-  const auto rows = summary_rows(r);
-  auto print = [&](const SummaryRow& row) {
+  for (const auto& row : summary_rows(r)) {
     s << row.name << " " << format_number(row.value) << " " << format_number(row.error) << " "
       << format_number(row.range_lo) << " " << format_number(row.range_hi) << "\n";
-  };
-  // The skipped statistics are listed before the aftershock rows (where they always were).
-  std::size_t k = 0;
-  for (; k < rows.size() && rows[k].name != "alpha"; ++k) print(rows[k]);
+  }
   for (const auto& [name, why] : r.skipped) s << "# skipped " << name << ": " << why << "\n";
-  for (; k < rows.size(); ++k) print(rows[k]);
   return s.str();
 }
 
