@@ -1,4 +1,6 @@
 // gs-events: the avalanche catalog of one or more gs-shear series (one replica each).
+#include <cstdio>
+
 #include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "io/output.hpp"
@@ -40,8 +42,9 @@ int main(int argc, char** argv) {
       f.set_attr("/events", "power_median", sum.power.quantile(0.5), "W");
       f.set_attr("/events", "power_p90", sum.power.quantile(0.9), "W");
     });
-    tool.note(std::to_string(catalog.count()) + " events from " + std::to_string(sum.samples) +
-              " samples (" + std::to_string(sum.censored) + " censored dropped; Udot > Udot_c " + std::to_string(100 * sum.active_fraction()) +
-              " % of the time) -> " + out);
+    char active[32];
+    std::snprintf(active, sizeof active, "%.1f", 100 * sum.active_fraction());
+    tool.note(std::to_string(catalog.count()) + " events from " + std::to_string(sum.samples) + " samples (" +
+              std::to_string(sum.censored) + " censored dropped; Udot > Udot_c " + active + " % of the time) -> " + out);
   });
 }

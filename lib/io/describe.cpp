@@ -1,13 +1,12 @@
 #include "io/describe.hpp"
 
-#include <sstream>
-
 #include <H5Opublic.h>
 
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <set>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "io/schema.hpp"

@@ -8,8 +8,6 @@
 FIGDEPS := figures/common.gp pipelines/draw.sh figures/placeholder.gp
 # pipelines/draw.sh OUT SCRIPT ARGS TABLES: gnuplot, or a placeholder naming an empty table.
 export GNUPLOT
-# gnuplot -e "..." arguments shared by all figures: the output base and the study folders.
-figargs = out='$(basename $1)'
 
 # Tables each single-study figure draws ($1 = study).
 fig_tables.setup = $(RUNS)/$1/r1/setup.txt
