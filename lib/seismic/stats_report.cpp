@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "core/error.hpp"
 
@@ -94,6 +95,23 @@ StatsReport compute_stats_pooled(const Catalog& catalog, const std::vector<Catal
 }
 
 namespace {
+
+// Each table gs-stats writes and the statistic (as named in StatsReport::skipped) it shows.
+const std::pair<const char*, const char*> kTableStatistic[] = {
+    {"sizes", "sizes"},
+    {"magnitudes", "sizes"},
+    {"duration", "duration"},
+    {"interevent_tau", "interevent"},
+    {"interevent_tau_w", "interevent"},
+    {"ratio", "ratio"},
+    {"correlation", "correlation"},
+    {"size_rest", "size_rest"},
+    {"productivity_actual", "aftershocks"},
+    {"productivity_shuffled", "aftershocks_shuffled"},
+    {"omori_actual", "aftershocks"},
+    {"omori_shuffled", "aftershocks_shuffled"},
+    {"bath_actual", "aftershocks"},
+    {"bath_shuffled", "aftershocks_shuffled"}};
 
 // The order in which compute_stats_pooled meets (and lists) the statistics it skips.
 const char* const kStatOrder[] = {"duration",    "interevent",          "ratio",
@@ -740,22 +758,25 @@ std::vector<std::pair<std::string, std::vector<io::TableBlock>>> stats_tables(co
   }
   if (r.aftershocks) add_aftershock_tables(out, *r.aftershocks, "actual");
   if (r.aftershocks_shuffled) add_aftershock_tables(out, *r.aftershocks_shuffled, "shuffled");
-  // A table the data could not support is still written, empty, saying why: every output a
-  // pipeline declares exists, and a figure reading it fails on "no rows", not on a missing file.
-  std::string why;
-  for (const auto& [name, reason] : r.skipped) why += (why.empty() ? "" : "; ") + name + ": " + reason;
-  for (const char* name : stats_table_names()) {
-    const bool made = std::any_of(out.begin(), out.end(), [&](const auto& t) { return t.first == name; });
-    if (!made) out.push_back({name, {{"skipped (no data for this table): " + (why.empty() ? "-" : why), {}}}});
+  // A table the data could not support is still written, empty, with its statistic's reason:
+  // every output a pipeline declares exists, and a figure reading it can say why it is empty.
+  for (const auto& [table, statistic] : kTableStatistic) {
+    const bool made = std::any_of(out.begin(), out.end(), [&](const auto& t) { return t.first == table; });
+    if (made) continue;
+    std::string why = "not computed (no shuffled ensemble?)";
+    for (const auto& [name, reason] : r.skipped)
+      if (name == statistic) why = reason;
+    out.push_back({table, {{std::string("skipped (no data for this table): ") + statistic + ": " + why, {}}}});
   }
   return out;
 }
 
 const std::vector<const char*>& stats_table_names() {
-  static const std::vector<const char*> names = {
-      "sizes",         "magnitudes",           "duration",       "interevent_tau",        "interevent_tau_w",
-      "ratio",         "correlation",          "size_rest",      "productivity_actual",   "productivity_shuffled",
-      "omori_actual",  "omori_shuffled",       "bath_actual",    "bath_shuffled"};
+  static const std::vector<const char*> names = [] {
+    std::vector<const char*> v;
+    for (const auto& ts : kTableStatistic) v.push_back(ts.first);
+    return v;
+  }();
   return names;
 }
 

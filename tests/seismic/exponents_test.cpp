@@ -110,10 +110,17 @@ TEST(StatsTables, EveryTableIsWrittenAndASkippedOneSaysWhy) {
     const auto it = std::find_if(tables.begin(), tables.end(), [&](const auto& t) { return t.first == name; });
     ASSERT_NE(it, tables.end()) << name;
   }
-  const auto d = std::find_if(tables.begin(), tables.end(), [](const auto& t) { return t.first == "duration"; });
-  ASSERT_EQ(d->second.size(), 1u);
-  EXPECT_NE(d->second[0].title.find("duration: only 0 usable point(s)"), std::string::npos) << d->second[0].title;
-  EXPECT_TRUE(d->second[0].columns.empty());
+  auto title = [&](const char* name) {
+    const auto t = std::find_if(tables.begin(), tables.end(), [&](const auto& x) { return x.first == name; });
+    EXPECT_EQ(t->second.size(), 1u) << name;
+    EXPECT_TRUE(t->second[0].columns.empty()) << name;
+    return t->second[0].title;
+  };
+  // Each empty table names its own statistic's reason, not the others'.
+  EXPECT_NE(title("duration").find("duration: only 0 usable point(s)"), std::string::npos) << title("duration");
+  EXPECT_EQ(title("ratio").find("only 0 usable"), std::string::npos) << title("ratio");
+  EXPECT_NE(title("omori_shuffled").find("aftershocks_shuffled: not computed"), std::string::npos)
+      << title("omori_shuffled");
 }
 
 }  // namespace
