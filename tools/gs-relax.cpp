@@ -29,6 +29,10 @@ int main(int argc, char** argv) {
   app.add_option("--groove-depth-ratio", o.slider.groove_depth_ratio, "groove depth h_r/r_i in (0, 1]")->check(gs::cli::finite_range(1e-6, 1))->capture_default_str();
   app.add_option("--groove-pitch", o.slider.pitch, "groove spacing [m]")->check(gs::cli::positive())->capture_default_str();
   app.add_flag("--lock-rotation", o.slider.lock_rotation, "keep the slider from rotating");
+  std::string slider_kind = gs::scene::to_string(o.slider.kind);
+  app.add_option("--slider-kind", slider_kind, "slider construction: walls (outline of wall elements) | lined-grooves (rigid body of liner disks r_p) | disk-row (rigid body of a row of r_i disks, valleys h_r deep); docs/scene.md")->check(CLI::IsMember({"walls", "lined-grooves", "disk-row"}))->capture_default_str();
+  app.add_option("--liner-radius", o.slider.liner_radius, "lined-grooves: liner disk radius r_p [m]")->check(gs::cli::positive())->capture_default_str();
+  app.add_option("--liner-spacing", o.slider.liner_spacing, "lined-grooves: largest liner centre spacing along the outline [m], <= 2 r_p")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--spring-k", o.spring_k, "spring stiffness [N/m]")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--drag-time", o.drag_time, "pour drag time tau [s] (terminal speed g tau)")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--ke-threshold", o.ke_threshold, "rest: kinetic energy per grain below [J]")->check(gs::cli::positive())->capture_default_str();
@@ -40,6 +44,7 @@ int main(int argc, char** argv) {
   app.add_option("--reference-speed", o.reference_speed, "c for the reported c/R_s [m/s]")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--slider-rest-speed", o.slider_rest_speed, "rest and attach phases: slider speed below [m/s] (0: off)")->check(gs::cli::finite_range(0, 1e3))->capture_default_str();
   return tool.run(argc, argv, [&] {
+    o.slider.kind = gs::scene::slider_kind_from_string(slider_kind);
     tool.provenance().add_input(in);
     auto scene = gs::scene::load_state(in, threads);
     tool.provenance().set_seed(scene.info.seed);

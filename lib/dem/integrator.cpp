@@ -16,8 +16,8 @@ void compute_kick_factors(const Particles& p, double dt, double inertia_factor, 
   k.w.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double m = p.mass[i], r = p.radius[i];
-    k.v[i] = p.frozen[i] ? 0.0 : dtf / m;
-    k.w[i] = p.frozen[i] ? 0.0 : dtfrotate / (r * r * m);
+    k.v[i] = p.free(i) ? dtf / m : 0.0;
+    k.w[i] = p.free(i) ? dtfrotate / (r * r * m) : 0.0;
   }
   k.dt = dt;
   k.inertia_factor = inertia_factor;

@@ -19,8 +19,9 @@
 namespace gs::dem {
 
 // Per-particle kick factors for one dt: v[i] = (dt/2)/m_i and w[i] = ((dt/2)/c)/(R_i^2 m_i),
-// 0 for frozen disks (which therefore never move: their velocity stays 0). Recompute after
-// a change of dt, masses, radii or frozen flags.
+// 0 for frozen disks (which therefore never move: their velocity stays 0) and for members of
+// rigid bodies (the System places them at their body's pose). Recompute after a change of
+// dt, masses, radii, frozen flags or body membership.
 struct KickFactors {
   std::vector<double> v, w;
   double dt = 0, inertia_factor = 0;

@@ -143,6 +143,7 @@ void NeighborList::build(const Particles& p, const std::vector<RigidBody>& bodie
     const std::size_t si = static_cast<std::size_t>(i);
     const double xi = p.x[si], yi = p.y[si], ri = p.radius[si];
     const bool frozen_i = p.frozen[si] != 0;
+    const std::int32_t body_i = p.body[si];
     const int cx = cell_x(xi), cy = cell_y(yi);
     tmp_.clear();
     for (int a = 0; a < noy; ++a) {
@@ -157,6 +158,7 @@ void NeighborList::build(const Particles& p, const std::vector<RigidBody>& bodie
           if (j <= i) continue;
           const std::size_t sj = static_cast<std::size_t>(j);
           if (frozen_i && p.frozen[sj]) continue;  // two held disks exert nothing that matters
+          if (body_i >= 0 && p.body[sj] == body_i) continue;  // members of one rigid body
           const double rc = ri + p.radius[sj] + skin_;
           if (sq(dx(xi, p.x[sj])) + sq(yi - p.y[sj]) < rc * rc) tmp_.push_back(j);
         }
@@ -256,7 +258,8 @@ void NeighborList::build(const Particles& p, const std::vector<RigidBody>& bodie
         for (int i = cell_head_[static_cast<std::size_t>(yy * ncx_ + xx)]; i >= 0;
              i = cell_next_[static_cast<std::size_t>(i)]) {
           const std::size_t si = static_cast<std::size_t>(i);
-          if (p.frozen[si]) continue;  // held in place: its wall contacts are not evaluated
+          // Held in place, or a member of a rigid body: its wall contacts are not evaluated.
+          if (!p.free(si)) continue;
           // Minimum image of the particle relative to the element's reference point.
           const double px = w.kind == WallKind::line ? p.x[si] : w.refx + dx(p.x[si], w.refx);
           if (element_distance(w, px, p.y[si]) < p.radius[si] + skin_)

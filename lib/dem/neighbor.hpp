@@ -3,7 +3,8 @@
 //
 // A pair (i, j), i < j, is listed when |x_i - x_j| < R_i + R_j + skin (minimum image in x);
 // a (particle, wall element) candidate when its distance to the element is < R_i + skin.
-// Pairs of two frozen disks and wall candidates of frozen disks are never listed.
+// Pairs of two frozen disks, pairs of two members of one rigid body and wall candidates of
+// frozen disks and body members are never listed.
 // The lists are rebuilt only when some particle moved more than skin/2 since the last build
 // or some body's walls did (|dX| + |dtheta| · extent > skin/2), so no contact can be missed.
 // The contact history of every pair that was in touch is copied into the new list (pairs are

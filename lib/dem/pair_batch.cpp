@@ -172,7 +172,8 @@ void evaluate_pair_batch(const PairBatchInput& in, const PairMaterial& mat, cons
   _mm512_store_pd(out.fy, fy);
   _mm512_store_pd(out.ti, tsi + troll);
   _mm512_store_pd(out.tj, tsj - troll);
-  const V ratio = delta / vmin(rj, ri) ;  // std::min(R_i, R_j) = R_j < R_i ? R_j : R_i
+  const V ori = gather(in.overlap_radius, vi), orj = gather(in.overlap_radius, vj);
+  const V ratio = delta / vmin(orj, ori);  // std::min(a, b) = b < a ? b : a
   out.max_ratio = _mm512_mask_reduce_max_pd(live, ratio);
 }
 

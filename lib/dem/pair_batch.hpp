@@ -41,7 +41,7 @@ struct PairConstants {
 
 // What the batch reads: particle arrays, per-pair constants and history (written back).
 struct PairBatchInput {
-  const double *vx, *vy, *omega, *radius, *radius_over_inertia;
+  const double *vx, *vy, *omega, *radius, *radius_over_inertia, *overlap_radius;
   const PairConstants* constants;
   ContactHistory* history;
   ContactStep step;
@@ -64,7 +64,7 @@ struct PairQueue {
 // Results per lane: force on i (j gets minus it) and the torques on i and j.
 struct PairBatchResult {
   alignas(64) double fx[kPairBatch], fy[kPairBatch], ti[kPairBatch], tj[kPairBatch];
-  double max_ratio = 0;  // max delta / min(R_i, R_j) over the lanes
+  double max_ratio = 0;  // max delta / min(overlap R_i, R_j) over the lanes (pair_loop.hpp)
 };
 
 // The contact test of eight consecutive pairs k0 .. k0+7 of the list (the scalar test's

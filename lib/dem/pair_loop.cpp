@@ -16,6 +16,7 @@ PairLoop::PairLoop(const PairLoopData& d, std::size_t pa, std::size_t pb)
   batch_.omega = d.omega;
   batch_.radius = d.radius;
   batch_.radius_over_inertia = d.radius_over_inertia;
+  batch_.overlap_radius = d.overlap_radius;
   batch_.constants = d.constants;
   batch_.history = d.pairs->history.data();
   batch_.step = d.step;
@@ -94,7 +95,7 @@ inline PairForce PairLoop::evaluate(std::size_t k, std::size_t i, std::size_t j,
   h = f.history;
   // max delta/min(R) without a division per contact: the ratio is only formed where it can
   // exceed the running maximum (the filter is conservative by far more than the rounding).
-  const double rmin = std::min(rad[i], rad[j]);
+  const double rmin = std::min(d_.overlap_radius[i], d_.overlap_radius[j]);
   if (g.delta > max_ratio_ * rmin * (1 - 1e-12)) {
     const double ratio = g.delta / rmin;
     if (ratio > max_ratio_) max_ratio_ = ratio;

@@ -25,7 +25,10 @@ namespace gs::dem {
 
 struct PairLoopData {
   const double *x, *y, *vx, *vy, *omega, *radius;
-  const double* radius_over_inertia;  // R/I per disk, 0 when frozen
+  const double* radius_over_inertia;  // R/I per disk, 0 when frozen or a body member
+  // The radius an overlap is measured against: R, or +inf for a body member (so a member pair's
+  // ratio is delta / R_grain, as a wall contact's is).
+  const double* overlap_radius;
   std::size_t particles = 0;
   PairList* pairs;                    // list, history, touch flags, cross-pair results
   const PairConstants* constants;     // per pair

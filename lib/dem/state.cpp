@@ -27,6 +27,9 @@ void Particles::reserve(std::size_t n) {
   type.reserve(n);
   id.reserve(n);
   frozen.reserve(n);
+  body.reserve(n);
+  body_x.reserve(n);
+  body_y.reserve(n);
 }
 
 std::size_t Particles::add(double x_, double y_, double radius_, double mass_,
@@ -45,6 +48,9 @@ std::size_t Particles::add(double x_, double y_, double radius_, double mass_,
   type.push_back(type_);
   id.push_back(id_);
   frozen.push_back(0);
+  body.push_back(-1);
+  body_x.push_back(0);
+  body_y.push_back(0);
   return x.size() - 1;
 }
 

@@ -58,8 +58,20 @@ struct Particles {
   // its fx, fy, torque are the contact load it carries. Frozen-frozen pairs and frozen-wall
   // contacts are not evaluated. A layer of frozen grains is a rough floor.
   std::vector<std::uint8_t> frozen;
+  // Rigid-body membership (LAMMPS `fix rigid`): -1 = a free disk; b >= 0 = a member disk of
+  // body b, placed every step at the body's pose from its body-frame offset (body_x, body_y)
+  // [m], moving with the body's rigid motion (v = V + Omega x r, omega = Omega). A member is
+  // never integrated on its own, feels no gravity of its own (the body does), has no pair
+  // with another member of its body (`neigh_modify exclude`) and no wall contacts; against a
+  // grain its m_eff uses the body's total mass (pair_granular's mass_rigid rule). Its fx,
+  // fy, torque are the contact load it carries, summed into the body's reaction. Its own
+  // `mass` is its share of the body (what a LAMMPS export gives the atom).
+  std::vector<std::int32_t> body;
+  std::vector<double> body_x, body_y;
 
   std::size_t size() const { return x.size(); }
+  // Integrated by the particle integrator (neither frozen nor a body member).
+  bool free(std::size_t i) const { return frozen[i] == 0 && body[i] < 0; }
   void reserve(std::size_t n);
   // Appends one disk at rest; returns its index.
   std::size_t add(double x, double y, double radius, double mass, double inertia,

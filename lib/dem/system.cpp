@@ -21,6 +21,7 @@ double sq(double v) { return v * v; }
 std::string describe_particle(const Particles& p, std::size_t i) {
   std::ostringstream os;
   os << "particle " << p.id[i] << " (index " << i << ")";
+  if (p.body[i] >= 0) os << ", a member of rigid body " << p.body[i] << ",";
   return os.str();
 }
 
@@ -143,6 +144,48 @@ int System::add_body(const RigidBody& b) {
   return static_cast<int>(bodies_.size() - 1);
 }
 
+std::size_t System::add_body_member(int body, double bx, double by, double radius,
+                                    double mass, int type) {
+  if (body < 0 || body >= static_cast<int>(bodies_.size()))
+    throw UsageError("add_body_member: unknown body " + std::to_string(body));
+  const std::size_t i = add_particle_with_mass(0, 0, radius, mass, type);
+  p_.body[i] = body;
+  p_.body_x[i] = bx;
+  p_.body_y[i] = by;
+  return i;
+}
+
+void System::place_members(bool positions) {
+  for (std::size_t i : members_) {
+    const std::size_t b = static_cast<std::size_t>(p_.body[i]);
+    const RigidBody& rb = bodies_[b];
+    const double c = std::cos(rb.theta), s = std::sin(rb.theta);
+    const double rx = c * p_.body_x[i] - s * p_.body_y[i];
+    const double ry = s * p_.body_x[i] + c * p_.body_y[i];
+    if (positions) {
+      double xi = rb.x + rx;
+      if (box_.periodic_x) xi = box_.x0 + (xi - box_.x0) - box_.length * std::floor((xi - box_.x0) / box_.length);
+      p_.x[i] = xi;
+      p_.y[i] = rb.y + ry;
+    }
+    p_.vx[i] = rb.vx - rb.omega * ry;
+    p_.vy[i] = rb.vy + rb.omega * rx;
+    p_.omega[i] = rb.omega;
+  }
+}
+
+void System::add_member_reactions() {
+  for (std::size_t i : members_) {
+    RigidBody& rb = bodies_[static_cast<std::size_t>(p_.body[i])];
+    const double c = std::cos(rb.theta), s = std::sin(rb.theta);
+    const double rx = c * p_.body_x[i] - s * p_.body_y[i];
+    const double ry = s * p_.body_x[i] + c * p_.body_y[i];
+    rb.contact_fx += p_.fx[i];
+    rb.contact_fy += p_.fy[i];
+    rb.contact_torque += rx * p_.fy[i] - ry * p_.fx[i] + p_.torque[i];
+  }
+}
+
 void System::set_dt(double dt) {
   if (!(std::isfinite(dt) && dt > 0)) throw UsageError("dt must be finite and > 0");
   cfg_.dt = dt;
@@ -167,6 +210,10 @@ void System::validate() const {
     auto who = [&] { return "dem: " + describe_particle(p_, i); };
     if (!(p_.radius[i] > 0 && std::isfinite(p_.radius[i]))) throw UsageError(who() + ": radius must be > 0");
     if (!(p_.mass[i] > 0 && std::isfinite(p_.mass[i]))) throw UsageError(who() + ": mass must be > 0");
+    if (p_.body[i] >= static_cast<std::int32_t>(bodies_.size()) || p_.body[i] < -1)
+      throw UsageError(who() + ": member of unknown body " + std::to_string(p_.body[i]));
+    if (p_.frozen[i] && p_.body[i] >= 0)
+      throw UsageError(who() + ": frozen and a body member (a disk is one or the other)");
     if (p_.frozen[i] && (p_.vx[i] != 0 || p_.vy[i] != 0 || p_.omega[i] != 0))
       throw UsageError(who() + ": frozen but moving (a frozen disk must be at rest)");
     if (p_.type[i] < 0 || p_.type[i] >= ntypes_)
@@ -292,15 +339,30 @@ void System::update_wall_lab() {
 }
 
 void System::setup(bool compute_forces_now) {
+  // Members first: validate() checks every disk's position, a member's is its body's pose.
+  members_.clear();
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (p_.body[i] < 0) continue;
+    if (p_.body[i] >= static_cast<std::int32_t>(bodies_.size()))
+      throw UsageError("dem: " + describe_particle(p_, i) + " belongs to no existing body");
+    members_.push_back(i);
+  }
+  place_members(/*positions=*/true);
   validate();
   double rmax = 0;
   for (double r : p_.radius) rmax = std::max(rmax, r);
   const double skin = cfg_.skin > 0 ? cfg_.skin : 0.5 * rmax;
   nl_->configure(box_.x0, box_.length, box_.periodic_x, box_.y_lo, box_.y_hi, skin);
   compute_kick_factors(p_, cfg_.dt, inertia_factor(cfg_.inertia), kick_);
+  // The stable caps treat a member as part of a body far heavier in rotation than a disk.
   radius_over_inertia_.resize(p_.size());
   for (std::size_t i = 0; i < p_.size(); ++i)
-    radius_over_inertia_[i] = p_.frozen[i] ? 0.0 : p_.radius[i] / p_.inertia[i];
+    radius_over_inertia_[i] = p_.free(i) ? p_.radius[i] / p_.inertia[i] : 0.0;
+  // A member is part of a body, like a wall: a grain's overlap with it counts against the
+  // grain's radius (a liner much smaller than the grains would otherwise set the abort).
+  overlap_radius_.resize(p_.size());
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    overlap_radius_[i] = p_.body[i] >= 0 ? std::numeric_limits<double>::infinity() : p_.radius[i];
   arc_const_.assign(3 * walls_.size(), 0.0);
   for (std::size_t e = 0; e < walls_.size(); ++e) {
     const WallElement& w = walls_.elements[e];
@@ -381,6 +443,11 @@ void System::update_pair_coefficients(const ContactStep& cs) {
   const double* m = p_.mass.data();
   const double* inert = p_.inertia.data();
   const std::uint8_t* frz = p_.frozen.data();
+  const std::int32_t* member_of = p_.body.data();
+  // pair_granular's mass_rigid rule: a body member counts with its body's total mass.
+  auto contact_mass = [&](std::size_t q) {
+    return member_of[q] >= 0 ? bodies_[static_cast<std::size_t>(member_of[q])].mass : m[q];
+  };
   for (std::size_t k = 0; k < np; ++k) {
     const std::size_t i = static_cast<std::size_t>(P.i[k]), j = static_cast<std::size_t>(P.j[k]);
     PairConstants& c = pair_coef_[k];
@@ -388,14 +455,16 @@ void System::update_pair_coefficients(const ContactStep& cs) {
     c.r_eff = rad[i] * rad[j] / radsum;
     // pair_granular's freeze rule: against a frozen disk m_eff is the mobile disk's mass.
     const bool fi = frz[i] != 0, fj = frz[j] != 0;
-    c.m_eff = fi ? m[j] : fj ? m[i] : m[i] * m[j] / (m[i] + m[j]);
-    c.inv_mass_n = (fi ? 0.0 : 1.0 / m[i]) + (fj ? 0.0 : 1.0 / m[j]);
+    const double mi = contact_mass(i), mj = contact_mass(j);
+    c.m_eff = fi ? mj : fj ? mi : mi * mj / (mi + mj);
+    c.inv_mass_n = (fi ? 0.0 : 1.0 / mi) + (fj ? 0.0 : 1.0 / mj);
     c.cap_n = c.inv_mass_n > 0 ? detail::stable_cap(c.inv_mass_n, cs)
                                : std::numeric_limits<double>::infinity();
     c.material = type_material_[static_cast<std::size_t>(p_.type[i] * ntypes_ + p_.type[j])];
     const PairMaterial& mat = materials_[static_cast<std::size_t>(c.material)];
+    const bool ri = p_.free(i), rj = p_.free(j);
     const double inv_mass_r =
-        c.r_eff * c.r_eff * ((fi ? 0.0 : 1.0 / inert[i]) + (fj ? 0.0 : 1.0 / inert[j]));
+        c.r_eff * c.r_eff * ((ri ? 1.0 / inert[i] : 0.0) + (rj ? 1.0 / inert[j] : 0.0));
     c.gamma_r = mat.has_rolling() ? detail::stable_eta(mat.gamma_r, inv_mass_r, cs) : 0.0;
   }
   coef_builds_ = nl_->builds;
@@ -425,6 +494,7 @@ void System::compute_forces(bool update_history, bool kick) {
   const double* m = p_.mass.data();
   const double* inert = p_.inertia.data();
   const std::uint8_t* frz = p_.frozen.data();
+  const std::int32_t* member = p_.body.data();
   const PairMaterial* mats = materials_.data();
   const NeighborList& nl = *nl_;
 
@@ -453,6 +523,7 @@ void System::compute_forces(bool update_history, bool kick) {
   pairs.omega = w;
   pairs.radius = rad;
   pairs.radius_over_inertia = radius_over_inertia_.data();
+  pairs.overlap_radius = overlap_radius_.data();
   pairs.particles = n;
   pairs.pairs = &P;
   pairs.constants = pair_coef_.data();
@@ -568,9 +639,11 @@ void System::compute_forces(bool update_history, bool kick) {
         sfy += W.fy[e];
         st += W.t[e];
       }
-      // A frozen disk's force is the contact load it carries (no gravity: it is held).
-      fx[q] = frz[q] ? sfx : sfx + m[q] * gx;
-      fy[q] = frz[q] ? sfy : sfy + m[q] * gy;
+      // A frozen disk's or a body member's force is the contact load it carries (no gravity:
+      // it is held, or its body feels it).
+      const bool held = frz[q] || member[q] >= 0;
+      fx[q] = held ? sfx : sfx + m[q] * gx;
+      fy[q] = held ? sfy : sfy + m[q] * gy;
       tq[q] = st;
     }
     if (kick && !implicit_walls) final_integrate(p_, kick_, share.first, share.second);
@@ -589,6 +662,7 @@ void System::compute_forces(bool update_history, bool kick) {
     rb.contact_fy += W.bfy[k];
     rb.contact_torque += W.bt[k];
   }
+  add_member_reactions();
   for (RigidBody& rb : bodies_) {
     Wrench ext{rb.ext_fx, rb.ext_fy, rb.ext_torque};
     if (rb.external) {
@@ -632,7 +706,7 @@ void System::throw_overlap() const {
     const double rsq = delx * delx + dely * dely;
     const double radsum = p.radius[i] + p.radius[j];
     if (!(rsq < radsum * radsum)) continue;
-    const double ratio = (radsum - std::sqrt(rsq)) / std::min(p.radius[i], p.radius[j]);
+    const double ratio = (radsum - std::sqrt(rsq)) / std::min(overlap_radius_[i], overlap_radius_[j]);
     if (ratio > cfg_.max_overlap_fraction) {
       std::ostringstream os;
       os << "dem: step " << step_ << ": overlap " << ratio << " x min radius between "
@@ -734,11 +808,17 @@ void System::step() {
   }
   if (bad < n) throw_bad_particle(bad);
   check_bodies();
+  if (!members_.empty()) {
+    place_members(/*positions=*/true);
+    for (std::size_t i : members_)
+      if (!moved && nl_->moved(p_, i, i + 1)) moved = 1;
+  }
   update_wall_lab();
   if (moved || nl_->needs_rebuild_bodies(p_, bodies_))
     nl_->build(p_, bodies_, wall_lab_, walls_.elements);
   compute_forces(/*update_history=*/true, /*kick=*/true);
   for (RigidBody& b : bodies_) final_integrate(b, dt);
+  if (!members_.empty()) place_members(/*positions=*/false);  // full-step velocities
 }
 
 void System::run(std::int64_t nsteps) {
@@ -748,7 +828,7 @@ void System::run(std::int64_t nsteps) {
 double System::kinetic_energy() const {
   double e = 0;
   for (std::size_t i = 0; i < p_.size(); ++i)
-    e += 0.5 * p_.mass[i] * (sq(p_.vx[i]) + sq(p_.vy[i])) + 0.5 * p_.inertia[i] * sq(p_.omega[i]);
+    if (p_.body[i] < 0) e += 0.5 * p_.mass[i] * (sq(p_.vx[i]) + sq(p_.vy[i])) + 0.5 * p_.inertia[i] * sq(p_.omega[i]);
   return e;
 }
 

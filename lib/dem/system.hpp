@@ -65,7 +65,7 @@ struct SystemConfig {
   double skin = 0;                  // neighbour skin [m]; 0 = auto: 0.5 · max radius
   InertiaConvention inertia = InertiaConvention::sphere;
   ContactLawOptions law;            // damping_mode exact | stable
-  double max_overlap_fraction = 0.5;  // error if delta > this · min(R_i, R_j) (walls: R_i)
+  double max_overlap_fraction = 0.5;  // error if delta > this · min(R_i, R_j) (walls and body members: R_i of the disk)
   int threads = 0;                  // OpenMP threads for the force loop; 0 = OpenMP default
   // Evaluate pairs eight at a time where the build targets AVX-512 (pair_batch.hpp). Same
   // bits either way; false only to compare the two paths.
@@ -99,6 +99,13 @@ class System {
   // Material of contacts between particle types ti and tj (symmetric).
   void set_pair_material(int ti, int tj, int material);
   int add_body(const RigidBody& b);               // returns body index
+  // Member disk of body `body` (LAMMPS `fix rigid`, state.hpp): at body-frame offset
+  // (bx, by) [m] from the body's centre, radius [m], its share `mass` [kg] of the body
+  // (informational: the body integrates with RigidBody::mass, and its contacts use that as
+  // the member's mass), particle type `type`. Placed at the body's pose at setup() and after
+  // every drift. Returns the particle index.
+  std::size_t add_body_member(int body, double bx, double by, double radius, double mass,
+                              int type);
   Walls& walls() { return walls_; }
   const Walls& walls() const { return walls_; }
 
@@ -143,7 +150,7 @@ class System {
   Wrench wall_reaction(int element) const;
 
   // --- diagnostics ---
-  double kinetic_energy() const;  // particles only, translational + rotational [J]
+  double kinetic_energy() const;  // disks only (body members apart), translational + rotational [J]
   std::size_t contact_count() const;  // pairs + wall contacts in touch at the last evaluation
   std::int64_t neighbor_builds() const;
   double max_overlap_ratio() const;   // max delta/min(R) at the last force evaluation
@@ -159,6 +166,10 @@ class System {
   std::size_t first_bad_particle(std::size_t begin, std::size_t end) const;  // end if none
   [[noreturn]] void throw_bad_particle(std::size_t i) const;
   void check_bodies() const;
+  // Members at their bodies' poses (x, y) and rigid motion (vx, vy, omega), x wrapped.
+  void place_members(bool positions);
+  // Adds the members' contact loads to their bodies' contact reactions, in index order.
+  void add_member_reactions();
   void validate() const;
   void apply_pending_history();
 
@@ -170,6 +181,7 @@ class System {
   int ntypes_ = 0;
   Walls walls_;
   std::vector<RigidBody> bodies_;
+  std::vector<std::size_t> members_;  // particle indices of body members, ascending
   std::vector<ContactRecord> pending_history_;
   std::unique_ptr<NeighborList> nl_;
   std::vector<WallLab> wall_lab_;
@@ -179,6 +191,7 @@ class System {
   // Per particle R/I (0 for frozen disks): the tangential inverse mass of a pair is
   // inv_mass_n + (R_i - delta/2) R_i/I_i + (R_j - delta/2) R_j/I_j without a division.
   std::vector<double> radius_over_inertia_;
+  std::vector<double> overlap_radius_;  // R, or +inf for body members (pair_loop.hpp)
   // stable-implicit-walls: per wall entry, whether the implicit dashpot takes it and its
   // record, then the records in entry order (reused between steps: no allocation).
   std::vector<std::uint8_t> implicit_flag_;

@@ -8,7 +8,7 @@
 
 namespace gs::io {
 
-inline const Schema kStateSchema{"granseis.state", 2};      // gs-pack, gs-relax, gs-shear; v2: /particles/frozen
+inline const Schema kStateSchema{"granseis.state", 3};      // gs-pack, gs-relax, gs-shear; v2: /particles/frozen; v3: /particles/body, body_x, body_y (disk sliders)
 inline const Schema kSeriesSchema{"granseis.series", 1};    // gs-shear time series
 inline const Schema kCatalogSchema{"granseis.catalog", 1};  // gs-events, gs-synth
 inline const Schema kShufflesSchema{"granseis.shuffles", 1};  // gs-shuffle

@@ -63,7 +63,11 @@ std::size_t frozen_count(const dem::Particles& p) {
   return static_cast<std::size_t>(std::count_if(p.frozen.begin(), p.frozen.end(), [](std::uint8_t f) { return f != 0; }));
 }
 
-std::size_t mobile_count(const dem::Particles& p) { return p.size() - frozen_count(p); }
+std::size_t mobile_count(const dem::Particles& p) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) n += p.free(i);
+  return n;
+}
 
 Scene make_bed(const BedSpec& spec) {
   spec.validate();

@@ -69,6 +69,7 @@ std::vector<double> floor_radii(const SizeDistribution& d, double length);
 std::vector<std::string> describe_friction_loss(const BedSpec& spec, double r_small);
 
 std::size_t frozen_count(const dem::Particles& p);
+// Grains that move on their own: neither frozen nor a member of a rigid body (a disk slider).
 std::size_t mobile_count(const dem::Particles& p);
 
 // An empty System configured like every scene's (box, gravity, law, materials, pair table).

@@ -37,7 +37,7 @@ double bed_weight(const dem::System& sys) {
   const double g = std::hypot(sys.config().gravity_x, sys.config().gravity_y);
   double w = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (!p.frozen[i]) w += p.mass[i] * g;
+    if (p.free(i)) w += p.mass[i] * g;
   return w;
 }
 

@@ -144,10 +144,15 @@ RelaxReport relax(Scene& s, const RelaxOptions& opt, const RelaxProgress& progre
       if (!p.frozen[i]) top = std::max(top, p.y[i] + p.radius[i]);
     rep.bed_top = top;
     const SliderGeometry& g = opt.slider;
-    const double yc = top + opt.drop_gap + 0.5 * g.height;
-    // The box bounds grains only (bodies may sit above it; the DEM clamps their cells).
+    const double yc = top + opt.drop_gap + slider_base_depth(g);
+    // The box bounds grains only (bodies may sit above it; the DEM clamps their cells); a disk
+    // slider's disks are particles and must lie inside it.
     const dem::Box& box = sys.box();
-    const int body = add_slider(sys, g, box.x0 + 0.5 * box.length, yc, kSliderMaterial);
+    if (g.made_of_disks()) {
+      sys.set_pair_material(kGrainType, kSliderType, kSliderMaterial);
+      sys.set_pair_material(kSliderType, kSliderType, kSliderMaterial);  // excluded pairs
+    }
+    const int body = add_slider(sys, g, box.x0 + 0.5 * box.length, yc, kSliderMaterial, kSliderType);
     s.info.has_slider = true;
     s.info.slider_body = body;
     s.info.slider = g;

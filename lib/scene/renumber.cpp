@@ -87,8 +87,9 @@ void renumber(Scene& s, const std::vector<std::size_t>& order) {
   // Particles gains a column this list does not know).
   dem::Particles np = p;
   for (auto* v : {&np.x, &np.y, &np.vx, &np.vy, &np.omega, &np.fx, &np.fy, &np.torque,
-                  &np.radius, &np.mass, &np.inertia})
+                  &np.radius, &np.mass, &np.inertia, &np.body_x, &np.body_y})
     permute(*v, order);
+  permute(np.body, order);
   permute(np.type, order);
   permute(np.id, order);
   permute(np.frozen, order);

@@ -6,6 +6,7 @@
 //   material 0  substrate/substrate (paper's table, type i) — grain pairs and the floor
 //   material 1  slider/substrate (type ii) — the slider's walls
 //   type 0      every grain
+//   type 1      the member disks of a disk slider (kind lined-grooves or disk-row)
 //   wall 0      the floor: a static line through (0, 0) with normal +y (under a rough floor,
 //               the safety net below its row of frozen grains; bed.hpp)
 #pragma once
@@ -24,6 +25,8 @@ namespace gs::scene {
 inline constexpr int kSubstrateMaterial = 0;
 inline constexpr int kSliderMaterial = 1;
 inline constexpr int kGrainType = 0;
+// The member disks of a disk slider (slider.hpp); their pairs with grains use material 1.
+inline constexpr int kSliderType = 1;
 
 struct SceneInfo {
   std::string stage = "packed";  // packed | relaxed | sheared (and "checkpoint" files)

@@ -58,7 +58,8 @@ class Shear {
         plan_(plan),
         log_(resumed ? io::RowLog::resume(io::partial_path(o.out), io::kSeriesColumns.size(), rows)
                      : io::RowLog::create(io::partial_path(o.out), io::kSeriesColumns.size())),
-        resumable_(resumed) {
+        resumable_(resumed),
+        solid_(s.info.slider) {
     if (!resumed) row();
   }
 
@@ -146,6 +147,19 @@ class Shear {
         << ") left the box at y = " << b.y << " m";
       throw NumericalError(m.str());
     }
+    // A grain inside the slider went through its surface (a wall outline lets a fast grain
+    // through); nothing after that is the experiment. Cheap at this cadence: a grain, once
+    // in, cannot leave within a few steps.
+    if (s_.system.step_count() % kInsideCheckEvery != 0) return;
+    const std::size_t i = first_grain_inside(s_.system, s_.info.slider_body, solid_);
+    if (i < s_.system.particles().size()) {
+      const dem::Particles& p = s_.system.particles();
+      std::ostringstream m;
+      m << "shear: step " << s_.system.step_count() << ": grain " << p.id[i] << " (index " << i
+        << ") is inside the slider (" << to_string(s_.info.slider.kind) << ") at (" << p.x[i]
+        << ", " << p.y[i] << ") m: it went through the slider's surface";
+      throw NumericalError(m.str());
+    }
   }
 
   void row() {
@@ -227,6 +241,8 @@ class Shear {
   io::RowLog log_;
   bool resumable_ = false;
   bool finished_ = false;
+  static constexpr std::int64_t kInsideCheckEvery = 100;  // steps
+  SliderSolid solid_;
 };
 
 }  // namespace

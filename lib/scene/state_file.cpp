@@ -150,6 +150,9 @@ void write_info(File& f, const SceneInfo& in) {
   f.set_attr("/slider", "pitch", g.pitch, "m");
   f.set_attr("/slider", "grooves", static_cast<std::int64_t>(in.has_slider ? g.groove_count() : 0), "1");
   f.set_attr("/slider", "lock_rotation", static_cast<std::int64_t>(g.lock_rotation), "1");
+  f.set_attr("/slider", "kind", std::string(to_string(g.kind)));  // since v3
+  f.set_attr("/slider", "liner_radius", g.liner_radius, "m");
+  f.set_attr("/slider", "liner_spacing", g.liner_spacing, "m");
 
   const Spring& sp = in.spring;
   f.create_group("/spring");
@@ -188,6 +191,15 @@ SceneInfo read_info(const File& f) {
   g.groove_depth_ratio = f.attr_double("/slider", "groove_depth_ratio");
   g.pitch = f.attr_double("/slider", "pitch");
   g.lock_rotation = f.attr_int("/slider", "lock_rotation") != 0;
+  if (f.has_attr("/slider", "kind")) {  // since v3; before, every slider was the wall outline
+    try {
+      g.kind = slider_kind_from_string(f.attr_string("/slider", "kind"));
+    } catch (const UsageError& e) {
+      throw InputError(f.path() + ": /slider@kind: " + e.what());
+    }
+    g.liner_radius = f.attr_double("/slider", "liner_radius");
+    g.liner_spacing = f.attr_double("/slider", "liner_spacing");
+  }
   Spring& sp = in.spring;
   sp.attached = f.attr_int("/spring", "attached") != 0;
   sp.body = static_cast<int>(f.attr_int("/spring", "body"));
@@ -232,6 +244,9 @@ void write_state(File& f, const Scene& s) {
   f.write("/particles/id", p.id, "1");
   f.write("/particles/type", p.type, "1");
   f.write("/particles/frozen", p.frozen, "1");  // since v2
+  f.write("/particles/body", p.body, "1");      // since v3: rigid-body membership, -1 = none
+  f.write("/particles/body_x", p.body_x, "m");  // since v3: offset in the body's frame
+  f.write("/particles/body_y", p.body_y, "m");
   for (const auto& c : kParticleColumns) f.write(std::string("/particles/") + c.name, p.*c.member, c.unit);
 
   const auto& mats = sys.materials();
@@ -372,6 +387,17 @@ Scene read_state(const File& f, int threads, const StateOverrides& overrides) {
                          std::to_string(p.frozen[i]) + " (0 mobile or 1 frozen)");
   }
 
+  // /particles/body, body_x, body_y: since v3 (disk sliders); older files have no members.
+  if (version >= 3) {
+    for (const char* d : {"/particles/body", "/particles/body_x", "/particles/body_y"})
+      if (!f.is_dataset(d))
+        throw InputError(f.path() + ": " + d + " is missing (required in granseis.state v" +
+                         std::to_string(version) + ")");
+    p.body = f.read_int32("/particles/body", n);
+    p.body_x = f.read_doubles("/particles/body_x", n);
+    p.body_y = f.read_doubles("/particles/body_y", n);
+  }
+
   const long long nw = static_cast<long long>(f.shape("/walls/kind").at(0));
   const auto wk = f.read_int32("/walls/kind", nw);
   const auto wm = f.read_int32("/walls/material", nw);
@@ -401,6 +427,11 @@ Scene read_state(const File& f, int threads, const StateOverrides& overrides) {
     bodies[k].gravity = grav[k] != 0;
     sys.add_body(bodies[k]);
   }
+  for (std::size_t i = 0; i < p.body.size(); ++i)
+    if (p.body[i] < -1 || p.body[i] >= nb)
+      throw InputError(f.path() + ": /particles/body[" + std::to_string(i) + "] is " +
+                       std::to_string(p.body[i]) + " (-1 or a body index below " +
+                       std::to_string(nb) + ")");
   for (const auto& e : el) {
     if (e.body >= nb) throw InputError(f.path() + ": /walls/body refers to a missing body");
     sys.walls().elements.push_back(e);

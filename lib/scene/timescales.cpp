@@ -40,6 +40,12 @@ ContactStats measure_contacts(const dem::System& sys) {
     const auto i = static_cast<std::size_t>(c.a);
     if (c.kind == 0) {
       const auto j = static_cast<std::size_t>(c.b);
+      // A disk slider's contacts count with the slider's (as a wall slider's do): the time
+      // step is the bed's, whichever slider rides on it.
+      if (p.body[i] >= 0 || p.body[j] >= 0) {
+        ++out.other_walls;
+        continue;
+      }
       double dx = p.x[i] - p.x[j];
       if (box.periodic_x) dx -= box.length * std::round(dx / box.length);
       const double dy = p.y[i] - p.y[j];

@@ -94,7 +94,7 @@ TEST(SpatialOrder, IsColumnMajorThenByYThenXThenId) {
 // dem::Particles is permuted column by column (renumber.cpp lists them); a new column there
 // must be added to that list (and to the state file) — this trips when one appears.
 TEST(Renumber, KnowsEveryParticleColumn) {
-  EXPECT_EQ(sizeof(dem::Particles), 14 * sizeof(std::vector<double>))
+  EXPECT_EQ(sizeof(dem::Particles), 17 * sizeof(std::vector<double>))
       << "dem::Particles changed: permute the new column in lib/scene/renumber.cpp";
 }
 
@@ -103,8 +103,9 @@ void expect_same_state_by_id(const Scene& a, const Scene& b) {
   for (auto c : {&dem::Particles::x, &dem::Particles::y, &dem::Particles::vx, &dem::Particles::vy,
                  &dem::Particles::omega, &dem::Particles::fx, &dem::Particles::fy,
                  &dem::Particles::torque, &dem::Particles::radius, &dem::Particles::mass,
-                 &dem::Particles::inertia})
+                 &dem::Particles::inertia, &dem::Particles::body_x, &dem::Particles::body_y})
     expect_same_by_id(a.system, b.system, c, 0, "column");
+  expect_same_by_id(a.system, b.system, &dem::Particles::body, 0, "body");
   expect_same_by_id(a.system, b.system, &dem::Particles::type, 0, "type");
   expect_same_by_id(a.system, b.system, &dem::Particles::frozen, 0, "frozen");
   EXPECT_EQ(a.system.time(), b.system.time());

@@ -168,7 +168,7 @@ TEST_F(RoughFloorFile, TheFrozenFlagRoundTripsThroughTheStateFile) {
     EXPECT_EQ(b.info.floor, "frozen-grains");
     EXPECT_EQ(frozen_count(b.system.particles()), frozen_count(rough_packed().system.particles()));
     const auto f = io::File::open(path("a.h5"), io::Mode::read);
-    EXPECT_EQ(f.attr_int("/", "schema_version"), 2);
+    EXPECT_GE(f.attr_int("/", "schema_version"), 2);  // frozen since v2
     EXPECT_EQ(f.unit("/particles/frozen"), "1");
     EXPECT_EQ(f.read_uint8("/particles/frozen"), a.system.particles().frozen);
   }
