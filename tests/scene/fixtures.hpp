@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <map>
+#include <tuple>
 #include <string>
 #include <utility>
 
@@ -29,7 +30,8 @@ inline constexpr FixtureSpec kSmall{60, 0.06, 0.03};
 // 240 grains in a 12 cm box, a 6 cm slider with 6 grooves: thick enough to shear fast.
 inline constexpr FixtureSpec kMedium{240, 0.12, 0.06};
 
-inline Scene make_relaxed(const FixtureSpec& f, std::uint64_t seed = 1) {
+inline Scene make_relaxed(const FixtureSpec& f, std::uint64_t seed = 1,
+                          SliderKind kind = SliderKind::walls) {
   BedSpec spec;
   spec.n = f.grains;
   spec.length = f.length;
@@ -40,6 +42,7 @@ inline Scene make_relaxed(const FixtureSpec& f, std::uint64_t seed = 1) {
   renumber_spatially(s);
   RelaxOptions o;
   o.slider.length = f.slider_length;
+  o.slider.kind = kind;
   relax(s, o);
   renumber_spatially(s);
   return s;
@@ -55,14 +58,16 @@ inline std::string fixture_dir() {
   return dir;
 }
 
-// Path of the relaxed state file of fixture f packed with `seed` (built on first use).
-inline const std::string& relaxed_state(const FixtureSpec& f, std::uint64_t seed = 1) {
-  static std::map<std::pair<std::size_t, std::uint64_t>, std::string> paths;
-  std::string& path = paths[{f.grains, seed}];
+// Path of the relaxed state file of fixture f packed with `seed`, with a slider of `kind`
+// (built on first use).
+inline const std::string& relaxed_state(const FixtureSpec& f, std::uint64_t seed = 1,
+                                        SliderKind kind = SliderKind::walls) {
+  static std::map<std::tuple<std::size_t, std::uint64_t, SliderKind>, std::string> paths;
+  std::string& path = paths[{f.grains, seed, kind}];
   if (path.empty()) {
     const std::string p = fixture_dir() + "/relaxed-" + std::to_string(f.grains) + "-seed" +
-                          std::to_string(seed) + ".h5";
-    save_state(p, make_relaxed(f, seed), io::Provenance::begin("test", 0, nullptr));
+                          std::to_string(seed) + "-" + to_string(kind) + ".h5";
+    save_state(p, make_relaxed(f, seed, kind), io::Provenance::begin("test", 0, nullptr));
     path = p;
   }
   return path;
