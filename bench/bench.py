@@ -266,6 +266,79 @@ def shear_run(state, steps, dt, threads, omp_env=True):
             "time_v_max_rss_kb": int(m.group(1)) if m else None, "load": loadavg()}
 
 
+def slider_bed(res):
+    """build/bench/paper7770.gr1.lined.relaxed.state: the paper bed with gamma_r = 1 kg/s (what
+    LAMMPS can integrate explicitly) and the lined-grooves disk slider (~1000 member disks)."""
+    pack = os.path.join(CACHE, "paper7770.gr1.pack.state")
+    relaxed = os.path.join(CACHE, "paper7770.gr1.lined.relaxed.state")
+    info = {"path": os.path.relpath(relaxed, ROOT), "cached": True}
+    if not os.path.exists(relaxed):  # delete it to rebuild (~15 min on 2 cores)
+        info["cached"] = False
+        log("slider bed: gs-pack (gamma_r = 1) + gs-relax --slider-kind lined-grooves (once, then cached)")
+        sh([os.path.join(BIN, "gs-pack"), "-o", pack, "-q", "--config", os.path.join(PAPER_CFG, "pack.toml"),
+            "--substrate-gamma-r", "1"])
+        _, _, wall, _, _ = sh([os.path.join(BIN, "gs-relax"), "-i", pack, "-o", relaxed, "--threads", "2", "-q",
+                               "--config", os.path.join(PAPER_CFG, "relax.toml"), "--slider-kind", "lined-grooves"],
+                              env={"OMP_NUM_THREADS": "2"})
+        info["build_wall_s"] = wall
+    res["beds"]["slider"] = info
+    return relaxed
+
+
+def section_slider(res, a, bed):
+    """The whole scene, disk slider included, in both engines: gs-shear (exact law, no contact
+    history: --drop-history) against LAMMPS on gs-to-lammps's deck of the same state, 1 core
+    each. granseis's per-step time is the difference of two runs (W and W + S steps), which
+    removes start-up and output; LAMMPS's is the deck's Loop time."""
+    cfg = res["config"]
+    steps, warm = cfg["paper_steps"], 200
+    d = os.path.join(CACHE, "slider")
+    os.makedirs(d, exist_ok=True)
+    dt = None
+    out = {"granseis": [], "lammps": []}
+    for rep in range(cfg["reps"]):
+        walls = []
+        for n in (warm, warm + steps):
+            series = os.path.join(d, "s%d.series" % n)
+            for f in (series, series + ".state"):
+                if os.path.exists(f):
+                    os.remove(f)
+            if dt is None:
+                dt = float(re.search(r"/run @dt = ([0-9.eE+-]+)",
+                                     subprocess.run([os.path.join(BIN, "gs-info"), bed], capture_output=True,
+                                                    text=True).stdout).group(1))
+            _, _, wall, _, _ = sh([os.path.join(BIN, "gs-shear"), "-i", bed, "-o", series, "--state-out",
+                                   series + ".state", "--damping", "exact", "--drop-history", "--threads", "1",
+                                   "--duration", repr(n * dt), "--checkpoint-every", "0", "--progress-every", "0",
+                                   "-q"], env={"OMP_NUM_THREADS": "1"})
+            walls.append(wall)
+        natoms = None
+        deck = os.path.join(d, "deck")
+        sh([os.path.join(BIN, "gs-to-lammps"), "-i", bed, "-o", deck, "--duration", repr(steps * dt), "-q"])
+        if res["lammps_available"]:
+            _, _, _, _, rc = sh(["lmp", "-nocite", "-screen", "none", "-log", "log.lammps", "-in", "in.scene.lmp"],
+                                cwd=deck, env={"OMP_NUM_THREADS": "1"}, check=False)
+            text = open(os.path.join(deck, "log.lammps")).read()
+            loops = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", text)
+            if rc == 0 and loops:
+                natoms = int(loops[-1][3])
+                out["lammps"].append({"ok": True, "wall_s": float(loops[-1][0]), "steps": int(loops[-1][2]),
+                                      "n": natoms, "particle_steps_per_s": natoms * int(loops[-1][2]) / float(loops[-1][0])})
+            else:
+                err = re.findall(r"^ERROR.*$", text, re.M)
+                out["lammps"].append({"ok": False, "error": err[-1] if err else "rc %d" % rc})
+        n = natoms or int(re.search(r"(\d+) atoms", open(os.path.join(deck, "scene.data")).read()).group(1))
+        out["granseis"].append({"ok": True, "steps": steps, "n": n, "wall_s": walls[1] - walls[0],
+                                "particle_steps_per_s": n * steps / (walls[1] - walls[0])})
+        log("slider scene: repetition %d/%d done (load %s)" % (rep + 1, cfg["reps"], loadavg()))
+    for k in ("granseis", "lammps"):
+        ok = [r for r in out[k] if r.get("ok")]
+        if ok:
+            out[k + "_rate"] = summary([r["particle_steps_per_s"] for r in ok])
+    out["ratio"] = ratio(out.get("granseis_rate"), out.get("lammps_rate"))
+    res["slider"] = out
+
+
 # --- sections --------------------------------------------------------------------------------
 
 def section_paper(res, a, bed):
@@ -551,6 +624,13 @@ def report(res):
     L.append("LAMMPS: %s" % m.get("lammps", "not available"))
     L.append("load average (1/5/15 min) at start %s, at end %s; the machine is shared, so medians "
              "of interleaved repetitions are quoted with their min-max" % (res["load_start"], res.get("load_end")))
+    S = res.get("slider")
+    if S:
+        g, l, r = S.get("granseis_rate"), S.get("lammps_rate"), S.get("ratio")
+        L.append("")
+        L.append("whole scene with the lined-grooves disk slider (paper bed, gamma_r = 1, exact law, 1 core each):")
+        L.append("  granseis gs-shear %s particle-steps/s, LAMMPS (gs-to-lammps deck) %s; granseis/LAMMPS %s" % (
+            fmt_rate(g) if g else "-", fmt_rate(l) if l else "-", fmt_ratio(r) if r else "-"))
     B = res.get("beds", {}).get("paper")
     if B:
         L.append("paper bed: %s (%s%s)" % (B["path"], "cached" if B.get("cached") else "built now",
@@ -711,7 +791,7 @@ def main():
     ap.add_argument("--reps", type=int, help="repetitions of each paper-bed run (default 3, quick 2)")
     ap.add_argument("--steps", type=int, help="timed steps on the paper bed (default 2000, quick 500)")
     ap.add_argument("--gamma-r", type=float, default=1.0, help="reduced rolling damping for LAMMPS [kg/s]")
-    ap.add_argument("--skip", default="", help="comma list of sections to skip: paper,shear,sweep,analysis")
+    ap.add_argument("--skip", default="", help="comma list of sections to skip: paper,shear,sweep,slider,analysis")
     ap.add_argument("--bed", help="use this granseis.state as the paper bed instead of the cached one")
     ap.add_argument("--sweep-max", type=int, help="largest sweep bed [disks] (default 1e6, quick 1e5)")
     ap.add_argument("--analysis-from", metavar="JSON", help="take the analysis section from an earlier result "
@@ -760,6 +840,8 @@ def main():
     if "sweep" not in skip:
         tile = tile_bed(res, cfg["tile_grains"])
         section_sweep(res, a, tile)
+    if "slider" not in skip:
+        section_slider(res, a, slider_bed(res))
     if a.analysis_from:
         old = json.load(open(a.analysis_from))
         res["analysis"] = old["analysis"]

@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
                          ->check(CLI::IsMember({"exact", "stable", "stable-implicit-walls"}));
   auto* dt_opt = app.add_option("--dt-scale", overrides.dt_scale, "multiply the state's time step (default 1)")
                      ->check(gs::cli::finite_range(1e-6, 1e3));
+  auto* drop_opt = app.add_flag("--drop-history", overrides.drop_history,
+                                "start with no contact history (tangential and rolling springs at zero), "
+                                "as a LAMMPS run from a gs-to-lammps data file does: like for like");
   return tool.run(argc, argv, [&] {
     o.out = out;
     o.distance *= fraction;
@@ -58,8 +61,8 @@ int main(int argc, char** argv) {
     };
     gs::scene::ShearResult res;
     if (o.resume) {
-      if (damping_opt->count() > 0 || dt_opt->count() > 0)
-        throw gs::UsageError("--damping and --dt-scale cannot be combined with --resume (the checkpoint holds the run's)");
+      if (damping_opt->count() > 0 || dt_opt->count() > 0 || drop_opt->count() > 0)
+        throw gs::UsageError("--damping, --dt-scale and --drop-history cannot be combined with --resume (the checkpoint holds the run's)");
       if (in_opt->count() > 0) tool.note("--resume: ignoring --in, continuing " + o.checkpoint_path());
       tool.provenance().add_input(o.checkpoint_path());
       res = gs::scene::resume_shear(o, tool.provenance(), threads, progress).result;

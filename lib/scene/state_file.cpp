@@ -460,6 +460,7 @@ Scene read_state(const File& f, int threads, const StateOverrides& overrides) {
       (s.info.spring.body < 0 || s.info.spring.body >= static_cast<int>(nb)))
     throw InputError(f.path() + ": /spring: body " + std::to_string(s.info.spring.body) + " does not exist");
   install_spring(s.system, s.info.spring);
+  if (overrides.drop_history) hist.clear();
   s.system.set_time(f.attr_double("/run", "time"), f.attr_int("/run", "step"));
   try {
     s.system.set_contact_history(hist);

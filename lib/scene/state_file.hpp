@@ -32,7 +32,9 @@ struct StateOverrides {
   std::optional<dem::DampingMode> damping_mode;
   // Multiplies /run@dt (and /timescales dt, dt_factor), for time-step convergence studies.
   double dt_scale = 1;
-  bool changes_forces() const { return damping_mode.has_value() || dt_scale != 1; }
+  // Drops the stored contact history (the state as a LAMMPS data file gives it to LAMMPS).
+  bool drop_history = false;
+  bool changes_forces() const { return damping_mode.has_value() || dt_scale != 1 || drop_history; }
 };
 
 // Reads a state from an open file whose schema has been checked. With overrides that change
