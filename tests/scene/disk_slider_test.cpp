@@ -20,6 +20,7 @@ namespace {
 
 using testing::kMedium;
 using testing::kSmall;
+using testing::read_series;
 using testing::relaxed_state;
 
 SliderGeometry row(double depth_ratio) {
@@ -162,13 +163,6 @@ TEST_P(InsideCheck, AGrainInsideTheSliderStopsTheRun) {
 INSTANTIATE_TEST_SUITE_P(Kinds, InsideCheck,
                          ::testing::Values(SliderKind::walls, SliderKind::lined_grooves));
 
-std::vector<std::vector<double>> read_series(const std::string& path) {
-  const auto f = io::File::open(path, io::Mode::read);
-  io::require_schema(f, io::kSeriesSchema);
-  std::vector<std::vector<double>> cols;
-  for (const auto& c : io::kSeriesColumns) cols.push_back(f.read_doubles(std::string("/series/") + c.name));
-  return cols;
-}
 
 class DiskSlider : public ScratchDir, public ::testing::WithParamInterface<SliderKind> {};
 

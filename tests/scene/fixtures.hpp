@@ -10,8 +10,11 @@
 #include <tuple>
 #include <string>
 #include <utility>
+#include <vector>
 
+#include "io/hdf5.hpp"
 #include "io/provenance.hpp"
+#include "io/schemas.hpp"
 #include "scene/bed.hpp"
 #include "scene/relax.hpp"
 #include "scene/renumber.hpp"
@@ -71,6 +74,15 @@ inline const std::string& relaxed_state(const FixtureSpec& f, std::uint64_t seed
     path = p;
   }
   return path;
+}
+
+// Every column of a granseis.series, in io::kSeriesColumns order.
+inline std::vector<std::vector<double>> read_series(const std::string& path) {
+  const auto f = io::File::open(path, io::Mode::read);
+  io::require_schema(f, io::kSeriesSchema);
+  std::vector<std::vector<double>> cols;
+  for (const auto& c : io::kSeriesColumns) cols.push_back(f.read_doubles(std::string("/series/") + c.name));
+  return cols;
 }
 
 }  // namespace gs::scene::testing

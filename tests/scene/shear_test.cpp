@@ -22,15 +22,9 @@ namespace {
 namespace fs = std::filesystem;
 using testing::kMedium;
 using testing::kSmall;
+using testing::read_series;
 using testing::relaxed_state;
 
-std::vector<std::vector<double>> read_series(const std::string& path) {
-  const auto f = io::File::open(path, io::Mode::read);
-  io::require_schema(f, io::kSeriesSchema);
-  std::vector<std::vector<double>> cols;
-  for (const auto& c : io::kSeriesColumns) cols.push_back(f.read_doubles(std::string("/series/") + c.name));
-  return cols;
-}
 
 void expect_same_state(const std::string& a, const std::string& b) {
   const Scene x = load_state(a), y = load_state(b);

@@ -1,0 +1,189 @@
+#!/usr/bin/env python3
+"""make compare-lammps: the same experiment in granseis and in LAMMPS, scene for scene.
+
+The scaled scene of issue 13 (N = 800, L = 0.15444 m: the paper's bed depth; slider 25.74 mm,
+8.752 g, k = 7.207 N/m, grooves 6 mm apart), for each disk slider kind and seed:
+  bed       gs-pack (configs/paper/pack.toml, gamma_r = 1 kg/s, which LAMMPS can integrate)
+            + gs-relax --slider-kind K  -> relaxed.h5
+  lammps    gs-to-lammps + lmp + gs-from-lammps  (exact law, no contact history at start)
+  exact     gs-shear --damping exact --drop-history  (like for like with lammps)
+  stable    our recipe: a bed packed with the paper's table (gamma_r = 1e4), relaxed and sheared
+            in its `stable` mode
+each pulled slow (0.1 mm/s) and fast (1 m/s), from the relaxed state. Observables per run
+(rows of the table): median v/c between slips (Udot < Udot_c), max F/Mg, median power,
+events above Udot_c (gs-events), events with S > S_c, largest S, largest v/c; fast: mean F,
+CV of v/c, how deep the slider ploughs (initial minus lowest centre height). Written as a
+Markdown table (mean ± standard deviation over seeds) to OUT.md and as JSON to OUT.json.
+
+  compare_lammps.py --out docs/compare-lammps [--seeds 1,2,3] [--slow 100] [--fast 3]
+                    [--kinds lined-grooves,disk-row] [--work build/compare] [-j 2]
+Standard library only; needs bin/gs-* and /usr/bin/lmp.
+"""
+import argparse
+import concurrent.futures as cf
+import json
+import math
+import os
+import statistics
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BIN = os.path.join(ROOT, "bin")
+CFG = os.path.join(ROOT, "configs", "paper")
+# The fill region of the full bed (0.3 x 1.5 m high) over the scaled length: 2.9137 L.
+SCENE = ["--slider-length", "0.02574", "--slider-mass", "0.008752", "--spring-k", "7.207",
+         "--groove-pitch", "0.006"]
+UDOT_C, S_C, G = 1e-6, 1e-6, 10.0
+
+
+def run(cmd, cwd=None, log=None):
+    p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
+    if log:
+        with open(log, "a") as f:
+            f.write("$ " + " ".join(cmd) + "\n" + p.stderr)
+    if p.returncode != 0:
+        raise RuntimeError("%s failed (%d): %s" % (cmd[0], p.returncode, p.stderr.strip()[-500:]))
+    return p.stdout
+
+
+def bed(work, seed, kind, gamma_r):
+    d = os.path.join(work, "%s-seed%d-gr%s" % (kind, seed, gamma_r))
+    os.makedirs(d, exist_ok=True)
+    relaxed = os.path.join(d, "relaxed.h5")
+    if not os.path.exists(relaxed):
+        log = os.path.join(d, "log.txt")
+        run([os.path.join(BIN, "gs-pack"), "--config", os.path.join(CFG, "pack.toml"), "--grains", "800",
+             "--length", "0.15444", "--fill-fraction", "2.9137", "--seed", str(seed), "--substrate-gamma-r", gamma_r, "-o",
+             os.path.join(d, "bed.h5"), "-q"], log=log)
+        run([os.path.join(BIN, "gs-relax"), "--config", os.path.join(CFG, "relax.toml"), "-i",
+             os.path.join(d, "bed.h5"), "-o", relaxed, "--slider-kind", kind, "--threads", "1", "-q"] + SCENE, log=log)
+    return d, relaxed
+
+
+def series_table(series):
+    txt = series + ".txt"
+    run([os.path.join(BIN, "gs-export"), "series", "-i", series, "-o", txt, "--columns", "t,force,y,vx,power",
+         "--max-rows", "100000000", "--decimation", "stride", "-q"])
+    rows = [list(map(float, l.split())) for l in open(txt) if l.strip() and not l.startswith("#")]
+    os.remove(txt)
+    return rows
+
+
+def observables(series, speed, mass, fast, skip_s=0.0):
+    """The table's rows of one series; a slow pull's first skip_s seconds (the transient of a
+    start without contact history) are left out."""
+    rows = series_table(series)
+    if not fast and skip_s > 0:
+        rows = [r for r in rows if r[0] - rows[0][0] >= skip_s] or rows
+    t, F, y, v, P = zip(*rows)
+    quiet = [vi / speed for vi, p in zip(v, P) if p < UDOT_C]
+    o = {"creep_v_over_c": statistics.median(quiet) if quiet else float("nan"),
+         "max_F_over_Mg": max(F) / (mass * G), "median_power_W": statistics.median(P),
+         "largest_v_over_c": max(v) / speed}
+    cat = series + ".catalog.h5"
+    run([os.path.join(BIN, "gs-events"), "-i", series, "-o", cat, "--threshold", repr(UDOT_C), "-q"])
+    tab = cat + ".txt"
+    run(["h5dump", "-d", "/events/size", "-y", "-w", "0", "-o", tab, cat])
+    sizes = [float(w) for w in open(tab).read().replace(",", " ").split()]
+    os.remove(tab)
+    o["events"] = len(sizes)
+    o["events_S_gt_Sc"] = sum(s > S_C for s in sizes)
+    o["largest_S_J"] = max(sizes) if sizes else 0.0
+    if fast:
+        half = len(v) // 2
+        vs = [vi / speed for vi in v[half:]]
+        o["mean_F_N"] = statistics.fmean(F[half:])
+        o["v_cv"] = statistics.pstdev(vs) / abs(statistics.fmean(vs))
+        o["depth_m"] = y[0] - min(y)
+    return o
+
+
+def one(work, seed, kind, mode, pull, dur, skip_s):
+    speed = 1e-4 if pull == "slow" else 1.0
+    d, relaxed = bed(work, seed, kind, "1e4" if mode == "stable" else "1")
+    out = os.path.join(d, "%s-%s.series.h5" % (mode, pull))
+    log = os.path.join(d, "log.txt")
+    if not os.path.exists(out):
+        if mode == "lammps":
+            deck = os.path.join(d, "deck-" + pull)
+            run([os.path.join(BIN, "gs-to-lammps"), "-i", relaxed, "-o", deck, "--speed", repr(speed),
+                 "--duration", repr(dur), "--sample-every", "10", "-q"], log=log)
+            run(["lmp", "-nocite", "-screen", "none", "-log", "log.lammps", "-in", "in.scene.lmp"], cwd=deck, log=log)
+            run([os.path.join(BIN, "gs-from-lammps"), "-i", os.path.join(deck, "series.txt"), "-o", out, "-q"], log=log)
+        else:
+            extra = ["--damping", "exact", "--drop-history"] if mode == "exact" else []
+            run([os.path.join(BIN, "gs-shear"), "-i", relaxed, "-o", out, "--state-out", out + ".state",
+                 "--speed", repr(speed), "--duration", repr(dur), "--sample-every", "10", "--max-overlap", "0.9",
+                 "--checkpoint-every", "0", "--threads", "1", "-q"] + extra, log=log)
+    return (kind, mode, pull, seed), observables(out, speed, 0.008752, pull == "fast", skip_s)
+
+
+ROWS = [("creep_v_over_c", "median v/c between slips"), ("max_F_over_Mg", "max F / Mg"),
+        ("median_power_W", "median power [W]"), ("events", "events above Udot_c = 1e-6 W"),
+        ("events_S_gt_Sc", "events with S > 1e-6 J"), ("largest_S_J", "largest S [J]"),
+        ("largest_v_over_c", "largest v/c"), ("mean_F_N", "fast: mean F [N] (2nd half)"),
+        ("v_cv", "fast: CV of v/c (2nd half)"), ("depth_m", "fast: slider depth [m]")]
+
+
+def fmt(vals):
+    vals = [v for v in vals if v is not None and not math.isnan(v)]
+    if not vals:
+        return "-"
+    m = statistics.fmean(vals)
+    s = statistics.stdev(vals) if len(vals) > 1 else 0.0
+    return "%.3g ± %.2g" % (m, s) if len(vals) > 1 else "%.3g" % m
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", default=os.path.join(ROOT, "docs", "compare-lammps"))
+    ap.add_argument("--work", default=os.path.join(ROOT, "build", "compare"))
+    ap.add_argument("--seeds", default="1,2,3")
+    ap.add_argument("--kinds", default="lined-grooves,disk-row")
+    ap.add_argument("--modes", default="lammps,exact,stable")
+    ap.add_argument("--slow", type=float, default=100.0, help="slow pull [s]")
+    ap.add_argument("--fast", type=float, default=3.0, help="fast pull [s]")
+    ap.add_argument("--skip", type=float, default=10.0, help="slow pull: leave out its first seconds [s]")
+    ap.add_argument("-j", type=int, default=2)
+    a = ap.parse_args()
+    seeds = [int(s) for s in a.seeds.split(",")]
+    kinds, modes = a.kinds.split(","), a.modes.split(",")
+    jobs = [(s, k, m, p, a.slow if p == "slow" else a.fast, a.skip) for k in kinds for s in seeds for p in ("fast", "slow")
+            for m in modes]
+    # Beds first (two jobs must not build the same bed), then the runs.
+    for s in seeds:
+        for k in kinds:
+            for gr in sorted({"1e4" if m == "stable" else "1" for m in modes}):
+                bed(a.work, s, k, gr)
+    res = {}
+    with cf.ThreadPoolExecutor(max_workers=a.j) as ex:
+        for key, obs in ex.map(lambda j: one(a.work, *j), jobs):
+            res["/".join(map(str, key))] = obs
+            print("compare-lammps: %s done" % "/".join(map(str, key)), file=sys.stderr, flush=True)
+    L = ["# granseis vs LAMMPS, scene for scene (make compare-lammps)", "",
+         "N = 800 scaled scene, seeds %s, slow %g s at 0.1 mm/s (first %g s left out), fast %g s at 1 m/s; "
+         "mean ± sd over seeds." % (a.seeds, a.slow, a.skip, a.fast), "lammps: LAMMPS 29 Sep 2021 on gs-to-lammps's deck; exact: gs-shear --damping exact "
+         "--drop-history (like for like); stable: our recipe (paper's table, gamma_r = 1e4, stable mode).", ""]
+    for k in kinds:
+        for p in ("slow", "fast"):
+            L.append("## %s, %s" % (k, p))
+            L.append("")
+            L.append("| | " + " | ".join(modes) + " |")
+            L.append("|---|" + "---|" * len(modes))
+            for key, name in ROWS:
+                if p == "slow" and key in ("mean_F_N", "v_cv", "depth_m"):
+                    continue
+                cells = [fmt([res.get("%s/%s/%s/%d" % (k, m, p, s), {}).get(key) for s in seeds]) for m in modes]
+                L.append("| %s | %s |" % (name, " | ".join(cells)))
+            L.append("")
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
+    with open(a.out + ".md", "w") as f:
+        f.write("\n".join(L) + "\n")
+    with open(a.out + ".json", "w") as f:
+        json.dump({"args": vars(a), "runs": res}, f, indent=1)
+    print("\n".join(L))
+
+
+if __name__ == "__main__":
+    main()
