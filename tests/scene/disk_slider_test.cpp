@@ -11,6 +11,7 @@
 #include "fixtures.hpp"
 #include "io/hdf5.hpp"
 #include "io/schemas.hpp"
+#include "scene/loads.hpp"
 #include "scene/shear.hpp"
 #include "scene/slider_disks.hpp"
 #include "scene/state_file.hpp"
@@ -235,6 +236,18 @@ TEST_P(DiskSlider, FastPullSlidesOnTheBed) {
   EXPECT_GT(*lo - depth, 4 * 2.5e-3) << "reached the floor";
   EXPECT_LT(*hi, y0 + 0.02) << "climbed out of the bed";
   EXPECT_LT(std::max(-*tlo, *thi), 0.5) << "tipped over";  // measured 0.19 (lined), 0.30 (row)
+}
+
+// At rest the floor carries the bed and the slider once: the members' weight acts only
+// through their body (a member that felt gravity too would add its share twice), and their
+// contacts pass the body's weight on to the grains.
+TEST_P(DiskSlider, FloorCarriesBedAndSliderAtRest) {
+  const Scene s = load_state(relaxed_state(kSmall, 1, GetParam()));
+  const double weight = bed_weight(s.system) + s.info.slider.mass * 10.0;
+  EXPECT_NEAR(floor_load(s.system), weight, 0.01 * weight);
+  EXPECT_NEAR(s.system.body(s.info.slider_body).contact_fy, s.info.slider.mass * 10.0,
+              0.02 * s.info.slider.mass * 10.0);
+  EXPECT_EQ(mobile_count(s.system.particles()), kSmall.grains);
 }
 
 INSTANTIATE_TEST_SUITE_P(Kinds, DiskSlider,
