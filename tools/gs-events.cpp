@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   gs::seismic::EventOptions options;
   std::size_t chunk = 1 << 20;
   tool.app().add_option("-i,--in", inputs, "granseis.series files (one per replica)")->required();
+  tool.declare("-i", gs::cli::PathRole::input, inputs);
   tool.add_output(out, "granseis.catalog file to write");
   tool.app().add_option("--threshold", options.threshold, "Udot_c [W]")
       ->check(gs::cli::positive())->capture_default_str();

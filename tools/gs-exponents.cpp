@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
   tool.app().add_option("--spectrum", spectra, "granseis.spectrum files, one per input ('-': none)");
   tool.add_output(out, "granseis.exponents file to write");
   tool.app().add_option("--table", table, "also write the text table here ('-': standard output)");
+  tool.declare("-i", gs::cli::PathRole::input, stats);
+  tool.declare("--spectrum", gs::cli::PathRole::input, spectra);
+  tool.declare("--table", gs::cli::PathRole::output, table);
   return tool.run(argc, argv, [&] {
     if (!studies.empty() && studies.size() != stats.size())
       throw gs::UsageError("--study: " + std::to_string(studies.size()) + " names for " +

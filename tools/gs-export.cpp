@@ -88,6 +88,8 @@ int main(int argc, char** argv) {
   tool.app().add_option("--t-max", so.t_max, "series: window end [s]");
   tool.app().add_option("--xyz", xyz, "state: also write extended XYZ here");
   tool.app().add_option("--lammps", lammps, "state: also write a LAMMPS dump here");
+  tool.declare("--xyz", gs::cli::PathRole::output, xyz);
+  tool.declare("--lammps", gs::cli::PathRole::output, lammps);
   tool.app().add_option("--s-c", s_c, "catalog: size threshold S_c [J]")->check(gs::cli::finite_range(0, 1e300))->capture_default_str();
   tool.app().add_option("--member", member, "catalog: which shuffle of a granseis.shuffles")->capture_default_str();
   return tool.run(argc, argv, [&] {

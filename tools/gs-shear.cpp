@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
                      "distance or a duration. Writes the series (granseis.series, every k steps) "
                      "and the final state; checkpoints to <out>.checkpoint.h5; SIGINT/SIGTERM "
                      "checkpoint and exit 5; --resume continues bit-identically.");
+  tool.set_resumable();
   std::string in, out;
   int threads = 0;
   gs::scene::ShearOptions o;
@@ -20,6 +21,13 @@ int main(int argc, char** argv) {
   auto* in_opt = app.add_option("-i,--in", in, "granseis.state from gs-relax (not with --resume)");
   tool.add_output(out, "granseis.series file to write");
   app.add_option("--state-out", o.state_out, "final granseis.state file")->required();
+  tool.declare("-i", gs::cli::PathRole::input, in);
+  tool.declare("--state-out", gs::cli::PathRole::output, o.state_out);
+  tool.declare("--checkpoint", gs::cli::PathRole::scratch, [&] {
+    gs::scene::ShearOptions named = o;
+    named.out = out;
+    return std::vector<std::string>{named.checkpoint_path()};
+  });
   tool.add_threads(threads);
   app.add_option("--speed", o.speed, "pulling speed c [m/s]")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--distance", o.distance, "pull distance [m] (or --duration)")->check(gs::cli::positive());
@@ -77,6 +85,7 @@ int main(int argc, char** argv) {
                 " sweeps (stable-implicit-walls; docs/contact-law.md)");
     }
     if (res.status == gs::scene::ShearStatus::interrupted) {
+      tool.checkpoint_written();
       tool.note("interrupted: checkpoint " + o.checkpoint_path() + " written; continue with --resume");
       return;
     }

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   tool.add_input(in, "granseis.series file");
   tool.add_output(out, "granseis.spectrum file to write");
   tool.app().add_option("--table", table, "also write a plain-text table (frequency, PSD, binned)");
+  tool.declare("--table", gs::cli::PathRole::output, table);
   tool.app().add_option("--column", o.column, "series column")->capture_default_str();
   tool.app().add_option("--mode", mode, "welch | full")->check(CLI::IsMember({"welch", "full"}))->capture_default_str();
   tool.app().add_option("--segment", o.segment_length, "Welch segment length [samples]")

@@ -27,6 +27,15 @@ int main(int argc, char** argv) {
   tool.add_seed(seed);
   app.add_option("--shuffles", shuffles_path, "granseis.shuffles file (the null model)");
   app.add_option("--tables", tables, "directory for the text tables and summary.txt");
+  tool.declare("--shuffles", gs::cli::PathRole::input, shuffles_path);
+  tool.declare("--tables", gs::cli::PathRole::output_dir, tables);
+  tool.declare("--tables", gs::cli::PathRole::output, [&] {
+    std::vector<std::string> files;
+    if (!tables.empty())
+      for (const char* name : gs::seismic::stats_table_names()) files.push_back(tables + "/" + name + ".txt");
+    if (!tables.empty()) files.push_back(tables + "/summary.txt");
+    return files;
+  });
   app.add_option("--s-c", o.s_c, "size thresholds S_c [J]; the first is the primary one")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--bins-per-decade", o.bins_per_decade, "log bins per decade")->check(CLI::Range(1ul, 100ul))->capture_default_str();
   app.add_option("--bootstrap", o.powerlaw.bootstrap, "bootstrap resamples for beta")->check(CLI::Range(0ul, 100000ul))->capture_default_str();

@@ -9,6 +9,15 @@
 // --quiet, --version, -h/--help; optionally --in/--out/--seed/--threads via add_*().
 // Every exception becomes one line "gs-<tool>: error: <message>" on stderr and the exit code
 // of lib/core/error.hpp; --help lists those codes.
+//
+// Paths: every path a tool reads or writes is declared (add_input/add_output do it; other
+// flags call declare()), and run() checks them all before the body starts (cli/paths.hpp:
+// no output equal to an input or another output, every output location writable). If the
+// body then fails or is interrupted, the outputs it had already put in place are removed, so
+// that a failed run leaves nothing that looks finished (a checkpoint, PathRole::scratch, is
+// kept). A signal stops a tool at its next poll (core/progress.hpp tick()) with exit 128 +
+// signal; only a tool that declared set_resumable() and reported checkpoint_written() exits
+// 5. Long loops report progress with an ETA on stderr, silenced by --quiet.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -16,6 +25,7 @@
 #include <functional>
 #include <string>
 
+#include "cli/paths.hpp"
 #include "io/provenance.hpp"
 
 namespace gs::cli {
@@ -37,6 +47,19 @@ class Tool {
   CLI::Option* add_threads(int& threads);
   bool quiet() const { return quiet_; }
 
+  // A path (or paths) the run reads or writes, read after parsing (so derived names work).
+  void declare(const std::string& flag, PathRole role, std::function<std::vector<std::string>()> paths);
+  void declare(const std::string& flag, PathRole role, const std::string& path);
+  void declare(const std::string& flag, PathRole role, const std::vector<std::string>& paths);
+
+  // The tool checkpoints and takes --resume: --help then documents exit 5.
+  void set_resumable();
+  // The body wrote a checkpoint it stopped at: an interrupted run exits 5.
+  void checkpoint_written() { checkpointed_ = true; }
+
+  // Whether `flag` (e.g. "--duration") was given on the command line, not only in --config.
+  bool on_command_line(const std::string& flag) const;
+
   // Parses argv (and --config), then calls body; maps exceptions to exit codes.
   int run(int argc, const char* const* argv, const std::function<void()>& body);
 
@@ -54,7 +77,19 @@ class Tool {
   std::string name_;
   CLI::App app_;
   bool quiet_ = false;
+  bool resumable_ = false;
+  bool checkpointed_ = false;
+  std::vector<std::string> argv_;
+  struct Declared {
+    std::string flag;
+    PathRole role;
+    std::function<std::vector<std::string>()> paths;
+  };
+  std::vector<Declared> declared_;
   io::Provenance provenance_;
+
+  std::vector<PathUse> path_uses() const;
+  void check_flag_values() const;
 };
 
 }  // namespace gs::cli

@@ -41,5 +41,11 @@ struct NumericalError : Error {
 struct IoError : Error {
   explicit IoError(const std::string& w) : Error(Exit::io, w) {}
 };
+// A signal stopped a tool that writes no checkpoint: nothing is kept, and the tool frame exits
+// 128 + the signal's number (130 SIGINT, 143 SIGTERM), as a shell reports a killed command;
+// Exit::interrupted (5) is returned only by a tool that wrote a checkpoint.
+struct Interrupted : Error {
+  explicit Interrupted(const std::string& w) : Error(Exit::interrupted, w) {}
+};
 
 }  // namespace gs

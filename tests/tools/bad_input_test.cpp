@@ -321,6 +321,47 @@ TEST_F(OutputFailures, ReadOnlyDirectoryIsExitFourAndLeavesNothing) {
 // A full disk at every point of the write: tmpfs sizes from one page up to one that fits
 // (a 20000-event catalog is about 0.8 MiB), and one already full when the tool starts.
 // Each run either succeeds with a complete, readable file or exits 4 leaving no file at all.
+// Every output location is tried before the work starts (issue 16): a read-only --state-out
+// or --tables directory is exit 4 before gs-shear or gs-relax even reads its input (which,
+// here a catalog, would be exit 2), and before gs-stats writes its primary output (the fault
+// point would kill it, exit 137, when it commits one).
+TEST_F(OutputFailures, UnwritableOutputIsFoundBeforeTheWork) {
+  const std::string ro = "mount --bind " + path("mnt") + " " + path("mnt") + "\nmount -o remount,bind,ro " + path("mnt");
+  for (const auto& [tool, args] : std::vector<std::pair<std::string, std::string>>{
+           {"gs-shear", "-i " + path("c.h5") + " -o " + path("s.h5") + " --state-out " + path("mnt/f.h5") + " --distance 1e-3"},
+           {"gs-shear", "-i " + path("c.h5") + " -o " + path("s.h5") + " --state-out " + path("f.h5") + " --checkpoint " +
+                            path("mnt/ck.h5") + " --distance 1e-3"},
+           {"gs-relax", "-i " + path("c.h5") + " -o " + path("mnt/r.h5")},
+           {"gs-stats", "-i " + path("c.h5") + " -o " + path("st.h5") + " --tables " + path("mnt/t")},
+           {"gs-spectrum", "-i " + path("c.h5") + " -o " + path("p.h5") + " --table " + path("mnt/p.txt")},
+           {"gs-export", "state -i " + path("c.h5") + " -o " + path("t.txt") + " --xyz " + path("mnt/t.xyz")}}) {
+    const auto r = run_in_namespace(ro, "GRANSEIS_FAULT=output-commit:1 " + tool_path(tool) + " -q " + args, path(""));
+    EXPECT_EQ(r.exit_code, 4) << tool << " " << args << ": " << r.err;
+    EXPECT_TRUE(is_one_line_error(r, tool)) << r.err;
+    EXPECT_NE(r.err.find("Read-only file system"), std::string::npos) << r.err;
+    EXPECT_EQ(listing(path("")), "");
+    for (const char* f : {"s.h5", "s.h5.partial", "f.h5", "st.h5", "p.h5", "t.txt"}) EXPECT_FALSE(fs::exists(path(f))) << f;
+  }
+}
+
+// A secondary output that fails after the primary one was committed (a full disk under
+// --tables): exit 4, and the primary output is removed too (docs/reliability.md: exit 4
+// leaves no output), for gs-stats and gs-exponents.
+TEST_F(OutputFailures, FailedSecondaryOutputTakesThePrimaryWithIt) {
+  const std::string full = "mount -t tmpfs -o size=64k tmpfs " + path("mnt") + "\ndd if=/dev/zero of=" + path("mnt/filler") +
+                           " bs=4k 2>/dev/null || true";
+  auto r = run_in_namespace(full, tool_path("gs-stats") + " -q --min-tail 5 -i " + path("c.h5") + " -o " + path("st.h5") +
+                                      " --tables " + path("mnt/t"), path(""));
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_TRUE(is_one_line_error(r, "gs-stats")) << r.err;
+  EXPECT_FALSE(fs::exists(path("st.h5"))) << "the primary output outlived the failed tables";
+  ASSERT_EQ(run_tool("gs-stats", "-q --min-tail 5 -i " + path("c.h5") + " -o " + path("st.h5"), path("")).exit_code, 0);
+  r = run_in_namespace(full, tool_path("gs-exponents") + " -q -i " + path("st.h5") + " -o " + path("e.h5") + " --table " +
+                                 path("mnt/e.txt"), path(""));
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_FALSE(fs::exists(path("e.h5"))) << "the primary output outlived the failed table";
+}
+
 TEST_F(OutputFailures, FullDiskIsExitFourAndLeavesNoFileAtAnyFillLevel) {
   int failed = 0, succeeded = 0;
   std::set<std::string> messages;
