@@ -49,6 +49,13 @@ Provenance Provenance::begin(const std::string& tool, int argc, const char* cons
 
 void Provenance::add_input(const std::string& path) { inputs.push_back({path, sha256_file(path)}); }
 
+Provenance Provenance::continued(const Provenance& recorded, const Provenance& now) {
+  Provenance p = recorded;
+  p.version = now.version;
+  p.resumed.push_back(utc_now() + "  " + now.command_line);
+  return p;
+}
+
 std::string sha256_file(const std::string& path) {
   if (::access(path.c_str(), F_OK) != 0) throw InputError(path + ": no such file");
   std::ifstream in(path, std::ios::binary);
@@ -89,6 +96,45 @@ void write_provenance(File& file, const Provenance& p) {
   std::string lines;
   for (const auto& in : p.inputs) lines += in.sha256 + "  " + in.path + "\n";
   if (!file.exists(g + "/inputs")) file.write_string(g + "/inputs", lines);
+  if (!p.resumed.empty()) {
+    std::string r;
+    for (const auto& line : p.resumed) r += line + "\n";
+    file.set_attr(g, "resumed", r);
+  }
+}
+
+static std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    const std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if (!line.empty()) out.push_back(line);
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return out;
+}
+
+Provenance read_provenance(const File& file) {
+  const std::string g = "/provenance";
+  if (!file.exists(g)) throw InputError(file.path() + ": no /provenance");
+  Provenance p;
+  p.tool = file.attr_string(g, "tool");
+  p.version = file.attr_string(g, "granseis_version");
+  p.command_line = file.attr_string(g, "command_line");
+  p.host = file.attr_string(g, "host");
+  p.started_utc = file.attr_string(g, "started_utc");
+  p.has_seed = file.attr_int(g, "has_seed") != 0;
+  p.seed = static_cast<std::uint64_t>(file.attr_int(g, "seed"));
+  p.config_text = file.read_string(g + "/config");
+  for (const auto& line : split_lines(file.read_string(g + "/inputs"))) {
+    const std::size_t sep = line.find("  ");
+    if (sep == std::string::npos) throw InputError(file.path() + ": /provenance/inputs: malformed line '" + line + "'");
+    p.inputs.push_back({line.substr(sep + 2), line.substr(0, sep)});
+  }
+  if (file.has_attr(g, "resumed")) p.resumed = split_lines(file.attr_string(g, "resumed"));
+  return p;
 }
 
 }  // namespace gs::io

@@ -123,6 +123,19 @@ std::uint64_t RowLog::count_rows(const std::string& path, std::size_t columns) {
   return n;
 }
 
+std::vector<double> RowLog::read_row(const std::string& path, std::size_t columns, std::uint64_t index) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw InputError(path + ": cannot open row log: " + why());
+  std::vector<double> row(columns);
+  const std::uint64_t total = check_header(f, path, columns);
+  const bool ok = index < total &&
+                  std::fseek(f, static_cast<long>(kHeaderBytes + index * columns * sizeof(double)), SEEK_SET) == 0 &&
+                  std::fread(row.data(), sizeof(double), columns, f) == columns;
+  std::fclose(f);
+  if (!ok) throw InputError(path + ": row log has no row " + std::to_string(index) + " (" + std::to_string(total) + " rows)");
+  return row;
+}
+
 void RowLog::read(const std::string& path, std::size_t columns, std::size_t block_rows,
                   const std::function<void(const double*, std::size_t)>& visit) {
   std::FILE* f = std::fopen(path.c_str(), "rb");

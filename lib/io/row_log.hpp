@@ -44,6 +44,8 @@ class RowLog {
   static void read(const std::string& path, std::size_t columns, std::size_t block_rows,
                    const std::function<void(const double*, std::size_t)>& visit);
   static std::uint64_t count_rows(const std::string& path, std::size_t columns);
+  // Row `index` (InputError if the log has no such complete row).
+  static std::vector<double> read_row(const std::string& path, std::size_t columns, std::uint64_t index);
 
  private:
   RowLog(std::string path, std::FILE* f, std::size_t columns, std::uint64_t rows);

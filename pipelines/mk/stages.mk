@@ -8,7 +8,10 @@ STATS_TABLES := sizes magnitudes duration interevent_tau interevent_tau_w ratio 
   bath_shuffled summary
 
 # gs-shear resumes from its checkpoint when an earlier run was interrupted (exit 5, e.g. a
-# Slurm time limit): run make again and it continues where it stopped.
+# Slurm time limit): run make again and it continues where it stopped — but only a checkpoint
+# of this very run (--resume-or-start: same binary version, config and relaxed.h5 content;
+# lib/scene/shear_session.hpp). A checkpoint left by another config, input or binary is
+# reported on stderr, removed, and the stage starts afresh.
 define DEM_REPLICA
 $(RUNS)/$1/r$2/packed.h5: $(call cfgdeps,$1,pack) $(BIN)/gs-pack
 	@mkdir -p $$(@D)
@@ -16,13 +19,8 @@ $(RUNS)/$1/r$2/packed.h5: $(call cfgdeps,$1,pack) $(BIN)/gs-pack
 $(RUNS)/$1/r$2/relaxed.h5: $(RUNS)/$1/r$2/packed.h5 $(call cfgdeps,$1,relax) $(BIN)/gs-relax
 	$$(LAUNCH) $(BIN)/gs-relax $(call cfgargs,$1,relax) --threads $$(THREADS) -i $$< -o $$@ $$(Q)
 $(RUNS)/$1/r$2/series.h5 $(RUNS)/$1/r$2/final.h5 &: $(RUNS)/$1/r$2/relaxed.h5 $(call cfgdeps,$1,shear) $(BIN)/gs-shear
-	if [ -e $(RUNS)/$1/r$2/series.h5.checkpoint.h5 ] && [ -e $(RUNS)/$1/r$2/series.h5.partial ]; then \
-	  $$(LAUNCH) $(BIN)/gs-shear $(call cfgargs,$1,shear) $$(call shear_fraction_args,$1) --threads $$(THREADS) --resume \
-	    -o $(RUNS)/$1/r$2/series.h5 --state-out $(RUNS)/$1/r$2/final.h5 $$(Q); \
-	else \
-	  $$(LAUNCH) $(BIN)/gs-shear $(call cfgargs,$1,shear) $$(call shear_fraction_args,$1) --threads $$(THREADS) -i $$< \
-	    -o $(RUNS)/$1/r$2/series.h5 --state-out $(RUNS)/$1/r$2/final.h5 $$(Q); \
-	fi
+	$$(LAUNCH) $(BIN)/gs-shear $(call cfgargs,$1,shear) $$(call shear_fraction_args,$1) --threads $$(THREADS) --resume-or-start \
+	  -i $$< -o $(RUNS)/$1/r$2/series.h5 --state-out $(RUNS)/$1/r$2/final.h5 $$(Q)
 $(RUNS)/$1/r$2/spectrum.h5 $(RUNS)/$1/r$2/spectrum.txt &: $(RUNS)/$1/r$2/series.h5 $(call cfgdeps,$1,spectrum) $(BIN)/gs-spectrum
 	$$(ANALYSE) $(BIN)/gs-spectrum $(call cfgargs,$1,spectrum) -i $$< -o $(RUNS)/$1/r$2/spectrum.h5 --table $(RUNS)/$1/r$2/spectrum.txt $$(Q)
 $(RUNS)/$1/r$2/series.txt: $(RUNS)/$1/r$2/series.h5 $(BIN)/gs-export

@@ -190,11 +190,12 @@ const BadRun kBadRuns[] = {
     {"shear_max_overlap_range", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1 --max-overlap 2", 1, "--max-overlap"},
     {"shear_unknown_damping", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1 --damping soft", 1, "--damping"},
     {"shear_zero_dt_scale", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1 --dt-scale 0", 1, "--dt-scale"},
-    {"shear_resume_with_damping", "gs-shear", "--resume -o {d}/out.h5 --state-out {d}/st.h5 --duration 1 --damping stable", 1, "cannot be combined with --resume"},
+    {"shear_resume_twice", "gs-shear", "--resume --resume-or-start -o {d}/out.h5 --state-out {d}/st.h5 --duration 1", 1, "give one"},
+    {"shear_zero_max_overlap", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1 --max-overlap 0", 1, "--max-overlap"},
     {"shear_fraction_above_one", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --state-out {d}/st.h5 --duration 1 --fraction 2", 1, "--fraction"},
     {"shear_no_state_out", "gs-shear", "-i {d}/pack.h5 -o {d}/out.h5 --duration 1", 1, "--state-out"},
     {"shear_no_input", "gs-shear", "-o {d}/out.h5 --state-out {d}/st.h5 --duration 1", 1, "--in is required"},
-    {"shear_resume_nothing", "gs-shear", "--resume -o {d}/out.h5 --state-out {d}/st.h5 --duration 1", 2, "out.h5.checkpoint.h5: no such file"},
+    {"shear_resume_nothing", "gs-shear", "--resume -o {d}/out.h5 --state-out {d}/st.h5 --duration 1", 2, "no checkpoint {d}/out.h5.checkpoint.h5"},
 };
 INSTANTIATE_TEST_SUITE_P(Tools, SceneBadInputs, ::testing::ValuesIn(kBadRuns),
                          [](const auto& p) { return std::string(p.param.name); });
