@@ -42,6 +42,14 @@ std::vector<io::AppendableTable::Column> series_columns() {
   return cols;
 }
 
+// series.h5 -> series.failed.h5 (a name no pipeline stage makes or reads).
+std::string failed_path(const std::string& p) {
+  const std::string ext = ".h5";
+  if (p.size() > ext.size() && p.compare(p.size() - ext.size(), ext.size(), ext) == 0)
+    return p.substr(0, p.size() - ext.size()) + ".failed.h5";
+  return p + ".failed.h5";
+}
+
 struct Plan {
   std::int64_t start_step = 0, end_step = 0, sample_every = 1;
 };
@@ -183,8 +191,39 @@ class Shear {
 
   void finish() {
     log_.flush();
+    io::AtomicOutput out = assemble(o_.out, "finished");
+    s_.info.stage = "sheared";
+    save_state(o_.state_out, s_, prov_);
+    out.commit();
+    finished_ = true;
+    std::remove(log_.path().c_str());
+    std::remove(o_.checkpoint_path().c_str());
+  }
+
+ public:
+  // A numerical failure (issue 16): the rows so far become <out>.failed.h5, a complete series
+  // whose /series@ended says what happened, and the state at the failing step
+  // <state_out>.failed.h5 (stage "failed"); names no stage takes for a finished run. The row
+  // log and checkpoint stay as they were. Returns what was kept, for the error message.
+  std::string keep_failure(const std::string& what) noexcept {
+    try {
+      log_.flush();
+      io::AtomicOutput out = assemble(failed_path(o_.out), "numerical failure: " + what);
+      s_.info.stage = "failed";
+      save_state(failed_path(o_.state_out), s_, prov_);
+      out.commit();
+      return "kept the series so far in " + failed_path(o_.out) + " and the state in " + failed_path(o_.state_out);
+    } catch (const std::exception& e) {
+      return std::string("could not keep the series so far: ") + e.what();
+    }
+  }
+
+ private:
+  // The granseis.series of the rows logged so far, not yet committed; /series@ended says how
+  // the run ended ("finished" or the failure).
+  io::AtomicOutput assemble(const std::string& path, const std::string& ended) {
     const std::string log_path = log_.path();
-    io::AtomicOutput out(o_.out, o_.out + ".assembling");
+    io::AtomicOutput out(path, path + ".assembling");
     io::File& f = out.file();
     io::write_schema(f, io::kSeriesSchema);
     {
@@ -211,13 +250,9 @@ class Shear {
     // Mobile grains (the bed); the rough floor's frozen grains are counted apart.
     f.set_attr("/series", "grains", static_cast<std::int64_t>(mobile_count(s_.system.particles())), "1");
     f.set_attr("/series", "frozen_grains", static_cast<std::int64_t>(frozen_count(s_.system.particles())), "1");
+    f.set_attr("/series", "ended", ended);
     io::write_provenance(f, prov_);
-    s_.info.stage = "sheared";
-    save_state(o_.state_out, s_, prov_);
-    out.commit();
-    finished_ = true;
-    std::remove(log_path.c_str());
-    std::remove(o_.checkpoint_path().c_str());
+    return out;
   }
 
   Scene& s_;
@@ -248,7 +283,11 @@ ShearResult run_shear(Scene& s, const ShearOptions& opt, const io::Provenance& p
   plan.end_step = plan.start_step + static_cast<std::int64_t>(std::llround(steps));
   io::make_parent_dirs(opt.out);
   Shear run(s, opt, prov, plan, /*resumed=*/false, 0);
-  return run.run(progress);
+  try {
+    return run.run(progress);
+  } catch (const NumericalError& e) {
+    throw NumericalError(std::string(e.what()) + "; " + run.keep_failure(e.what()));
+  }
 }
 
 ShearRun resume_shear(const ShearOptions& opt, const io::Provenance& prov, int threads,
@@ -273,7 +312,11 @@ ShearRun resume_shear(const ShearOptions& opt, const io::Provenance& prov, int t
   ShearResult res;
   {
     Shear run(*scene, o, prov, plan, /*resumed=*/true, rows);
-    res = run.run(progress);
+    try {
+      res = run.run(progress);
+    } catch (const NumericalError& e) {
+      throw NumericalError(std::string(e.what()) + "; " + run.keep_failure(e.what()));
+    }
   }
   return ShearRun{std::move(*scene), res};
 }

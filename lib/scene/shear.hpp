@@ -22,8 +22,11 @@
 // SIGINT/SIGTERM (gs::interrupt_requested) end the run at the next step with a checkpoint;
 // run_shear then returns ShearStatus::interrupted and leaves <out>.partial in place. Blow-ups
 // (NaN, overlap, a grain leaving the box) are gs::NumericalError from the DEM naming the
-// particle and the step; a slider leaving the box's y range is reported the same way. A run
-// that fails before its first checkpoint leaves nothing behind. On success the final state is
+// particle and the step; a slider leaving the box's y range is reported the same way. Such a
+// failure keeps the evidence under names no stage takes for a finished run: the rows so far
+// as <out stem>.failed.h5 (a complete series, /series@ended = "numerical failure: ...") and
+// the state at the failing step as <state_out stem>.failed.h5; the row log and checkpoint
+// are kept if a checkpoint was written, removed otherwise. On success the final state is
 // written, the series committed (renamed to <out>) and the row log and checkpoint removed.
 #pragma once
 

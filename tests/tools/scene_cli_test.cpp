@@ -46,6 +46,7 @@ TEST_F(SceneCli, PackRelaxShearEndToEnd) {
   const auto f = gs::io::File::open(path("end.h5"), gs::io::Mode::read);
   EXPECT_EQ(gs::io::schema_of(f), "granseis.state");
   EXPECT_EQ(f.attr_string("/scene", "stage"), "sheared");
+  EXPECT_EQ(gs::io::File::open(path("s.h5"), gs::io::Mode::read).attr_string("/series", "ended"), "finished");
   EXPECT_FALSE(fs::exists(path("s.h5.checkpoint.h5")));
 }
 
@@ -93,20 +94,49 @@ TEST_P(PreemptCli, CheckpointsExitsFiveAndResumesBitIdentically) {
 INSTANTIATE_TEST_SUITE_P(Signals, PreemptCli, ::testing::Values("INT", "TERM"));
 
 // Driving far beyond anything the contacts can follow: the DEM's overlap check stops the run
-// and the user sees its message (step and particles), exit 3, and no output is left.
-TEST_F(SceneCli, BlowUpIsExit3NamingTheStepAndParticle) {
+// and the user sees its message (step and particles), exit 3. Nothing is left under the
+// output names, but the evidence is (issue 16, item 3): the series up to the failing step as
+// out.failed.h5, a complete granseis.series whose /series@ended says how it ended, and the
+// state at the failure as end.failed.h5. With checkpoints, the rows after the last one are
+// in it too (they used to be lost), and the checkpoint is kept.
+class BlowUp : public SceneCli, public ::testing::WithParamInterface<int> {};
+
+TEST_P(BlowUp, IsExit3NamingTheStepAndParticleAndKeepsTheEvidence) {
   pack_and_relax();
+  const int every = GetParam();
   const auto r = run_tool("gs-shear", "-i " + path("relax.h5") + " -o " + path("out.h5") + " --state-out " +
-                                          path("end.h5") + " --speed 20 --duration 0.05 --threads 1",
+                                          path("end.h5") + " --speed 20 --duration 0.05 --threads 1 --sample-every 5" +
+                                          (every ? " --checkpoint-every-steps " + std::to_string(every) : std::string()),
                           path(""));
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_TRUE(is_one_line_error(r, "gs-shear")) << r.err;
   EXPECT_NE(r.err.find("step "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("particle "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("kept the series so far in " + path("out.failed.h5")), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(path("out.h5")));
-  EXPECT_FALSE(fs::exists(path("out.h5.partial")));
   EXPECT_FALSE(fs::exists(path("end.h5")));
+  EXPECT_EQ(fs::exists(path("out.h5.partial")), every > 0) << "the row log is kept exactly when a checkpoint is";
+  EXPECT_EQ(fs::exists(path("out.h5.checkpoint.h5")), every > 0);
+
+  const auto s = series(path("out.failed.h5"));
+  ASSERT_GT(s[0].size(), 2u);
+  for (std::size_t k = 1; k < s[0].size(); ++k) ASSERT_GT(s[0][k], s[0][k - 1]) << "t, row " << k;
+  const auto f = gs::io::File::open(path("out.failed.h5"), gs::io::Mode::read);
+  const std::string ended = f.attr_string("/series", "ended");
+  EXPECT_EQ(ended.rfind("numerical failure: ", 0), 0u) << ended;
+  EXPECT_NE(ended.find("particle "), std::string::npos) << ended;
+  EXPECT_EQ(f.attr_string("/provenance", "tool"), "gs-shear");
+  const auto st = gs::io::File::open(path("end.failed.h5"), gs::io::Mode::read);
+  EXPECT_EQ(gs::io::schema_of(st), "granseis.state");
+  EXPECT_EQ(st.attr_string("/scene", "stage"), "failed");
+  EXPECT_GT(st.attr_double("/run", "time"), s[0].back()) << "the state is at the failing step, after the last row";
+  if (every > 0) {
+    const auto ck = gs::io::File::open(path("out.h5.checkpoint.h5"), gs::io::Mode::read);
+    EXPECT_GT(static_cast<std::int64_t>(s[0].size()), ck.attr_int("/checkpoint", "series_rows"))
+        << "the rows after the last checkpoint are in the failed series";
+  }
 }
+INSTANTIATE_TEST_SUITE_P(Checkpoints, BlowUp, ::testing::Values(0, 50));
 
 // Every shipped config of the experiment (ci, demo, paper) parses (unknown or mistyped keys would exit 1): pack configs run for
 // real, relax/shear configs are given a missing input, which fails later (exit 2).
