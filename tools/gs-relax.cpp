@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "cli/tool.hpp"
+#include "core/progress.hpp"
 #include "scene/loads.hpp"
 #include "scene/relax.hpp"
 #include "scene/renumber.hpp"
@@ -44,12 +45,22 @@ int main(int argc, char** argv) {
     auto scene = gs::scene::load_state(in, threads);
     tool.provenance().set_seed(scene.info.seed);
     const char* shown = "";
-    auto last = std::chrono::steady_clock::now();
+    auto last = std::chrono::steady_clock::now(), phase_start = last;
+    double phase_t0 = 0;
     const auto rep = gs::scene::relax(scene, o, [&](const char* phase, double t, double ke) {
       const auto now = std::chrono::steady_clock::now();
-      if (std::string(phase) == shown && now - last < std::chrono::seconds(30)) return;
-      char line[160];
-      std::snprintf(line, sizeof line, "%s: t = %.4g s, kinetic energy per grain %.3g J", phase, t, ke);
+      if (std::string(phase) == shown && now - last < std::chrono::seconds(10)) return;
+      // A phase ends when the bed is at rest, which cannot be foreseen: the bound is the
+      // phase's time limit (--max-phase-time), with the wall time that bound would take.
+      if (std::string(phase) != shown) {
+        phase_start = now;
+        phase_t0 = t;
+      }
+      const double wall = std::chrono::duration<double>(now - phase_start).count(), done = t - phase_t0;
+      const double bound = done > 0 ? wall * (o.max_phase_time - done) / done : NAN;
+      char line[200];
+      std::snprintf(line, sizeof line, "%s: %.4g s of at most %.3g s (ETA at most %s), kinetic energy per grain %.3g J",
+                    phase, done, o.max_phase_time, gs::format_hms(bound).c_str(), ke);
       tool.note(line);
       shown = phase;
       last = now;

@@ -43,13 +43,13 @@ int main(int argc, char** argv) {
   app.add_option("--c0", o.c0, "magnitude m = c0 log10 S - c1")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--max-lag", o.max_lag, "c(n) for n = -N..N")->check(CLI::Range(0, 1000))->capture_default_str();
   app.add_option("--gamma-fit-lo", o.duration.fit_lo, "T vs S fit range, lower S [J]")->check(gs::cli::finite_range(0, 1e300))->capture_default_str();
-  app.add_option("--gamma-fit-hi", o.duration.fit_hi, "T vs S fit range, upper S [J]")->capture_default_str();
+  app.add_option("--gamma-fit-hi", o.duration.fit_hi, "T vs S fit range, upper S [J]")->check(gs::cli::not_nan())->capture_default_str();
   app.add_option("--tau-fit-lo", o.interevent.fit_lo, "P(tau/mean) fit range, lower")->check(gs::cli::finite_range(0, 1e300))->capture_default_str();
-  app.add_option("--tau-fit-hi", o.interevent.fit_hi, "P(tau/mean) fit range, upper")->capture_default_str();
+  app.add_option("--tau-fit-hi", o.interevent.fit_hi, "P(tau/mean) fit range, upper")->check(gs::cli::not_nan())->capture_default_str();
   app.add_option("--alpha-fit-lo", o.productivity.fit_lo, "productivity fit range, lower S_ms [J]")->check(gs::cli::finite_range(0, 1e300))->capture_default_str();
-  app.add_option("--alpha-fit-hi", o.productivity.fit_hi, "productivity fit range, upper S_ms [J]")->capture_default_str();
+  app.add_option("--alpha-fit-hi", o.productivity.fit_hi, "productivity fit range, upper S_ms [J]")->check(gs::cli::not_nan())->capture_default_str();
   app.add_option("--p-fit-lo", o.omori.fit_lo, "Omori fit range, lower delay [s]")->check(gs::cli::finite_range(0, 1e300))->capture_default_str();
-  app.add_option("--p-fit-hi", o.omori.fit_hi, "Omori fit range, upper delay [s]")->capture_default_str();
+  app.add_option("--p-fit-hi", o.omori.fit_hi, "Omori fit range, upper delay [s]")->check(gs::cli::not_nan())->capture_default_str();
   app.add_option("--ratio-bins", o.ratio.bins, "bins of P(R) on (0,1)")->check(CLI::Range(2ul, 1000ul))->capture_default_str();
   return tool.run(argc, argv, [&] {
     for (auto [lo, hi, name] : {std::tuple{o.duration.fit_lo, o.duration.fit_hi, "gamma"},
@@ -70,6 +70,15 @@ int main(int argc, char** argv) {
     if (!shuffles_path.empty()) {
       prov.add_input(shuffles_path);
       file.emplace(shuffles_path);
+      // The shuffles file records the SHA-256 of the catalog it shuffled: another catalog with
+      // the same event count is not its null model.
+      if (const auto sf = gs::io::File::open(shuffles_path, gs::io::Mode::read); sf.exists("/provenance")) {
+        const auto made = gs::io::read_provenance(sf);
+        if (!made.inputs.empty() && made.inputs[0].sha256 != prov.inputs[0].sha256)
+          throw gs::InputError(shuffles_path + ": shuffles of " + made.inputs[0].path + " (SHA-256 " +
+                               made.inputs[0].sha256.substr(0, 12) + "...), not of " + in + " (" +
+                               prov.inputs[0].sha256.substr(0, 12) + "...)");
+      }
       if (file->size() > 0 && file->events() != catalog.count()) {
         throw gs::InputError(shuffles_path + ": shuffles have " + std::to_string(file->events()) +
                              " events, the catalog " + in + " has " + std::to_string(catalog.count()));

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "core/error.hpp"
+#include "core/fault.hpp"
 #include "core/interrupt.hpp"
 #include "core/progress.hpp"
 #include "dem/state.hpp"
@@ -42,6 +43,17 @@ CLI::Validator positive() {
         return {};
       },
       "POSITIVE");
+}
+
+CLI::Validator not_nan() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        double v = 0;
+        if (!CLI::detail::lexical_cast(s, v)) return "value " + s + " is not a number";
+        if (std::isnan(v)) return "value " + s + " is not a number (NaN)";
+        return {};
+      },
+      "NUMBER");
 }
 
 static const char* exit_code_help =
@@ -238,6 +250,7 @@ int Tool::run(int argc, const char* const* argv, const std::function<void()>& bo
     check_paths(uses);
     for (const auto& u : uses)
       if (u.role == PathRole::output && !u.path.empty() && u.path != "-") outputs.emplace_back(u.path, Existing::of(u.path));
+    fault_point("body");
     body();
   } catch (const Error& e) {
     if (e.code() == Exit::interrupted) {

@@ -33,6 +33,7 @@ namespace gs::cli {
 // A range check that also refuses NaN and infinities (CLI::Range lets NaN through).
 CLI::Validator finite_range(double lo, double hi);
 CLI::Validator positive();  // finite and > 0
+CLI::Validator not_nan();   // a number, infinities allowed (an open fit bound), NaN refused
 
 class Tool {
  public:

@@ -18,7 +18,7 @@ struct ProgressState {
   double interval_s = 2;
   std::string phase;
   Clock::time_point phase_start{}, last_report{};
-  std::uint64_t phase_first = 0;
+  std::uint64_t phase_first = 0, last_done = 0;
 };
 
 ProgressState& state() {
@@ -50,7 +50,9 @@ void tick(const char* phase, std::uint64_t done, std::uint64_t total) {
   ProgressState& s = state();
   if (!s.sink) return;
   const auto now = Clock::now();
-  if (s.phase != phase) {
+  const bool again = done < s.last_done;
+  s.last_done = done;
+  if (s.phase != phase || again) {
     s.phase = phase;
     s.phase_start = s.last_report = now;
     s.phase_first = done;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/progress.hpp"
 #include "io/hdf5.hpp"
 #include "io/schema.hpp"
 #include "io/schemas.hpp"
@@ -19,18 +20,41 @@ const SeriesColumn* find_column(const std::string& name) {
   return nullptr;
 }
 
-// Streams rows [begin, end) of every reader chunk by chunk; fn(index, row) per sample.
+// Streams rows [begin, end) of every reader chunk by chunk; fn(index, row) per sample. A
+// value that is not finite is an InputError naming the file, column and sample: a table
+// with "nan" in it would plot as a gap nobody asked for (issue 16).
 template <class Fn>
-void for_each_row(const std::vector<ColumnReader>& readers, std::size_t begin, std::size_t end,
-                  std::size_t chunk, Fn&& fn) {
+void for_each_row(const std::string& path, const std::vector<ColumnReader>& readers,
+                  const std::vector<std::string>& names, std::size_t begin, std::size_t end, std::size_t chunk,
+                  Fn&& fn) {
   std::vector<std::vector<double>> buf(readers.size());
   std::vector<double> row(readers.size());
   for (std::size_t off = begin; off < end; off += chunk) {
+    tick("export", off - begin, end - begin);
     const std::size_t n = std::min(chunk, end - off);
     for (std::size_t c = 0; c < readers.size(); ++c) readers[c].read(off, n, buf[c]);
     for (std::size_t k = 0; k < n; ++k) {
-      for (std::size_t c = 0; c < readers.size(); ++c) row[c] = buf[c][k];
+      for (std::size_t c = 0; c < readers.size(); ++c) {
+        row[c] = buf[c][k];
+        if (!std::isfinite(row[c]))
+          throw InputError(path + ": /series/" + names[c] + ": sample " + std::to_string(off + k) + " is not finite");
+      }
       fn(off + k, row);
+    }
+  }
+}
+
+// /series/t must be finite and strictly increasing: the window and the rows' order rest on it.
+void check_time(const std::string& path, const ColumnReader& t, std::size_t chunk) {
+  std::vector<double> buf;
+  double prev = -HUGE_VAL;
+  for (std::size_t off = 0; off < t.size(); off += chunk) {
+    const std::size_t n = t.read(off, std::min(chunk, t.size() - off), buf);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!std::isfinite(buf[k])) throw InputError(path + ": /series/t: sample " + std::to_string(off + k) + " is not finite");
+      if (!(buf[k] > prev))
+        throw InputError(path + ": /series/t: sample " + std::to_string(off + k) + " is not later than the one before");
+      prev = buf[k];
     }
   }
 }
@@ -70,6 +94,9 @@ SeriesExport export_series(const std::string& path, const SeriesExportOptions& o
   const ColumnReader t(file, "/series/t");
   for (const auto& rd : readers)
     if (rd.size() != t.size()) throw InputError(path + ": /series columns have different lengths");
+  check_time(path, t, o.chunk);
+  std::vector<std::string> names;
+  for (const auto& c : r.table.columns) names.push_back(c.name);
 
   const std::size_t begin = first_index(t, 0, o.chunk, [&](double v) { return v >= o.t_min; });
   const std::size_t end = first_index(t, begin, o.chunk, [&](double v) { return v > o.t_max; });
@@ -82,11 +109,11 @@ SeriesExport export_series(const std::string& path, const SeriesExportOptions& o
   std::ostringstream how;
   const bool all = r.samples <= o.max_rows;
   if (all) {
-    for_each_row(readers, begin, end, o.chunk, [&](std::size_t, const std::vector<double>& row) { keep(row); });
+    for_each_row(path, readers, names, begin, end, o.chunk, [&](std::size_t, const std::vector<double>& row) { keep(row); });
     how << "every sample";
   } else if (o.decimation == Decimation::stride || plotted.empty()) {
     const std::size_t k = (r.samples + o.max_rows - 1) / o.max_rows;
-    for_each_row(readers, begin, end, o.chunk, [&](std::size_t i, const std::vector<double>& row) {
+    for_each_row(path, readers, names, begin, end, o.chunk, [&](std::size_t i, const std::vector<double>& row) {
       if ((i - begin) % k == 0) keep(row);
     });
     how << "stride decimation, every " << k << "th sample";
@@ -117,7 +144,7 @@ SeriesExport export_series(const std::string& path, const SeriesExportOptions& o
       for (auto& e : lo) e.set = false;
       for (auto& e : hi) e.set = false;
     };
-    for_each_row(readers, begin, end, o.chunk, [&](std::size_t i, const std::vector<double>& row) {
+    for_each_row(path, readers, names, begin, end, o.chunk, [&](std::size_t i, const std::vector<double>& row) {
       while (i >= bucket_end(bucket)) {
         flush();
         ++bucket;

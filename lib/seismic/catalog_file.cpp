@@ -1,6 +1,7 @@
 #include "seismic/catalog_file.hpp"
 
 #include "core/error.hpp"
+#include "core/progress.hpp"
 #include "io/schemas.hpp"
 
 namespace gs::seismic {
@@ -48,6 +49,7 @@ void write_shuffles(io::File& file, const Ensemble& shuffles) {
   const std::size_t K = shuffles.size();
   std::size_t n = 0;
   shuffles.for_each([&](std::size_t k, const Catalog& s) {
+    tick("shuffles", k, K);
     if (k == 0) {
       n = s.count();
       file.create_matrix("/shuffles/onset", K, n, "s");
@@ -150,7 +152,10 @@ Catalog ShufflesFile::member(std::size_t k) const {
 }
 
 void ShufflesFile::for_each(const Visitor& visit) const {
-  for (std::size_t k = 0; k < k_; ++k) visit(k, member(k));
+  for (std::size_t k = 0; k < k_; ++k) {
+    tick("shuffled members", k, k_);
+    visit(k, member(k));
+  }
 }
 
 }  // namespace gs::seismic

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "seismic/random.hpp"
 #include "seismic/stats_select.hpp"
 
@@ -201,6 +202,7 @@ PowerLawFit fit_power_law_mle(const std::vector<double>& sizes, const PowerLawOp
     std::vector<double> w(u.value.size()), pre, suf;
 #pragma omp for schedule(dynamic)
     for (long b = 0; b < n_boot; ++b) {
+      if (interrupt_requested()) continue;  // a signal: finish the loop at once (no throwing in OpenMP)
       Rng rng(derive_seed(o.seed, static_cast<std::uint64_t>(b)));
       std::fill(w.begin(), w.end(), 0.0);
       for (std::uint64_t i = 0; i < n; ++i) w[u.of_sorted[rng.below(n)]] += 1;
@@ -210,6 +212,7 @@ PowerLawFit fit_power_law_mle(const std::vector<double>& sizes, const PowerLawOp
       log_x_b[static_cast<std::size_t>(b)] = r.log_x_min;
     }
   }
+  throw_if_interrupted("bootstrap");
   std::vector<double> log_x;
   for (std::size_t b = 0; b < o.bootstrap; ++b) {
     if (std::isnan(beta_b[b])) continue;

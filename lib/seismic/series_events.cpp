@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/progress.hpp"
 #include "io/hdf5.hpp"
 #include "io/schemas.hpp"
 
@@ -47,6 +48,7 @@ Catalog extract_catalog(const std::vector<std::string>& series_files, const Even
     std::vector<double> tb, pb;
     double first_t = 0, last_t = 0;
     for (std::size_t off = 0; off < t.size(); off += chunk) {
+      tick("series", off, t.size());
       t.read(off, chunk, tb);
       power.read(off, chunk, pb);
       try {

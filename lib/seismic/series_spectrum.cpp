@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/progress.hpp"
 #include "io/schemas.hpp"
 
 namespace gs::seismic {
@@ -17,7 +18,7 @@ SeriesSpectrum series_spectrum(const std::string& path, const SeriesSpectrumOpti
   std::vector<double> tb;
   t.read(0, 2, tb);
   const double dt = tb[1] - tb[0];
-  if (!(dt > 0)) throw InputError(path + ": /series/t: not increasing");
+  if (!(dt > 0 && std::isfinite(dt))) throw InputError(path + ": /series/t: not finite and increasing");
 
   SeriesSpectrum r;
   r.column = o.column;
@@ -29,14 +30,16 @@ SeriesSpectrum series_spectrum(const std::string& path, const SeriesSpectrumOpti
   const std::size_t L = std::min<std::size_t>(o.segment_length, x.size() - x.size() % 2);
   WelchAccumulator welch(L, 1.0 / dt);
   for (std::size_t off = 0; off < x.size(); off += chunk) {
+    tick("spectrum", off, x.size());
     t.read(off, chunk, tb);
     for (std::size_t k = 0; k < tb.size(); ++k) {
-      if (k > 0 && std::abs((tb[k] - tb[k - 1]) - dt) > o.uniform_rtol * dt) {
+      // Written as !(... <= ...) so that a NaN time fails it too.
+      if (k > 0 && !(std::abs((tb[k] - tb[k - 1]) - dt) <= o.uniform_rtol * dt)) {
         throw InputError(path + ": /series/t: sample " + std::to_string(off + k) +
                          " breaks the uniform sampling a spectrum needs");
       }
     }
-    if (std::abs((tb[0] - t_last) - dt) > o.uniform_rtol * dt) {
+    if (!(std::abs((tb[0] - t_last) - dt) <= o.uniform_rtol * dt)) {
       throw InputError(path + ": /series/t: sample " + std::to_string(off) +
                        " breaks the uniform sampling a spectrum needs");
     }

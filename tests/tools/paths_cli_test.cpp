@@ -81,7 +81,7 @@ TEST_P(PathCollisions, AreExitOneAndTouchNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Tools, PathCollisions, ::testing::ValuesIn(kCollisions),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& test) { return std::string(test.param.name); });
 
 // Distinct paths that only look alike are not collisions.
 TEST(PathCheck, DistinctOutputsPass) {
