@@ -44,6 +44,11 @@ Provenance Provenance::begin(const std::string& tool, int argc, const char* cons
   p.started_utc = utc_now();
   char host[256] = {0};
   if (gethostname(host, sizeof host - 1) == 0) p.host = host;
+  try {
+    p.binary_sha256 = sha256_file("/proc/self/exe");
+  } catch (const Error&) {
+    // Not Linux, or no /proc: the version string alone identifies the build.
+  }
   return p;
 }
 
@@ -52,6 +57,7 @@ void Provenance::add_input(const std::string& path) { inputs.push_back({path, sh
 Provenance Provenance::continued(const Provenance& recorded, const Provenance& now) {
   Provenance p = recorded;
   p.version = now.version;
+  p.binary_sha256 = now.binary_sha256;
   p.resumed.push_back(utc_now() + "  " + now.command_line);
   return p;
 }
@@ -85,6 +91,7 @@ void write_provenance(File& file, const Provenance& p) {
   file.create_group(g);
   file.set_attr(g, "tool", p.tool);
   file.set_attr(g, "granseis_version", p.version);
+  if (!p.binary_sha256.empty()) file.set_attr(g, "binary_sha256", p.binary_sha256);
   file.set_attr(g, "command_line", p.command_line);
   file.set_attr(g, "host", p.host);
   file.set_attr(g, "started_utc", p.started_utc);
@@ -122,6 +129,7 @@ Provenance read_provenance(const File& file) {
   Provenance p;
   p.tool = file.attr_string(g, "tool");
   p.version = file.attr_string(g, "granseis_version");
+  if (file.has_attr(g, "binary_sha256")) p.binary_sha256 = file.attr_string(g, "binary_sha256");
   p.command_line = file.attr_string(g, "command_line");
   p.host = file.attr_string(g, "host");
   p.started_utc = file.attr_string(g, "started_utc");

@@ -1,7 +1,8 @@
 // Provenance: where a file came from, recorded in every granseis output.
 //
-// Group /provenance holds string attributes tool, granseis_version, command_line,
-// started_utc, finished_utc, host, integer attribute seed (with has_seed = 1 when the tool
+// Group /provenance holds string attributes tool, granseis_version, binary_sha256 (of the
+// executable: the version string is stamped at compile time and can lag a rebuild),
+// command_line, started_utc, finished_utc, host, integer attribute seed (with has_seed = 1 when the tool
 // is random), and string datasets config (the effective config, as TOML text) and inputs
 // (one line per input file: "<sha256>  <path>", sha256sum's format, so
 // `sha256sum -c` can check them). A run continued from a checkpoint keeps the provenance of
@@ -29,6 +30,7 @@ struct Provenance {
   std::string config_text;
   std::string started_utc;
   std::string host;
+  std::string binary_sha256;  // of /proc/self/exe; empty where it cannot be read
   bool has_seed = false;
   std::uint64_t seed = 0;
   std::vector<InputRecord> inputs;

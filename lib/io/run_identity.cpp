@@ -49,6 +49,11 @@ IdentityCheck compare_run_identity(const Provenance& recorded, const Provenance&
                  " (a continuation would not be bit-identical)";
     return c;
   }
+  if (!recorded.binary_sha256.empty() && !now.binary_sha256.empty() && recorded.binary_sha256 != now.binary_sha256) {
+    c.mismatch = "written by another build of granseis (binary SHA-256 " + recorded.binary_sha256.substr(0, 12) +
+                 "..., this one " + now.binary_sha256.substr(0, 12) + "...): a continuation would not be bit-identical";
+    return c;
+  }
   const auto was = parse_config_text(recorded.config_text);
   const auto is = parse_config_text(now.config_text);
   std::set<std::string> keys;

@@ -130,6 +130,22 @@ TEST_F(ResumeCli, ResumeSaysWhereAndWhatItAppliedAndKeepsTheRunsProvenance) {
   EXPECT_FALSE(fs::exists(path("s.h5.checkpoint.h5")));
 }
 
+// Another build of gs-shear (here: the same executable with one byte appended, which still
+// runs) may not continue the checkpoint: bit-identical continuation is a promise of one build.
+TEST_F(ResumeCli, AnotherBuildIsRefused) {
+  kill_run_a();
+  fs::create_directories(path("otherbin"));
+  fs::copy_file(tool_path("gs-shear"), path("otherbin/gs-shear"));
+  std::ofstream(path("otherbin/gs-shear"), std::ios::app) << '\n';
+  const char* old = std::getenv("GRANSEIS_BIN");
+  const std::string saved = old ? old : "";
+  ::setenv("GRANSEIS_BIN", path("otherbin").c_str(), 1);
+  const auto r = shear("--resume", kRunA);
+  if (old) ::setenv("GRANSEIS_BIN", saved.c_str(), 1); else ::unsetenv("GRANSEIS_BIN");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("another build of granseis"), std::string::npos) << r.err;
+}
+
 TEST_F(ResumeCli, ChangedInputIsRefused) {
   kill_run_a();
   fs::copy_file(path("bed.h5"), path("other.h5"));
