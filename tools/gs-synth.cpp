@@ -1,6 +1,7 @@
 // gs-synth: synthetic catalogs with known answers, for tests and calibration.
 #include "cli/tool.hpp"
 #include "core/error.hpp"
+#include "core/progress.hpp"
 #include "io/output.hpp"
 #include "io/schemas.hpp"
 #include "seismic/catalog_file.hpp"
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
     std::vector<std::int64_t> parent;
     std::vector<std::int32_t> generation;
     for (std::size_t r = 0; r < replicas; ++r) {
+      gs::tick("replicas", r, replicas);
       const auto rseed = gs::seismic::derive_seed(seed, r);
       const auto rep = static_cast<std::int32_t>(r);
       gs::seismic::Catalog c;

@@ -143,6 +143,11 @@ void describe(const File& file, std::ostream& out) {
         for (std::string l; std::getline(lines, l);) out << "    " << l << "\n";
       }
     }
+    if (file.has_attr("/provenance", "resumed")) {
+      out << "  resumed:\n";
+      std::istringstream lines(file.attr_string("/provenance", "resumed"));
+      for (std::string l; std::getline(lines, l);) out << "    " << l << "\n";
+    }
   }
   out << "contents:\n";
   std::set<std::string> seen;

@@ -127,6 +127,8 @@ TEST_F(ResumeCli, ResumeSaysWhereAndWhatItAppliedAndKeepsTheRunsProvenance) {
   EXPECT_TRUE(p.has_seed);
   ASSERT_EQ(p.resumed.size(), 1u);
   EXPECT_NE(p.resumed[0].find("--resume"), std::string::npos) << p.resumed[0];
+  const auto info = run_tool("gs-info", path("s.h5"), path(""));
+  EXPECT_NE(info.out.find("  resumed:\n    20"), std::string::npos) << info.out;
   EXPECT_FALSE(fs::exists(path("s.h5.checkpoint.h5")));
 }
 
