@@ -61,11 +61,10 @@ int main(int argc, char** argv) {
                          ->check(CLI::IsMember({"exact", "stable", "stable-implicit-walls"}));
   app.add_option("--dt-scale", overrides.dt_scale, "multiply the state's time step (default 1)")
                      ->check(gs::cli::finite_range(1e-6, 1e3));
+  // A flag on the command line replaces its config counterpart: --duration given there drops
+  // a config's distance (and the reverse).
+  tool.alternatives("--distance", "--duration", [&] { o.distance = 0; }, [&] { o.duration = 0; });
   return tool.run(argc, argv, [&] {
-    // A flag on the command line replaces its config counterpart: --duration given there
-    // drops a config's distance (and the reverse).
-    if (tool.on_command_line("--duration") && !tool.on_command_line("--distance")) o.distance = 0;
-    if (tool.on_command_line("--distance") && !tool.on_command_line("--duration")) o.duration = 0;
     o.out = out;
     o.distance *= fraction;
     o.duration *= fraction;

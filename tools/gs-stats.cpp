@@ -70,6 +70,10 @@ int main(int argc, char** argv) {
     if (!shuffles_path.empty()) {
       prov.add_input(shuffles_path);
       file.emplace(shuffles_path);
+      if (file->size() > 0 && file->events() != catalog.count()) {
+        throw gs::InputError(shuffles_path + ": shuffles have " + std::to_string(file->events()) +
+                             " events, the catalog " + in + " has " + std::to_string(catalog.count()));
+      }
       // The shuffles file records the SHA-256 of the catalog it shuffled: another catalog with
       // the same event count is not its null model.
       if (const auto sf = gs::io::File::open(shuffles_path, gs::io::Mode::read); sf.exists("/provenance")) {
@@ -78,10 +82,6 @@ int main(int argc, char** argv) {
           throw gs::InputError(shuffles_path + ": shuffles of " + made.inputs[0].path + " (SHA-256 " +
                                made.inputs[0].sha256.substr(0, 12) + "...), not of " + in + " (" +
                                prov.inputs[0].sha256.substr(0, 12) + "...)");
-      }
-      if (file->size() > 0 && file->events() != catalog.count()) {
-        throw gs::InputError(shuffles_path + ": shuffles have " + std::to_string(file->events()) +
-                             " events, the catalog " + in + " has " + std::to_string(catalog.count()));
       }
     }
     gs::seismic::StatsReport report;

@@ -129,6 +129,11 @@ bool Tool::on_command_line(const std::string& flag) const {
   return false;
 }
 
+void Tool::alternatives(const std::string& a, const std::string& b, std::function<void()> reset_a,
+                        std::function<void()> reset_b) {
+  alternatives_.push_back({a, b, std::move(reset_a), std::move(reset_b)});
+}
+
 std::vector<PathUse> Tool::path_uses() const {
   std::vector<PathUse> uses;
   for (const auto& d : declared_)
@@ -208,6 +213,16 @@ int Tool::run(int argc, const char* const* argv, const std::function<void()>& bo
     check_config_is_text(argv_);
     app_.parse(argc, argv);
     check_flag_values();
+    for (const auto& alt : alternatives_) {
+      const bool a = on_command_line(alt.a), b = on_command_line(alt.b);
+      if (a && !b && app_.get_option(alt.b)->count() > 0) {
+        app_.get_option(alt.b)->clear();
+        alt.reset_b();
+      } else if (b && !a && app_.get_option(alt.a)->count() > 0) {
+        app_.get_option(alt.a)->clear();
+        alt.reset_a();
+      }
+    }
   } catch (const UsageError& e) {
     std::cerr << name_ << ": error: " << e.what() << " (see --help)\n";
     return static_cast<int>(Exit::usage);

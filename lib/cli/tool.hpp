@@ -60,6 +60,11 @@ class Tool {
 
   // Whether `flag` (e.g. "--duration") was given on the command line, not only in --config.
   bool on_command_line(const std::string& flag) const;
+  // `a` and `b` are alternatives (--distance, --duration): the one given on the command line
+  // replaces the other's config value, which is dropped (reset() restores its variable) before
+  // the effective configuration is recorded.
+  void alternatives(const std::string& a, const std::string& b, std::function<void()> reset_a,
+                    std::function<void()> reset_b);
 
   // Parses argv (and --config), then calls body; maps exceptions to exit codes.
   int run(int argc, const char* const* argv, const std::function<void()>& body);
@@ -87,6 +92,11 @@ class Tool {
     std::function<std::vector<std::string>()> paths;
   };
   std::vector<Declared> declared_;
+  struct Alternative {
+    std::string a, b;
+    std::function<void()> reset_a, reset_b;
+  };
+  std::vector<Alternative> alternatives_;
   io::Provenance provenance_;
 
   std::vector<PathUse> path_uses() const;

@@ -96,4 +96,26 @@ TEST(SmallTruths, LargestSeedAndThreadsHelp) {
   fs::remove_all(d);
 }
 
+// A command-line --duration replaces the config's distance, in the run and in the
+// configuration its provenance records (which used to say both).
+TEST(SmallTruths, DurationOnTheCommandLineReplacesTheConfigsDistance) {
+  const std::string d = fs::temp_directory_path() / ("granseis-truths2-" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  std::ofstream(d + "/shear.toml") << "speed = 1e-2\ndistance = 5.0\nsample-every = 5\n";
+  auto r = run_tool("gs-pack", "-q --grains 40 --length 0.06 --fill-fraction 0.8 -o " + d + "/bed.h5", d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_tool("gs-relax", "-q --slider-length 0.03 --threads 1 -i " + d + "/bed.h5 -o " + d + "/relaxed.h5", d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_tool("gs-shear", "-q --config " + d + "/shear.toml --duration 2e-3 --threads 1 -i " + d + "/relaxed.h5 -o " + d +
+                               "/s.h5 --state-out " + d + "/f.h5", d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto f = gs::io::File::open(d + "/s.h5", gs::io::Mode::read);
+  const std::string config = f.read_string("/provenance/config");
+  EXPECT_NE(config.find("duration=2e-3"), std::string::npos) << config;
+  EXPECT_NE(config.find("distance=\"\""), std::string::npos) << config;
+  const auto t = f.read_doubles("/series/t");
+  EXPECT_NEAR(t.back() - t.front(), 2e-3, 2e-4) << "a 2 ms pull, not the config's 5 m (500 s)";
+  fs::remove_all(d);
+}
+
 }  // namespace
