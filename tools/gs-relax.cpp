@@ -58,9 +58,10 @@ int main(int argc, char** argv) {
       }
       const double wall = std::chrono::duration<double>(now - phase_start).count(), done = t - phase_t0;
       const double bound = done > 0 ? wall * (o.max_phase_time - done) / done : NAN;
+      const std::string eta = std::isfinite(bound) ? ", ETA at most " + gs::format_hms(bound) : "";
       char line[200];
-      std::snprintf(line, sizeof line, "%s: %.4g s of at most %.3g s (ETA at most %s), kinetic energy per grain %.3g J",
-                    phase, done, o.max_phase_time, gs::format_hms(bound).c_str(), ke);
+      std::snprintf(line, sizeof line, "%s: %.4g s of at most %.3g s%s; kinetic energy per grain %.3g J", phase, done,
+                    o.max_phase_time, eta.c_str(), ke);
       tool.note(line);
       shown = phase;
       last = now;
