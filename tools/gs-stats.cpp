@@ -27,6 +27,15 @@ int main(int argc, char** argv) {
   tool.add_seed(seed);
   app.add_option("--shuffles", shuffles_path, "granseis.shuffles file (the null model)");
   app.add_option("--tables", tables, "directory for the text tables and summary.txt");
+  tool.declare("--shuffles", gs::cli::PathRole::input, shuffles_path);
+  tool.declare("--tables", gs::cli::PathRole::output_dir, tables);
+  tool.declare("--tables", gs::cli::PathRole::output, [&] {
+    std::vector<std::string> files;
+    if (!tables.empty())
+      for (const char* name : gs::seismic::stats_table_names()) files.push_back(tables + "/" + name + ".txt");
+    if (!tables.empty()) files.push_back(tables + "/summary.txt");
+    return files;
+  });
   app.add_option("--s-c", o.s_c, "size thresholds S_c [J]; the first is the primary one")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--bins-per-decade", o.bins_per_decade, "log bins per decade")->check(CLI::Range(1ul, 100ul))->capture_default_str();
   app.add_option("--bootstrap", o.powerlaw.bootstrap, "bootstrap resamples for beta")->check(CLI::Range(0ul, 100000ul))->capture_default_str();
@@ -34,13 +43,13 @@ int main(int argc, char** argv) {
   app.add_option("--c0", o.c0, "magnitude m = c0 log10 S - c1")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--max-lag", o.max_lag, "c(n) for n = -N..N")->check(CLI::Range(0, 1000))->capture_default_str();
   app.add_option("--gamma-fit-lo", o.duration.fit_lo, "T vs S fit range, lower S [J]")->check(gs::cli::finite_range(0, 1e300))->capture_default_str();
-  app.add_option("--gamma-fit-hi", o.duration.fit_hi, "T vs S fit range, upper S [J]")->capture_default_str();
+  app.add_option("--gamma-fit-hi", o.duration.fit_hi, "T vs S fit range, upper S [J]")->check(gs::cli::not_nan())->capture_default_str();
   app.add_option("--tau-fit-lo", o.interevent.fit_lo, "P(tau/mean) fit range, lower")->check(gs::cli::finite_range(0, 1e300))->capture_default_str();
-  app.add_option("--tau-fit-hi", o.interevent.fit_hi, "P(tau/mean) fit range, upper")->capture_default_str();
+  app.add_option("--tau-fit-hi", o.interevent.fit_hi, "P(tau/mean) fit range, upper")->check(gs::cli::not_nan())->capture_default_str();
   app.add_option("--alpha-fit-lo", o.productivity.fit_lo, "productivity fit range, lower S_ms [J]")->check(gs::cli::finite_range(0, 1e300))->capture_default_str();
-  app.add_option("--alpha-fit-hi", o.productivity.fit_hi, "productivity fit range, upper S_ms [J]")->capture_default_str();
+  app.add_option("--alpha-fit-hi", o.productivity.fit_hi, "productivity fit range, upper S_ms [J]")->check(gs::cli::not_nan())->capture_default_str();
   app.add_option("--p-fit-lo", o.omori.fit_lo, "Omori fit range, lower delay [s]")->check(gs::cli::finite_range(0, 1e300))->capture_default_str();
-  app.add_option("--p-fit-hi", o.omori.fit_hi, "Omori fit range, upper delay [s]")->capture_default_str();
+  app.add_option("--p-fit-hi", o.omori.fit_hi, "Omori fit range, upper delay [s]")->check(gs::cli::not_nan())->capture_default_str();
   app.add_option("--ratio-bins", o.ratio.bins, "bins of P(R) on (0,1)")->check(CLI::Range(2ul, 1000ul))->capture_default_str();
   return tool.run(argc, argv, [&] {
     for (auto [lo, hi, name] : {std::tuple{o.duration.fit_lo, o.duration.fit_hi, "gamma"},
@@ -64,6 +73,15 @@ int main(int argc, char** argv) {
       if (file->size() > 0 && file->events() != catalog.count()) {
         throw gs::InputError(shuffles_path + ": shuffles have " + std::to_string(file->events()) +
                              " events, the catalog " + in + " has " + std::to_string(catalog.count()));
+      }
+      // The shuffles file records the SHA-256 of the catalog it shuffled: another catalog with
+      // the same event count is not its null model.
+      if (const auto sf = gs::io::File::open(shuffles_path, gs::io::Mode::read); sf.exists("/provenance")) {
+        const auto made = gs::io::read_provenance(sf);
+        if (!made.inputs.empty() && made.inputs[0].sha256 != prov.inputs[0].sha256)
+          throw gs::InputError(shuffles_path + ": shuffles of " + made.inputs[0].path + " (SHA-256 " +
+                               made.inputs[0].sha256.substr(0, 12) + "...), not of " + in + " (" +
+                               prov.inputs[0].sha256.substr(0, 12) + "...)");
       }
     }
     gs::seismic::StatsReport report;

@@ -44,10 +44,23 @@ Provenance Provenance::begin(const std::string& tool, int argc, const char* cons
   p.started_utc = utc_now();
   char host[256] = {0};
   if (gethostname(host, sizeof host - 1) == 0) p.host = host;
+  try {
+    p.binary_sha256 = sha256_file("/proc/self/exe");
+  } catch (const Error&) {
+    // Not Linux, or no /proc: the version string alone identifies the build.
+  }
   return p;
 }
 
 void Provenance::add_input(const std::string& path) { inputs.push_back({path, sha256_file(path)}); }
+
+Provenance Provenance::continued(const Provenance& recorded, const Provenance& now) {
+  Provenance p = recorded;
+  p.version = now.version;
+  p.binary_sha256 = now.binary_sha256;
+  p.resumed.push_back(utc_now() + "  " + now.command_line);
+  return p;
+}
 
 std::string sha256_file(const std::string& path) {
   if (::access(path.c_str(), F_OK) != 0) throw InputError(path + ": no such file");
@@ -78,6 +91,7 @@ void write_provenance(File& file, const Provenance& p) {
   file.create_group(g);
   file.set_attr(g, "tool", p.tool);
   file.set_attr(g, "granseis_version", p.version);
+  if (!p.binary_sha256.empty()) file.set_attr(g, "binary_sha256", p.binary_sha256);
   file.set_attr(g, "command_line", p.command_line);
   file.set_attr(g, "host", p.host);
   file.set_attr(g, "started_utc", p.started_utc);
@@ -89,6 +103,46 @@ void write_provenance(File& file, const Provenance& p) {
   std::string lines;
   for (const auto& in : p.inputs) lines += in.sha256 + "  " + in.path + "\n";
   if (!file.exists(g + "/inputs")) file.write_string(g + "/inputs", lines);
+  if (!p.resumed.empty()) {
+    std::string r;
+    for (const auto& line : p.resumed) r += line + "\n";
+    file.set_attr(g, "resumed", r);
+  }
+}
+
+static std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    const std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if (!line.empty()) out.push_back(line);
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return out;
+}
+
+Provenance read_provenance(const File& file) {
+  const std::string g = "/provenance";
+  if (!file.exists(g)) throw InputError(file.path() + ": no /provenance");
+  Provenance p;
+  p.tool = file.attr_string(g, "tool");
+  p.version = file.attr_string(g, "granseis_version");
+  if (file.has_attr(g, "binary_sha256")) p.binary_sha256 = file.attr_string(g, "binary_sha256");
+  p.command_line = file.attr_string(g, "command_line");
+  p.host = file.attr_string(g, "host");
+  p.started_utc = file.attr_string(g, "started_utc");
+  p.has_seed = file.attr_int(g, "has_seed") != 0;
+  p.seed = static_cast<std::uint64_t>(file.attr_int(g, "seed"));
+  p.config_text = file.read_string(g + "/config");
+  for (const auto& line : split_lines(file.read_string(g + "/inputs"))) {
+    const std::size_t sep = line.find("  ");
+    if (sep == std::string::npos) throw InputError(file.path() + ": /provenance/inputs: malformed line '" + line + "'");
+    p.inputs.push_back({line.substr(sep + 2), line.substr(0, sep)});
+  }
+  if (file.has_attr(g, "resumed")) p.resumed = split_lines(file.attr_string(g, "resumed"));
+  return p;
 }
 
 }  // namespace gs::io
