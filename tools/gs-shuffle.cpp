@@ -1,4 +1,4 @@
-// gs-shuffle: the paper's null model, an ensemble of K shuffled catalogs.
+// gs-shuffle: a null model, an ensemble of K shuffled catalogs (the paper's or whole events).
 #include "cli/tool.hpp"
 #include "io/output.hpp"
 #include "io/schemas.hpp"
@@ -7,16 +7,21 @@
 
 int main(int argc, char** argv) {
   gs::cli::Tool tool("gs-shuffle",
-                     "Shuffled catalogs (the null model): sizes permuted, (T, tau_w) permuted "
-                     "together so inter-occurrence times keep their distribution; within each "
-                     "replica. Member k uses a seed derived from --seed and k.");
+                     "Shuffled catalogs (the null model), within each replica. --model paper: "
+                     "sizes permuted, (T, tau_w) permuted together so inter-occurrence times "
+                     "keep their distribution (the paper's figures). --model whole-event: events "
+                     "(S, T, peak) permuted whole, rest times tau_w as their own sequence (the "
+                     "null hypothesis of independent events; docs/null-models.md). Member k uses "
+                     "a seed derived from --seed and k.");
   std::string in, out;
   std::uint64_t seed = 1;
   std::size_t count = 100;
+  std::string model = "paper";
   tool.add_input(in, "granseis.catalog file");
   tool.add_output(out, "granseis.shuffles file to write");
   tool.add_seed(seed);
   tool.app().add_option("-k,--count", count, "number of shuffles K")->check(CLI::Range(1ul, 100000ul))->capture_default_str();
+  tool.app().add_option("--model", model, "null model: paper or whole-event")->check(CLI::IsMember({"paper", "whole-event", "whole_event"}))->capture_default_str();
   return tool.run(argc, argv, [&] {
     auto& prov = tool.provenance();
     prov.add_input(in);
@@ -24,9 +29,9 @@ int main(int argc, char** argv) {
     const auto catalog = gs::seismic::load_catalog(in);
     if (catalog.count() < 2) throw gs::InputError(in + ": /events: fewer than 2 events, nothing to shuffle");
     // Generated and written one member at a time: memory is one catalog, whatever K is.
-    const gs::seismic::ShuffledEnsemble shuffles(catalog, seed, count);
+    const gs::seismic::ShuffledEnsemble shuffles(catalog, seed, count, gs::seismic::parse_null_model(model));
     gs::io::write_output(out, gs::io::kShufflesSchema, prov,
                          [&](gs::io::File& f) { gs::seismic::write_shuffles(f, shuffles); });
-    tool.note(std::to_string(count) + " shuffles of " + std::to_string(catalog.count()) + " events -> " + out);
+    tool.note(std::to_string(count) + " shuffles (" + model + ") of " + std::to_string(catalog.count()) + " events -> " + out);
   });
 }

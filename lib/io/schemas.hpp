@@ -11,7 +11,7 @@ namespace gs::io {
 inline const Schema kStateSchema{"granseis.state", 2};      // gs-pack, gs-relax, gs-shear; v2: /particles/frozen
 inline const Schema kSeriesSchema{"granseis.series", 1};    // gs-shear time series
 inline const Schema kCatalogSchema{"granseis.catalog", 1};  // gs-events, gs-synth
-inline const Schema kShufflesSchema{"granseis.shuffles", 1};  // gs-shuffle
+inline const Schema kShufflesSchema{"granseis.shuffles", 2};  // gs-shuffle; v2: /shuffles@model
 inline const Schema kStatsSchema{"granseis.stats", 1};      // gs-stats
 inline const Schema kSpectrumSchema{"granseis.spectrum", 1};  // gs-spectrum
 inline const Schema kExponentsSchema{"granseis.exponents", 1};  // gs-exponents

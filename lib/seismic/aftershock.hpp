@@ -108,6 +108,7 @@ struct ProductivityOptions {
   double fit_lo = 0, fit_hi = kInf;  // range of S_ms
   std::size_t min_count = 2;
   Estimate beta;  // optional: gives alpha_independent = beta − 1
+  std::size_t min_mainshocks = 10;  // actual-vs-shuffled only: fewer is "too few" (stats_ensemble.hpp)
 };
 
 struct Productivity {
@@ -132,6 +133,8 @@ struct OmoriOptions {
                                       // and largest delay). Fix it to compare catalogs.
   double fit_lo = 0, fit_hi = kInf;   // range of delays t
   std::size_t min_count = 1;          // bins with fewer aftershocks are not fitted
+  std::size_t min_mainshocks = 10;    // actual-vs-shuffled only: a class with fewer is "too
+                                      // few" instead of a p-value (stats_ensemble.hpp)
 };
 
 struct OmoriClass {

@@ -65,6 +65,17 @@ void write_shuffles(io::File& file, const Ensemble& shuffles) {
     file.write_matrix_row("/shuffles/peak", k, s.peak);
   });
   file.set_attr("/shuffles", "count", static_cast<std::int64_t>(K), "1");
+  file.set_attr("/shuffles", "model", null_model_name(shuffles.model()));
+}
+
+NullModel shuffles_model(const io::File& file) {
+  if (!file.has_attr("/shuffles", "model")) return NullModel::paper;  // v1: the paper's shuffle
+  const std::string name = file.attr_string("/shuffles", "model");
+  try {
+    return parse_null_model(name);
+  } catch (const UsageError&) {
+    throw InputError(file.path() + ": /shuffles@model: '" + name + "' is not paper or whole_event");
+  }
 }
 
 std::vector<Catalog> load_shuffles(const std::string& path) {
@@ -109,6 +120,7 @@ io::File open_shuffles(const std::string& path) {
 
 ShufflesFile::ShufflesFile(const std::string& path) : path_(path), file_(open_shuffles(path)) {
   replica_ = file_.read_int32("/shuffles/replica");
+  model_ = shuffles_model(file_);
   const auto n = static_cast<long long>(replica_.size());
   std::size_t rows = 0;
   bool first = true;

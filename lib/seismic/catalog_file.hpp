@@ -20,13 +20,16 @@ Catalog read_catalog(const io::File& file, const std::string& group = "/events")
 // Opens a granseis.catalog file and reads /events.
 Catalog load_catalog(const std::string& path);
 
-// An ensemble of K shuffles: /shuffles/{onset,duration,size,peak} of shape (K, n) and
-// /shuffles/replica of shape (n,) (replica blocks are not permuted).
+// An ensemble of K shuffles: /shuffles/{onset,duration,size,peak} of shape (K, n),
+// /shuffles/replica of shape (n,) (replica blocks are not permuted) and /shuffles@model,
+// the null model's name (null_model_name; v2, absent in v1 files: the paper's shuffle).
 void write_shuffles(io::File& file, const std::vector<Catalog>& shuffles);
 // The same file from an ensemble streamed member by member (one row written at a time):
 // gs-shuffle's memory is one catalog, whatever K is. Members must have equal lengths.
 void write_shuffles(io::File& file, const Ensemble& shuffles);
 std::vector<Catalog> load_shuffles(const std::string& path);
+// /shuffles@model of an open shuffles file; paper when absent (v1). InputError if unknown.
+NullModel shuffles_model(const io::File& file);
 
 // A granseis.shuffles file as an Ensemble: the constructor opens it and checks the schema
 // and the shapes (every /shuffles dataset (K, n), the replica column (n,)); each pass reads
@@ -45,12 +48,14 @@ class ShufflesFile : public Ensemble {
   void for_each(const Visitor& visit) const override;
   // Member k alone (one row of each dataset); UsageError if k >= size().
   Catalog member(std::size_t k) const;
+  NullModel model() const override { return model_; }
 
  private:
   std::string path_;
   io::File file_;
   std::size_t k_ = 0;
   std::vector<std::int32_t> replica_;
+  NullModel model_ = NullModel::paper;
 };
 
 }  // namespace gs::seismic

@@ -8,15 +8,26 @@
 //                      pass (shuffle.hpp) — the members gs-shuffle would write
 //   ShufflesFile       the rows of a granseis.shuffles file, read one at a time
 //                      (catalog_file.hpp)
+//
+// model() says which null model made the members (shuffle.hpp): the paper's (sizes apart
+// from durations) or whole events (size, duration and peak together).
 #pragma once
 
 #include <cstddef>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "seismic/catalog.hpp"
 
 namespace gs::seismic {
+
+enum class NullModel { paper, whole_event };
+
+// "paper", "whole_event" (as stored in /shuffles@model); parse_null_model also takes
+// "whole-event" (the command-line spelling) and throws gs::UsageError otherwise.
+const char* null_model_name(NullModel model);
+NullModel parse_null_model(const std::string& name);
 
 class Ensemble {
  public:
@@ -24,18 +35,22 @@ class Ensemble {
   virtual ~Ensemble() = default;
   virtual std::size_t size() const = 0;
   virtual void for_each(const Visitor& visit) const = 0;
+  virtual NullModel model() const { return NullModel::paper; }
 };
 
 class EnsembleView : public Ensemble {
  public:
-  explicit EnsembleView(const std::vector<Catalog>& members) : members_(members) {}
+  explicit EnsembleView(const std::vector<Catalog>& members, NullModel model = NullModel::paper)
+      : members_(members), model_(model) {}
   std::size_t size() const override { return members_.size(); }
   void for_each(const Visitor& visit) const override {
     for (std::size_t k = 0; k < members_.size(); ++k) visit(k, members_[k]);
   }
+  NullModel model() const override { return model_; }
 
  private:
   const std::vector<Catalog>& members_;
+  NullModel model_;
 };
 
 }  // namespace gs::seismic

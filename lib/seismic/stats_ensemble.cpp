@@ -36,6 +36,42 @@ void need_members(const std::vector<Catalog>& shuffled, const char* who) {
 
 }  // namespace
 
+namespace {
+
+// Σ (x_k − mean_k)² / (sd_k² (1 + 1/n_k)) over the bins where x_k is finite and n_k ≥ 2 of
+// the other curves (all of `others` but index `skip`) have a finite value with sd_k > 0.
+struct Chi2Sum {
+  double chi2 = 0;
+  std::size_t dof = 0;
+};
+
+Chi2Sum chi2_against(const std::vector<double>& x, const std::vector<const std::vector<double>*>& others,
+                     std::size_t skip) {
+  Chi2Sum out;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    if (!std::isfinite(x[k])) continue;
+    double s = 0, n = 0;
+    for (std::size_t j = 0; j < others.size(); ++j)
+      if (j != skip && std::isfinite((*others[j])[k])) {
+        s += (*others[j])[k];
+        n += 1;
+      }
+    if (n < 2) continue;
+    const double mean = s / n;
+    double ss = 0;
+    for (std::size_t j = 0; j < others.size(); ++j)
+      if (j != skip && std::isfinite((*others[j])[k])) ss += ((*others[j])[k] - mean) * ((*others[j])[k] - mean);
+    const double sd = std::sqrt(ss / (n - 1));
+    if (!(sd > 0)) continue;
+    const double var = sd * sd * (1.0 + 1.0 / n);
+    out.chi2 += (x[k] - mean) * (x[k] - mean) / var;
+    ++out.dof;
+  }
+  return out;
+}
+
+}  // namespace
+
 EnsembleComparison compare_with_ensemble(const std::vector<double>& actual,
                                          const std::vector<std::vector<double>>& members) {
   const std::size_t nb = actual.size();
@@ -45,7 +81,6 @@ EnsembleComparison compare_with_ensemble(const std::vector<double>& actual,
   c.mean.assign(nb, kNaN);
   c.sd.assign(nb, kNaN);
   c.members.assign(nb, 0);
-  double chi2 = 0;
   for (std::size_t k = 0; k < nb; ++k) {
     std::vector<double> v;
     for (const auto& m : members)
@@ -54,16 +89,33 @@ EnsembleComparison compare_with_ensemble(const std::vector<double>& actual,
     const Estimate e = mean_sd(v);
     c.mean[k] = e.value;
     c.sd[k] = e.error;
-    if (!std::isfinite(actual[k]) || v.size() < 2 || !(e.error > 0)) continue;
-    const double var = e.error * e.error * (1.0 + 1.0 / static_cast<double>(v.size()));
-    chi2 += (actual[k] - e.value) * (actual[k] - e.value) / var;
-    ++c.dof;
   }
+  // curves[0] is the actual one, curves[1..K] the members: the same statistic of each
+  // against the other K makes K+1 exchangeable values under the null hypothesis.
+  std::vector<const std::vector<double>*> curves{&actual};
+  for (const auto& m : members) curves.push_back(&m);
+  std::vector<const std::vector<double>*> member_curves(curves.begin() + 1, curves.end());
+  const Chi2Sum a = chi2_against(actual, member_curves, member_curves.size());
+  c.dof = a.dof;
   if (c.dof > 0) {
-    c.chi2 = chi2;
-    c.p = chi2_survival(chi2, static_cast<double>(c.dof));
+    c.chi2 = a.chi2;
+    c.p = chi2_survival(a.chi2, static_cast<double>(c.dof));
+    std::size_t at_least = 1;  // the actual curve itself
+    for (std::size_t j = 1; j < curves.size(); ++j) {
+      const Chi2Sum m = chi2_against(*curves[j], curves, j);
+      if (m.dof > 0 && m.chi2 >= a.chi2) ++at_least;
+    }
+    c.p_rank = static_cast<double>(at_least) / static_cast<double>(curves.size());
   }
   return c;
+}
+
+void mark_too_few(EnsembleComparison& c, std::size_t mainshocks, std::size_t min_mainshocks) {
+  c.mainshocks = mainshocks;
+  if (mainshocks >= min_mainshocks) return;
+  c.too_few = true;
+  c.chi2 = c.p = c.p_rank = kNaN;
+  c.dof = 0;
 }
 
 ProductivityComparison productivity_vs_shuffled(const Catalog& catalog, double s_c,
@@ -89,6 +141,7 @@ ProductivityComparison productivity_vs_shuffled(const Catalog& catalog, double s
     }
   }
   r.shuffled = compare_with_ensemble(r.actual.bins.y_mean, members);
+  mark_too_few(r.shuffled, r.actual.mainshocks, o.min_mainshocks);
   r.member_alpha = mean_sd(alphas);
   return r;
 }
@@ -117,6 +170,7 @@ OmoriComparison omori_vs_shuffled(const Catalog& catalog, double s_c,
   }
   for (std::size_t c = 0; c < n_cls; ++c) {
     r.shuffled.push_back(compare_with_ensemble(r.actual.classes[c].rate, members[c]));
+    mark_too_few(r.shuffled.back(), r.actual.classes[c].mainshocks, o.min_mainshocks);
     r.member_p.push_back(mean_sd(ps[c]));
   }
   return r;
@@ -172,6 +226,7 @@ ProductivityComparison ProductivitySignificanceStream::finish() const {
   if (!error_.empty()) throw InputError(error_);
   ProductivityComparison r = r_;
   r.shuffled = compare_with_ensemble(r.actual.bins.y_mean, members_);
+  mark_too_few(r.shuffled, r.actual.mainshocks, o_.min_mainshocks);
   r.member_alpha = mean_sd(alphas_);
   return r;
 }
@@ -219,6 +274,7 @@ OmoriComparison OmoriSignificanceStream::finish() const {
   OmoriComparison r = r_;
   for (std::size_t c = 0; c < members_.size(); ++c) {
     r.shuffled.push_back(compare_with_ensemble(r.actual.classes[c].rate, members_[c]));
+    mark_too_few(r.shuffled.back(), r.actual.classes[c].mainshocks, same_.min_mainshocks);
     r.member_p.push_back(mean_sd(ps_[c]));
   }
   return r;

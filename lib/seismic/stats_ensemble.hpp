@@ -7,8 +7,21 @@
 // over bins where a_k is finite, K_k ≥ 2 members have a value and sd_k > 0; dof = number of
 // such bins, p = P(X² ≥ chi2). Under the null hypothesis the actual catalog is one more
 // draw of the ensemble, whence the variance sd²(1 + 1/K) of a − mean. Neighbouring bins are
-// not independent (overlapping sequences), so p is indicative: read 1e−10 as "clearly
-// different", 0.01 as "not clearly".
+// not independent (overlapping sequences) and small counts are not Gaussian, so p is
+// indicative: read 1e−10 as "clearly different", 0.01 as "not clearly" (on iid catalogs
+// against whole-event shuffles, p < 0.05 in about 13 % of Omori classes, not 5 %).
+//
+// p_rank is the exact Monte Carlo p-value of the same statistic: the chi2 of each of the
+// K+1 curves (actual and members) against the other K, and p_rank = (1 + #{members whose
+// chi2 ≥ the actual's}) / (K + 1) (a member with no usable bin counts as less extreme).
+// When the actual catalog is exchangeable with its members — one more draw of the null
+// model — P(p_rank ≤ j/(K+1)) ≤ j/(K+1) exactly, whatever the bins' correlations; its
+// resolution is 1/(K+1), so an effect is "flagged below 1e−3" only with K ≥ 1000.
+// Cost O(K² · bins).
+//
+// Too few mainshocks: a comparison of fewer than min_mainshocks (Productivity/OmoriOptions)
+// non-censored mainshocks — a class of one mainshock, say — is not a test: it is marked
+// too_few, with chi2, p and p_rank NaN and dof 0 (mark_too_few).
 //
 // productivity_vs_shuffled / omori_vs_shuffled run productivity() / omori_rates() on the
 // catalog and on every member with the same options and the same bins (sizes are
@@ -31,12 +44,15 @@ namespace gs::seismic {
 struct EnsembleComparison {
   std::vector<double> mean, sd;
   std::vector<std::size_t> members;  // per bin
-  double chi2 = kNaN, p = kNaN;
+  double chi2 = kNaN, p = kNaN, p_rank = kNaN;
   std::size_t dof = 0;
+  std::size_t mainshocks = 0;  // of the actual catalog in the compared class (mark_too_few)
+  bool too_few = false;        // fewer than min_mainshocks: no p-value
 };
 
 EnsembleComparison compare_with_ensemble(const std::vector<double>& actual,
                                          const std::vector<std::vector<double>>& members);
+void mark_too_few(EnsembleComparison& c, std::size_t mainshocks, std::size_t min_mainshocks);
 
 struct ProductivityComparison {
   Productivity actual;

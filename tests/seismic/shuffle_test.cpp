@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <tuple>
 #include <utility>
 #include <vector>
 
+#include "core/error.hpp"
 #include "seismic/random.hpp"
 #include "seismic/shuffle.hpp"
 
@@ -104,6 +106,60 @@ TEST(Shuffle, TinyAndEmptyCatalogs) {
   const Catalog s = shuffle_catalog(c, 1);
   EXPECT_EQ(s.onset, c.onset);
   EXPECT_EQ(s.size, c.size);
+}
+
+// The whole-event model keeps each event's (S, T, peak) together and the rest times as a
+// multiset; onsets follow from them, so each replica keeps its start and its last event's end.
+TEST(ShuffleWholeEvent, KeepsEventsWholeAndRestTimes) {
+  const Catalog c = sample_catalog();
+  const Catalog s = shuffle_catalog(c, 42, NullModel::whole_event);
+  ASSERT_EQ(s.count(), c.count());
+  EXPECT_EQ(s.replica, c.replica);
+  EXPECT_NE(s.size, c.size);
+  const auto tw0 = c.rest_time(), tw1 = s.rest_time();
+  for (const auto& [b, e] : c.replica_ranges()) {
+    std::vector<std::tuple<double, double, double>> ev0, ev1;
+    std::vector<double> r0, r1;
+    for (std::size_t i = b; i < e; ++i) {
+      ev0.emplace_back(c.size[i], c.duration[i], c.peak[i]);
+      ev1.emplace_back(s.size[i], s.duration[i], s.peak[i]);
+      if (i > b) {
+        r0.push_back(tw0[i]);
+        r1.push_back(tw1[i]);
+      }
+    }
+    std::sort(ev0.begin(), ev0.end());
+    std::sort(ev1.begin(), ev1.end());
+    EXPECT_EQ(ev0, ev1);  // exactly: events travel whole
+    r0 = sorted(r0);
+    r1 = sorted(r1);
+    ASSERT_EQ(r0.size(), r1.size());
+    for (std::size_t j = 0; j < r0.size(); ++j) EXPECT_NEAR(r0[j], r1[j], 1e-12);
+    EXPECT_EQ(s.onset[b], c.onset[b]);
+    const double end0 = c.onset[e - 1] + c.duration[e - 1], end1 = s.onset[e - 1] + s.duration[e - 1];
+    EXPECT_NEAR(end1, end0, 1e-12 * end0);
+  }
+  EXPECT_NO_THROW(s.validate());
+  // Reproducible, and another model than the paper's from the same seed.
+  const Catalog again = shuffle_catalog(c, 42, NullModel::whole_event);
+  EXPECT_EQ(std::memcmp(again.onset.data(), s.onset.data(), s.count() * sizeof(double)), 0);
+  EXPECT_NE(shuffle_catalog(c, 42).duration, s.duration);
+}
+
+TEST(ShuffleWholeEvent, RefusesOverlappingEvents) {
+  Catalog c;
+  c.push_back(0.0, 2.0, 1.0, 1.0, 0);
+  c.push_back(1.0, 0.5, 2.0, 1.0, 0);  // starts inside the first
+  c.push_back(3.0, 0.5, 3.0, 1.0, 0);
+  EXPECT_THROW(shuffle_catalog(c, 1, NullModel::whole_event), InputError);
+  EXPECT_NO_THROW(shuffle_catalog(c, 1, NullModel::paper));
+}
+
+TEST(ShuffleWholeEvent, ModelNames) {
+  EXPECT_EQ(parse_null_model("whole-event"), NullModel::whole_event);
+  EXPECT_EQ(parse_null_model(null_model_name(NullModel::whole_event)), NullModel::whole_event);
+  EXPECT_EQ(parse_null_model(null_model_name(NullModel::paper)), NullModel::paper);
+  EXPECT_THROW(parse_null_model("sizes"), UsageError);
 }
 
 TEST(Rng, KnownStreamsAndUnbiasedBelow) {

@@ -1,0 +1,142 @@
+// False-positive rate of the actual-vs-shuffled tests (issue 14). Independent catalogs whose
+// durations grow with size, T = t0 (S/s_min)^(1/gamma), as in every stick-slip catalog:
+//   - against the whole-event null model (events permuted whole, rest times apart) the
+//     Monte Carlo p-value p_rank is below 0.05 in about 5 % of the tests, as it claims
+//     (binomial bounds below);
+//   - against the paper's shuffle (sizes apart from durations) the Omori comparison flags
+//     "triggering" in nearly every catalog: a big event's long duration, inside which no
+//     later event starts, is handed to small events;
+//   - an ETAS catalog (genuine triggering) is still flagged against whole events.
+// Small catalogs (2000 events, K = 100) keep this at a few seconds.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <cstddef>
+#include <vector>
+
+#include "seismic/shuffle.hpp"
+#include "seismic/stats_ensemble.hpp"
+#include "seismic/synth.hpp"
+
+namespace gs::seismic {
+namespace {
+
+constexpr int kCatalogs = 24;
+constexpr std::size_t kMembers = 100;  // p_rank = j/101: P(p_rank < 0.05) = 5/101 exactly
+
+Catalog iid_catalog(std::uint64_t seed) {
+  IndependentParams p;
+  p.n_events = 2000;
+  p.size = {1.5, 1e-6, std::numeric_limits<double>::infinity()};
+  p.duration = {0.02, 1.2, 0.0};  // T ∝ S^(1/1.2), as gs-synth --t0 0.02 --gamma 1.2
+  p.rest.kind = Renewal::exponential;
+  p.rest.mean = 1.0;
+  return synth_independent(p, seed);
+}
+
+// P(X ≤ k) for X ~ Binomial(n, q).
+double binomial_cdf(int k, int n, double q) {
+  double term = std::pow(1 - q, n), sum = 0;
+  for (int j = 0; j <= k; ++j) {
+    sum += term;
+    term *= static_cast<double>(n - j) / (j + 1) * q / (1 - q);
+  }
+  return sum;
+}
+
+struct Rate {
+  int tests = 0, below = 0, too_few = 0;
+  void add(const EnsembleComparison& c) {
+    if (c.too_few) {
+      ++too_few;
+      return;
+    }
+    if (c.dof == 0) return;
+    ++tests;
+    if (c.p_rank < 0.05) ++below;
+  }
+};
+
+Rate false_positives(NullModel model, bool omori) {
+  Rate r;
+  for (int i = 0; i < kCatalogs; ++i) {
+    const Catalog c = iid_catalog(1000 + i);
+    const auto members = shuffle_ensemble(c, 77 + i, kMembers, model);
+    if (omori) {
+      for (const EnsembleComparison& e : omori_vs_shuffled(c, 1e-6, members).shuffled) r.add(e);
+    } else {
+      r.add(productivity_vs_shuffled(c, 1e-6, members).shuffled);
+    }
+  }
+  return r;
+}
+
+TEST(NullCalibration, WholeEventTestsHaveTheirNominalFalsePositiveRate) {
+  const double q = 5.0 / (kMembers + 1);
+  for (bool omori : {true, false}) {
+    const Rate r = false_positives(NullModel::whole_event, omori);
+    SCOPED_TRACE(omori ? "omori" : "productivity");
+    ASSERT_GE(r.tests, kCatalogs);  // every catalog gives at least one test
+    // Two-sided binomial bounds at 1e-3 each side (tests within a catalog share events, so
+    // this is a little generous; the paper shuffle below is far outside it).
+    int lo = 0, hi = r.tests;
+    while (binomial_cdf(lo, r.tests, q) < 1e-3) ++lo;
+    while (hi > 0 && 1 - binomial_cdf(hi - 1, r.tests, q) < 1e-3) --hi;
+    EXPECT_GE(r.below, lo) << r.below << " of " << r.tests;
+    EXPECT_LE(r.below, hi) << r.below << " of " << r.tests;
+  }
+}
+
+TEST(NullCalibration, PaperShuffleCriesWolfOnIidCatalogsWithDurations) {
+  const Rate r = false_positives(NullModel::paper, true);
+  ASSERT_GE(r.tests, kCatalogs);
+  EXPECT_GT(r.below, r.tests / 2) << r.below << " of " << r.tests;
+}
+
+TEST(NullCalibration, SmallClassesSayTooFew) {
+  // The largest-size classes of 2000 events hold a handful of mainshocks: no p-value there.
+  const Catalog c = iid_catalog(1000);
+  const OmoriComparison oc = omori_vs_shuffled(c, 1e-6, shuffle_ensemble(c, 1, 10, NullModel::whole_event));
+  bool some = false;
+  for (std::size_t k = 0; k < oc.shuffled.size(); ++k) {
+    const EnsembleComparison& e = oc.shuffled[k];
+    EXPECT_EQ(e.mainshocks, oc.actual.classes[k].mainshocks);
+    EXPECT_EQ(e.too_few, e.mainshocks < OmoriOptions{}.min_mainshocks);
+    if (e.too_few) {
+      some = true;
+      EXPECT_TRUE(std::isnan(e.p) && std::isnan(e.p_rank));
+      EXPECT_EQ(e.dof, 0u);
+    }
+  }
+  EXPECT_TRUE(some);
+  OmoriOptions one;
+  one.min_mainshocks = 1;  // the old behaviour: every class with a mainshock gets a p
+  for (const EnsembleComparison& e : omori_vs_shuffled(c, 1e-6, shuffle_ensemble(c, 1, 10), one).shuffled)
+    EXPECT_EQ(e.too_few, e.mainshocks == 0);
+}
+
+TEST(NullCalibration, EtasIsStillFlaggedAgainstWholeEvents) {
+  EtasParams p;
+  p.mu = 1.0;
+  p.t_end = 800;
+  p.alpha = 0.4;
+  p.K = 0.12;  // branching ratio 0.6
+  p.c = 1e-3;
+  p.p = 1.3;
+  const Catalog c = synth_etas(p, 62).catalog;
+  const std::size_t K = 1000;  // p_rank resolves 1/1001 < 1e-3
+  const OmoriComparison oc = omori_vs_shuffled(c, 1e-6, shuffle_ensemble(c, 5, K, NullModel::whole_event));
+  double p_rank = 1, p_chi2 = 1;
+  for (const EnsembleComparison& e : oc.shuffled)
+    if (!e.too_few && e.dof > 0) {
+      p_rank = std::min(p_rank, e.p_rank);
+      p_chi2 = std::min(p_chi2, e.p);
+    }
+  EXPECT_LT(p_rank, 1e-3);
+  EXPECT_LT(p_chi2, 1e-3);
+}
+
+}  // namespace
+}  // namespace gs::seismic
