@@ -42,6 +42,12 @@ int main(int argc, char** argv) {
   app.add_option("--p-fit-lo", o.omori.fit_lo, "Omori fit range, lower delay [s]")->check(gs::cli::finite_range(0, 1e300))->capture_default_str();
   app.add_option("--p-fit-hi", o.omori.fit_hi, "Omori fit range, upper delay [s]")->capture_default_str();
   app.add_option("--ratio-bins", o.ratio.bins, "bins of P(R) on (0,1)")->check(CLI::Range(2ul, 1000ul))->capture_default_str();
+  app.add_option("--whole-event-shuffles", o.whole_event_members,
+                 "whole-event shuffles for the side-by-side tests when --shuffles holds the paper's (0: as many)")
+      ->check(CLI::Range(0ul, 100000ul))->capture_default_str();
+  app.add_option("--min-mainshocks", o.omori.min_mainshocks,
+                 "fewest mainshocks for a productivity or Omori class test (fewer: too few)")
+      ->check(CLI::Range(1ul, 100000000ul))->capture_default_str();
   return tool.run(argc, argv, [&] {
     for (auto [lo, hi, name] : {std::tuple{o.duration.fit_lo, o.duration.fit_hi, "gamma"},
                                 {o.interevent.fit_lo, o.interevent.fit_hi, "tau"},
@@ -50,6 +56,8 @@ int main(int argc, char** argv) {
       if (!(hi > lo)) throw gs::UsageError(std::string("--") + name + "-fit-hi must exceed --" + name + "-fit-lo");
     }
     o.powerlaw.seed = seed;
+    o.whole_event_seed = seed;
+    o.productivity.min_mainshocks = o.omori.min_mainshocks;
     auto& prov = tool.provenance();
     prov.add_input(in);
     prov.set_seed(seed);
@@ -74,12 +82,16 @@ int main(int argc, char** argv) {
     } catch (const gs::InputError& e) {
       throw gs::InputError(in + ": " + e.what());
     }
-    gs::io::write_output(out, gs::io::kStatsSchema, prov, [&](gs::io::File& f) { gs::seismic::write_stats(f, report); });
+    // All or nothing: the tables, then stats.h5, each complete before any is renamed.
     const std::string summary = gs::seismic::stats_summary(report);
+    gs::io::OutputSet outputs;
     if (!tables.empty()) {
-      for (const auto& [name, blocks] : gs::seismic::stats_tables(report)) gs::io::write_tables(tables + "/" + name + ".txt", blocks);
-      gs::io::write_text(tables + "/summary.txt", summary);
+      for (const auto& [name, blocks] : gs::seismic::stats_tables(report)) outputs.add_tables(tables + "/" + name + ".txt", blocks);
+      outputs.add_text(tables + "/summary.txt", summary);
     }
-    if (!tool.quiet()) std::cerr << summary;
+    outputs.add_hdf5(out, gs::io::kStatsSchema, prov, [&](gs::io::File& f) { gs::seismic::write_stats(f, report); });
+    outputs.commit();
+    for (const auto& w : report.warnings) tool.warn(w);
+    if (!tool.quiet()) std::cout << summary;  // results on stdout, diagnostics on stderr
   });
 }

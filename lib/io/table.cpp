@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
 
 #include "core/error.hpp"
 #include "io/atomic_output.hpp"
@@ -19,7 +20,13 @@ void write_text_file(const std::string& path, Body body) {
   {
     std::ofstream out(partial);
     if (!out) throw IoError(partial + ": cannot create text file");
-    body(out);
+    try {
+      body(out);
+    } catch (...) {
+      out.close();
+      std::remove(partial.c_str());
+      throw;
+    }
     out.flush();
     if (!out) {
       std::remove(partial.c_str());
@@ -36,15 +43,19 @@ void write_text(const std::string& path, const std::string& text) {
 }
 
 void write_tables(const std::string& path, const std::vector<TableBlock>& blocks) {
+  // Columns of unequal length are the caller's bug, not a failure to write: refused before
+  // any file is made.
+  for (const auto& b : blocks)
+    for (const auto& c : b.columns)
+      if (c.values.size() != b.columns.front().values.size())
+        throw std::logic_error(path + ": internal error: table '" + b.title + "' has ragged columns (column " +
+                               c.name + ")");
   write_text_file(path, [&](std::ofstream& out) {
     bool first = true;
     for (const auto& b : blocks) {
       if (!first) out << "\n\n";
       first = false;
       std::size_t rows = b.columns.empty() ? 0 : b.columns.front().values.size();
-      for (const auto& c : b.columns) {
-        if (c.values.size() != rows) throw IoError(path + ": table '" + b.title + "' has ragged columns");
-      }
       out << "# " << b.title << "\n# columns:";
       for (const auto& c : b.columns) out << " " << c.name << " [" << c.unit << "]";
       out << "\n";

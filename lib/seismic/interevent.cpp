@@ -24,7 +24,7 @@ DurationScaling duration_vs_size(const Catalog& catalog, double s_c, const Durat
   d.bins = bin_means(bins, sel.size, sel.duration);
   std::vector<double> x, y, e;
   for (std::size_t k : d.bins.nonempty(std::max<std::size_t>(2, o.min_count))) {
-    x.push_back(d.bins.center[k]);
+    x.push_back(d.bins.x_mean[k]);
     y.push_back(d.bins.y_mean[k]);
     e.push_back(d.bins.y_sem[k]);
   }

@@ -4,9 +4,11 @@
 //
 // duration_vs_size: bin means T̄ of the duration over log bins of S (bins_per_decade from
 // the smallest selected size) with standard errors sd/sqrt(c) (bin_means of binning.hpp);
-// the fit T̄ ∝ S^(1/gamma) is weighted least squares of log10 T̄ on log10 (bin centre) over
-// the bins with centre in [fit_lo, fit_hi] and at least min_count events (fit_exponent of
-// stats_common.hpp); gamma = 1/slope, error slope_error/slope² (first-order propagation).
+// the fit T̄ ∝ S^(1/gamma) is weighted least squares of log10 T̄ on log10 S̄, the bin's mean
+// size x_mean (not its geometric centre: in a bin of a steep P(S) the events crowd the lower
+// edge, and the centre biases gamma, 1.292 for 1.3 at beta 1.6), over the bins with S̄ in
+// [fit_lo, fit_hi] and at least min_count events (fit_exponent of stats_common.hpp);
+// gamma = 1/slope, error slope_error/slope² (first-order propagation).
 //
 // rescaled_distribution(values): u = v / v̄ with v̄ the mean over the positive values; the
 // density v̄·P(v) = P(u), log-binned in u (bins_per_decade from the smallest u) and

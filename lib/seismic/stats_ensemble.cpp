@@ -112,6 +112,7 @@ EnsembleComparison compare_with_ensemble(const std::vector<double>& actual,
 
 void mark_too_few(EnsembleComparison& c, std::size_t mainshocks, std::size_t min_mainshocks) {
   c.mainshocks = mainshocks;
+  c.min_mainshocks = min_mainshocks;
   if (mainshocks >= min_mainshocks) return;
   c.too_few = true;
   c.chi2 = c.p = c.p_rank = kNaN;

@@ -46,8 +46,9 @@ struct EnsembleComparison {
   std::vector<std::size_t> members;  // per bin
   double chi2 = kNaN, p = kNaN, p_rank = kNaN;
   std::size_t dof = 0;
-  std::size_t mainshocks = 0;  // of the actual catalog in the compared class (mark_too_few)
-  bool too_few = false;        // fewer than min_mainshocks: no p-value
+  std::size_t mainshocks = 0;      // of the actual catalog in the compared class (mark_too_few)
+  std::size_t min_mainshocks = 0;  // the minimum it was held to
+  bool too_few = false;            // mainshocks < min_mainshocks: no p-value
 };
 
 EnsembleComparison compare_with_ensemble(const std::vector<double>& actual,

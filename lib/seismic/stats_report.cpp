@@ -5,13 +5,18 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <tuple>
 #include <utility>
 
 #include "core/error.hpp"
+#include "seismic/shuffle.hpp"
 
 namespace gs::seismic {
 namespace {
 
+// s_min of Båth's prediction is S_c: the aftershocks are the selected events, S > S_c, so
+// their law is truncated there — not at the KS x_min of the beta fit, which lies above S_c
+// (with x_min = 3.5 S_c the prediction fell from 2.32 to 1.46 at beta = 1.6).
 AftershockReport aftershock_report(const Catalog& catalog, const StatsOptions& o, const Estimate& beta,
                                    double s_min) {
   AftershockReport r;
@@ -53,12 +58,47 @@ Catalog pool_shuffles(const std::vector<Catalog>& shuffles) {
   return pooled;
 }
 
+namespace {
+
+void check_catalog(const Catalog& catalog, StatsReport& r) {
+  for (double tau : catalog.inter_occurrence()) {
+    if (std::isnan(tau)) continue;
+    ++r.inter_event;
+    if (tau == 0) ++r.zero_inter_event;
+  }
+  if (r.zero_inter_event > 0)
+    r.warnings.push_back(std::to_string(r.zero_inter_event) + " of " + std::to_string(r.inter_event) +
+                         " inter-event times are 0 (equal onsets: times beyond float64 resolution, or "
+                         "duplicated events?); P(tau), the ratio test and the Omori delays cannot resolve them");
+}
+
+// The shuffles are whole events already: their tests are the whole-event ones.
+void copy_whole_event(StatsReport& r, std::vector<std::pair<std::string, std::string>>& skipped) {
+  r.whole_event_members = r.shuffles;
+  r.productivity_whole_event = r.productivity_significance;
+  r.omori_whole_event = r.omori_significance;
+  const auto failed = skipped;
+  for (const auto& [name, why] : failed) {
+    if (name == "productivity_significance") skipped.emplace_back("productivity_whole_event", why);
+    if (name == "omori_significance") skipped.emplace_back("omori_whole_event", why);
+  }
+}
+
+void start_whole_event(StatsReport& r, const StatsOptions& o, std::size_t K) {
+  r.whole_event_generated = true;
+  r.whole_event_members = o.whole_event_members ? o.whole_event_members : K;
+  r.whole_event_seed = o.whole_event_seed;
+}
+
+}  // namespace
+
 StatsReport compute_stats_pooled(const Catalog& catalog, const std::vector<Catalog>& shuffles,
-                                 const StatsOptions& o) {
+                                 const StatsOptions& o, NullModel model) {
   if (catalog.count() == 0) throw InputError("the catalog is empty: no statistics");
   if (o.s_c.empty()) throw UsageError("at least one size threshold S_c is needed");
   catalog.validate();
   StatsReport r;
+  check_catalog(catalog, r);
   r.events = catalog.count();
   r.replicas = catalog.replica_ranges().size();
   r.shuffles = shuffles.size();
@@ -77,12 +117,12 @@ StatsReport compute_stats_pooled(const Catalog& catalog, const std::vector<Catal
   attempt("correlation", [&] { r.correlation = cross_correlation(catalog, r.s_c, o.max_lag, shuffles); });
   attempt("size_rest", [&] { r.size_rest = rest_after_size(catalog, r.s_c, o.bins_per_decade); });
   const Estimate beta = r.sizes.fit.beta;
-  attempt("aftershocks", [&] { r.aftershocks = aftershock_report(catalog, o, beta, r.sizes.fit.x_min); });
+  attempt("aftershocks", [&] { r.aftershocks = aftershock_report(catalog, o, beta, r.s_c); });
   if (!shuffles.empty()) {
     const Catalog pooled = pool_shuffles(shuffles);
     attempt("interevent_shuffled", [&] { r.interevent_shuffled = interevent_statistics(pooled, o.s_c, o.interevent); });
     attempt("aftershocks_shuffled",
-            [&] { r.aftershocks_shuffled = aftershock_report(pooled, o, beta, r.sizes.fit.x_min); });
+            [&] { r.aftershocks_shuffled = aftershock_report(pooled, o, beta, r.s_c); });
   }
   if (shuffles.size() >= 2) {
     attempt("productivity_significance", [&] {
@@ -90,6 +130,24 @@ StatsReport compute_stats_pooled(const Catalog& catalog, const std::vector<Catal
     });
     attempt("omori_significance",
             [&] { r.omori_significance = omori_vs_shuffled(catalog, r.s_c, shuffles, o.omori); });
+  }
+  r.null_model = model;
+  if (shuffles.size() >= 2) {
+    if (model == NullModel::whole_event) {
+      copy_whole_event(r, r.skipped);
+    } else {
+      start_whole_event(r, o, shuffles.size());
+      std::vector<Catalog> members;
+      attempt("whole_event_shuffles",
+              [&] { members = shuffle_ensemble(catalog, r.whole_event_seed, r.whole_event_members, NullModel::whole_event); });
+      if (!members.empty()) {
+        attempt("productivity_whole_event", [&] {
+          r.productivity_whole_event = productivity_vs_shuffled(catalog, r.s_c, members, o.productivity);
+        });
+        attempt("omori_whole_event",
+                [&] { r.omori_whole_event = omori_vs_shuffled(catalog, r.s_c, members, o.omori); });
+      }
+    }
   }
   return r;
 }
@@ -118,7 +176,8 @@ const char* const kStatOrder[] = {"duration",    "interevent",          "ratio",
                                   "correlation", "size_rest",           "aftershocks",
                                   "interevent_shuffled",
                                   "aftershocks_shuffled", "productivity_significance",
-                                  "omori_significance"};
+                                  "omori_significance", "whole_event_shuffles",
+                                  "productivity_whole_event", "omori_whole_event"};
 
 // A member's events with S > S_c. `none`: no event exceeds S_c — such a member adds nothing
 // to a pooled statistic (the pool may still hold events), while the member-by-member ones
@@ -338,6 +397,7 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
   catalog.validate();
   const std::size_t K = shuffles.size();
   StatsReport r;
+  check_catalog(catalog, r);
   r.events = catalog.count();
   r.replicas = catalog.replica_ranges().size();
   r.shuffles = K;
@@ -355,7 +415,7 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
   attempt("interevent", [&] { r.interevent = interevent_statistics(catalog, o.s_c, o.interevent); });
   const Estimate beta = r.sizes.fit.beta;
   attempt("size_rest", [&] { r.size_rest = rest_after_size(catalog, r.s_c, o.bins_per_decade); });
-  attempt("aftershocks", [&] { r.aftershocks = aftershock_report(catalog, o, beta, r.sizes.fit.x_min); });
+  attempt("aftershocks", [&] { r.aftershocks = aftershock_report(catalog, o, beta, r.s_c); });
   if (K == 0) {
     attempt("ratio", [&] { r.ratio = ratio_test(catalog, r.s_c, {}, o.ratio); });
     attempt("correlation", [&] { r.correlation = cross_correlation(catalog, r.s_c, o.max_lag); });
@@ -366,7 +426,7 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
     RatioStream ratio(catalog, r.s_c, o.ratio);
     CorrelationStream corr(catalog, r.s_c, o.max_lag);
     PooledInterevent interevent(o.s_c, o.interevent);
-    PooledAftershocks aftershocks(o, beta, r.sizes.fit.x_min);
+    PooledAftershocks aftershocks(o, beta, r.s_c);
     std::optional<ProductivitySignificanceStream> prod_sig;
     std::optional<OmoriSignificanceStream> omori_sig;
     if (K >= 2) {
@@ -417,10 +477,37 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
       attempt("omori_significance", [&] { r.omori_significance = omori_sig->finish(); });
     }
   }
+  r.null_model = shuffles.model();
+  if (K >= 2 && r.null_model == NullModel::paper) {
+    start_whole_event(r, o, K);
+    const ShuffledEnsemble members(catalog, r.whole_event_seed, r.whole_event_members, NullModel::whole_event);
+    ProductivitySignificanceStream prod(catalog, r.s_c, members.size(), o.productivity);
+    OmoriSignificanceStream omori(catalog, r.s_c, members.size(), o.omori);
+    bool made = false;
+    attempt("whole_event_shuffles", [&] {
+      members.for_each([&](std::size_t, const Catalog& member) {
+        const MemberSelection m = select_member(member, r.s_c);
+        if (!m.ok) {
+          prod.member_error(m.error);
+          omori.member_error(m.error);
+          return;
+        }
+        const AftershockSequences seq = find_sequences(m.sel);
+        prod.add(seq);
+        omori.add(seq);
+      });
+      made = true;
+    });
+    if (made) {
+      attempt("productivity_whole_event", [&] { r.productivity_whole_event = prod.finish(); });
+      attempt("omori_whole_event", [&] { r.omori_whole_event = omori.finish(); });
+    }
+  }
   for (const char* name : kStatOrder) {
     const auto it = failed.find(name);
     if (it != failed.end()) r.skipped.emplace_back(it->first, it->second);
   }
+  if (K >= 2 && r.null_model == NullModel::whole_event) copy_whole_event(r, r.skipped);
   return r;
 }
 
@@ -531,6 +618,34 @@ void write_aftershocks(io::File& f, const std::string& g, const AftershockReport
   f.set_attr(bg, "predicted_median", b.predicted_median, "1");
 }
 
+void write_comparison(io::File& f, const std::string& g, const EnsembleComparison& e, const std::string& unit) {
+  f.write(g + "/member_mean", e.mean, unit);
+  f.write(g + "/member_sd", e.sd, unit);
+  f.set_attr(g, "chi2", e.chi2, "1");
+  f.set_attr(g, "dof", static_cast<std::int64_t>(e.dof), "1");
+  f.set_attr(g, "p", e.p, "1");
+  f.set_attr(g, "p_rank", e.p_rank, "1");
+  f.set_attr(g, "mainshocks", static_cast<std::int64_t>(e.mainshocks), "1");
+  f.set_attr(g, "too_few", static_cast<std::int64_t>(e.too_few), "1");
+  f.set_attr(g, "min_mainshocks", static_cast<std::int64_t>(e.min_mainshocks), "1");
+}
+
+void write_significance(io::File& f, const std::string& root, const std::optional<ProductivityComparison>& prod,
+                        const std::optional<OmoriComparison>& omori) {
+  if (prod) {
+    const std::string g = root + "/productivity";
+    write_comparison(f, g, prod->shuffled, "1");
+    write_estimate(f, g, "member_alpha", prod->member_alpha, "1");
+  }
+  if (omori) {
+    for (std::size_t k = 0; k < omori->shuffled.size(); ++k) {
+      const std::string g = root + "/omori/class_" + std::to_string(k);
+      write_comparison(f, g, omori->shuffled[k], "1/s");
+      write_estimate(f, g, "member_p", omori->member_p[k], "1");
+    }
+  }
+}
+
 }  // namespace
 
 void write_stats(io::File& f, const StatsReport& r) {
@@ -547,6 +662,8 @@ void write_stats(io::File& f, const StatsReport& r) {
   f.set_attr("/catalog", "replicas", static_cast<std::int64_t>(r.replicas), "1");
   f.set_attr("/catalog", "shuffles", static_cast<std::int64_t>(r.shuffles), "1");
   f.set_attr("/catalog", "s_c", r.s_c, "J");
+  f.set_attr("/catalog", "null_model", null_model_name(r.null_model));
+  f.set_attr("/catalog", "zero_inter_event_times", static_cast<std::int64_t>(r.zero_inter_event), "1");
 
   const auto& s = r.sizes;
   write_histogram(f, "/sizes/distribution", s.distribution.histogram, "J", "1/J");
@@ -602,27 +719,13 @@ void write_stats(io::File& f, const StatsReport& r) {
   }
   if (r.aftershocks) write_aftershocks(f, "/aftershocks/actual", *r.aftershocks);
   if (r.aftershocks_shuffled) write_aftershocks(f, "/aftershocks/shuffled", *r.aftershocks_shuffled);
-  if (r.productivity_significance) {
-    const auto& e = r.productivity_significance->shuffled;
-    const std::string g = "/significance/productivity";
-    f.write(g + "/member_mean", e.mean, "1");
-    f.write(g + "/member_sd", e.sd, "1");
-    f.set_attr(g, "chi2", e.chi2, "1");
-    f.set_attr(g, "dof", static_cast<std::int64_t>(e.dof), "1");
-    f.set_attr(g, "p", e.p, "1");
-    write_estimate(f, g, "member_alpha", r.productivity_significance->member_alpha, "1");
-  }
-  if (r.omori_significance) {
-    for (std::size_t k = 0; k < r.omori_significance->shuffled.size(); ++k) {
-      const auto& e = r.omori_significance->shuffled[k];
-      const std::string g = "/significance/omori/class_" + std::to_string(k);
-      f.write(g + "/member_mean", e.mean, "1/s");
-      f.write(g + "/member_sd", e.sd, "1/s");
-      f.set_attr(g, "chi2", e.chi2, "1");
-      f.set_attr(g, "dof", static_cast<std::int64_t>(e.dof), "1");
-      f.set_attr(g, "p", e.p, "1");
-      write_estimate(f, g, "member_p", r.omori_significance->member_p[k], "1");
-    }
+  write_significance(f, "/significance", r.productivity_significance, r.omori_significance);
+  if (r.whole_event_members > 0) {
+    const std::string g = "/significance_whole_event";
+    f.set_attr(g, "members", static_cast<std::int64_t>(r.whole_event_members), "1");
+    f.set_attr(g, "generated", static_cast<std::int64_t>(r.whole_event_generated), "1");
+    f.set_attr(g, "seed", static_cast<std::int64_t>(r.whole_event_seed), "1");
+    write_significance(f, g, r.productivity_whole_event, r.omori_whole_event);
   }
 }
 
@@ -715,13 +818,17 @@ std::vector<std::pair<std::string, std::vector<io::TableBlock>>> stats_tables(co
   if (!tau.empty()) out.push_back({"interevent_tau", tau});
   if (!tau_w.empty()) out.push_back({"interevent_tau_w", tau_w});
   auto ratio_block = [](const std::string& title, const RatioDistribution& d) {
+    // Without an ensemble the shuffled columns are there, NaN (never shorter than the rest).
+    auto or_nan = [&d](const std::vector<double>& v) {
+      return v.empty() ? std::vector<double>(d.center.size(), kNaN) : v;
+    };
     return io::TableBlock{title + ": KS vs uniform p = " + format_number(d.ks_uniform.p) +
                               ", KS vs shuffled p = " + format_number(d.ks_shuffled.p),
                           {{"R", "1", d.center},
                            {"density", "1", d.density},
                            {"error", "1", d.error},
-                           {"shuffled_mean", "1", d.shuffled_mean},
-                           {"shuffled_sd", "1", d.shuffled_sd}}};
+                           {"shuffled_mean", "1", or_nan(d.shuffled_mean)},
+                           {"shuffled_sd", "1", or_nan(d.shuffled_sd)}}};
   };
   if (r.ratio) out.push_back({"ratio", {ratio_block("P(R)", r.ratio->r), ratio_block("P(R_w)", r.ratio->r_w)}});
   if (r.correlation) {
@@ -814,16 +921,27 @@ std::vector<SummaryRow> summary_rows(const StatsReport& r) {
       if (!c.shuffled_mean.empty()) line("c0_shuffled", c.shuffled_mean[k], c.shuffled_sd[k], nan, nan);
     }
   }
+  // "vs_shuffled": against the shuffles given (their model: /catalog@null_model);
+  // "vs_whole_event": against whole events. chi2_p is indicative, rank_p the calibrated one.
+  auto tests = [&](const std::string& tag, const std::optional<ProductivityComparison>& prod,
+                   const std::optional<OmoriComparison>& omori) {
+    if (prod) {
+      line("productivity_vs_" + tag + "_chi2_p", prod->shuffled.p, nan, nan, nan);
+      line("productivity_vs_" + tag + "_rank_p", prod->shuffled.p_rank, nan, nan, nan);
+    }
+    if (omori) {
+      for (std::size_t k = 0; k < omori->shuffled.size(); ++k) {
+        line("omori_vs_" + tag + "_chi2_p_class" + std::to_string(k), omori->shuffled[k].p, nan, nan, nan);
+        line("omori_vs_" + tag + "_rank_p_class" + std::to_string(k), omori->shuffled[k].p_rank, nan, nan, nan);
+      }
+    }
+  };
+  tests("shuffled", r.productivity_significance, r.omori_significance);
   if (r.productivity_significance) {
     const auto& ps = *r.productivity_significance;
-    line("productivity_vs_shuffled_chi2_p", ps.shuffled.p, nan, nan, nan);
     line("alpha_shuffled_members", ps.member_alpha.value, ps.member_alpha.error, nan, nan);
   }
-  if (r.omori_significance) {
-    for (std::size_t k = 0; k < r.omori_significance->shuffled.size(); ++k) {
-      line("omori_vs_shuffled_chi2_p_class" + std::to_string(k), r.omori_significance->shuffled[k].p, nan, nan, nan);
-    }
-  }
+  tests("whole_event", r.productivity_whole_event, r.omori_whole_event);
   if (!r.aftershocks) return rows;
   const auto& a = *r.aftershocks;
   line("alpha", a.productivity.alpha.value, a.productivity.alpha.error, a.productivity.fit.used_lo,
@@ -856,6 +974,24 @@ std::string stats_summary(const StatsReport& r) {
   for (const auto& row : summary_rows(r)) {
     s << row.name << " " << format_number(row.value) << " " << format_number(row.error) << " "
       << format_number(row.range_lo) << " " << format_number(row.range_hi) << "\n";
+  }
+  for (const std::string& w : r.warnings) s << "# warning: " << w << "\n";
+  s << "# null model of the shuffles: " << null_model_name(r.null_model);
+  if (r.whole_event_generated)
+    s << "; whole-event tests against " << r.whole_event_members << " whole-event shuffles generated from seed "
+      << r.whole_event_seed;
+  s << "\n";
+  auto too_few = [&s](const std::string& what, const EnsembleComparison& e) {
+    if (e.too_few)
+      s << "# too few mainshocks: " << what << ": " << e.mainshocks << " < " << e.min_mainshocks << ", no p-value\n";
+  };
+  for (const auto& [tag, prod, omori] :
+       {std::tuple{"shuffled", &r.productivity_significance, &r.omori_significance},
+        std::tuple{"whole_event", &r.productivity_whole_event, &r.omori_whole_event}}) {
+    if (*prod) too_few(std::string("productivity_vs_") + tag, (*prod)->shuffled);
+    if (*omori)
+      for (std::size_t k = 0; k < (*omori)->shuffled.size(); ++k)
+        too_few(std::string("omori_vs_") + tag + " class " + std::to_string(k), (*omori)->shuffled[k]);
   }
   for (const auto& [name, why] : r.skipped) s << "# skipped " << name << ": " << why << "\n";
   return s.str();

@@ -8,8 +8,18 @@
 // one (mean and spread across members). Every fitted exponent is reported with its one
 // standard error and the range it was fitted over; "z" values compare actual and shuffled
 // fits, z = (a − s)/sqrt(σa² + σs²).
+//
+// Null models (docs/null-models.md). The shuffles may be the paper's (sizes apart from
+// durations: what the paper's figures show) or whole events (shuffle.hpp). The curves and
+// the /significance tests use them as given. The member-by-member tests of productivity and
+// Omori rates are also run against whole events, side by side (/significance_whole_event):
+// when the shuffles are the paper's, against K' = whole_event_members (0: K) whole-event
+// shuffles generated here from whole_event_seed — the members `gs-shuffle --model
+// whole-event --seed whole_event_seed -k K'` writes, streamed, never held; when they are
+// whole events already, the same results are reported under both names.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +50,8 @@ struct StatsOptions {
   ProductivityOptions productivity;
   OmoriOptions omori;
   std::size_t bath_bins_per_decade = 5;
+  std::uint64_t whole_event_seed = 1;   // master seed of the generated whole-event members
+  std::size_t whole_event_members = 0;  // K' (0: as many as the shuffles)
 };
 
 struct AftershockReport {
@@ -65,7 +77,20 @@ struct StatsReport {
   // Member-by-member significance of productivity and Omori rates against the ensemble.
   std::optional<ProductivityComparison> productivity_significance;
   std::optional<OmoriComparison> omori_significance;
+  NullModel null_model = NullModel::paper;  // of the shuffles given
+  // The same two tests against whole events; generated: from whole_event_seed (not the given
+  // shuffles); members: K' (0: not run).
+  std::optional<ProductivityComparison> productivity_whole_event;
+  std::optional<OmoriComparison> omori_whole_event;
+  bool whole_event_generated = false;
+  std::size_t whole_event_members = 0;
+  std::uint64_t whole_event_seed = 0;
   std::vector<std::pair<std::string, std::string>> skipped;  // statistic, reason
+  // Inter-event times tau_i = t_i − t_{i−1} that are exactly 0 (equal onsets: onsets beyond
+  // float64 resolution, or duplicated rows); any makes a warning — the rescaled P(tau), the
+  // ratio test and the Omori delays cannot resolve them.
+  std::size_t zero_inter_event = 0, inter_event = 0;
+  std::vector<std::string> warnings;  // one line each, for the tool to print
 };
 
 // Throws InputError for an empty catalog or one too small for a statistic, naming it.
@@ -83,7 +108,7 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
 // straightforward computation compute_stats streams (O(K catalogs) of memory). The two give
 // the same report, bit for bit, on shuffles of the catalog (tests/seismic/stats_stream_test.cpp).
 StatsReport compute_stats_pooled(const Catalog& catalog, const std::vector<Catalog>& shuffles,
-                                 const StatsOptions& options);
+                                 const StatsOptions& options, NullModel model = NullModel::paper);
 
 // All K members as replicas of one catalog (replica ids remapped, blocks kept apart).
 Catalog pool_shuffles(const std::vector<Catalog>& shuffles);

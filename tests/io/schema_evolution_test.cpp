@@ -46,8 +46,11 @@ TEST_F(SchemaVersions, EveryKindWrittenTodayIsReadBack) {
     EXPECT_EQ(gs::io::require_schema(File::open(f, Mode::read), *s), s->version) << s->name;
     // A new version needs a reader test for the older ones: granseis.state v2 (added
     // /particles/frozen) reads v1 in tests/scene/rough_floor_test.cpp
-    // (AVersionOneFileLoadsWithEveryGrainMobile).
-    EXPECT_EQ(s->version, s == &gs::io::kStateSchema ? 2 : 1) << s->name << ": a new version needs a reader test for the older ones";
+    // (AVersionOneFileLoadsWithEveryGrainMobile); granseis.shuffles v2 (added
+    // /shuffles@model) reads v1 as the paper's shuffle in tests/seismic/stats_stream_test.cpp
+    // (ShufflesFilesSayWhichNullModel).
+    const bool v2 = s == &gs::io::kStateSchema || s == &gs::io::kShufflesSchema;
+    EXPECT_EQ(s->version, v2 ? 2 : 1) << s->name << ": a new version needs a reader test for the older ones";
   }
 }
 

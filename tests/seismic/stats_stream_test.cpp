@@ -26,6 +26,7 @@
 #include "seismic/catalog_file.hpp"
 #include "seismic/random.hpp"
 #include "seismic/shuffle.hpp"
+#include "seismic/stats_ensemble.hpp"
 #include "seismic/stats_report.hpp"
 #include "seismic/stats_significance.hpp"
 #include "seismic/synth.hpp"
@@ -152,15 +153,15 @@ Catalog etas() {
 }
 
 void expect_streamed_equals_pooled(const Catalog& c, std::size_t K, const StatsOptions& o,
-                                   const std::string& name) {
-  const std::vector<Catalog> members = shuffle_ensemble(c, 99, K);
-  const StatsReport pooled = compute_stats_pooled(c, members, o);
-  const StatsReport streamed = compute_stats(c, ShuffledEnsemble(c, 99, K), o);
+                                   const std::string& name, NullModel model = NullModel::paper) {
+  const std::vector<Catalog> members = shuffle_ensemble(c, 99, K, model);
+  const StatsReport pooled = compute_stats_pooled(c, members, o, model);
+  const StatsReport streamed = compute_stats(c, ShuffledEnsemble(c, 99, K, model), o);
   const std::string a = fingerprint(pooled, name + "_pooled"), b = fingerprint(streamed, name + "_streamed");
   EXPECT_EQ(a, b);
   EXPECT_GT(a.size(), 1000u);
   // The view of members in memory streams the same way.
-  EXPECT_EQ(fingerprint(compute_stats(c, EnsembleView(members), o), name + "_view"), b);
+  EXPECT_EQ(fingerprint(compute_stats(c, EnsembleView(members, model), o), name + "_view"), b);
 }
 
 TEST(StreamedStats, EqualPooledOnIndependentReplicas) {
@@ -172,6 +173,29 @@ TEST(StreamedStats, EqualPooledOnIndependentReplicas) {
   ASSERT_TRUE(r.aftershocks_shuffled && r.ratio && r.correlation && r.productivity_significance);
   EXPECT_EQ(r.interevent_shuffled.size(), 3u);
   EXPECT_EQ(r.ratio->r.members, 12u);
+}
+
+// Paper shuffles get whole-event tests generated beside them; whole-event shuffles are their
+// own whole-event tests. Both ways, streamed equals pooled.
+TEST(StreamedStats, EqualPooledWithBothNullModels) {
+  const Catalog c = independent(3000, 2, 13);
+  const StatsOptions o = options({1e-6});
+  expect_streamed_equals_pooled(c, 8, o, "whole_event", NullModel::whole_event);
+  const StatsReport w = compute_stats(c, ShuffledEnsemble(c, 99, 8, NullModel::whole_event), o);
+  ASSERT_TRUE(w.omori_whole_event && w.omori_significance);
+  EXPECT_FALSE(w.whole_event_generated);
+  EXPECT_EQ(w.omori_whole_event->shuffled[0].p_rank, w.omori_significance->shuffled[0].p_rank);
+  StatsOptions o5 = o;
+  o5.whole_event_members = 5;
+  o5.whole_event_seed = 4;
+  const StatsReport p = compute_stats(c, ShuffledEnsemble(c, 99, 8), o5);
+  ASSERT_TRUE(p.omori_whole_event && p.productivity_whole_event);
+  EXPECT_TRUE(p.whole_event_generated);
+  EXPECT_EQ(p.whole_event_members, 5u);
+  // The generated members are those gs-shuffle --model whole-event --seed 4 -k 5 writes.
+  const auto direct = omori_vs_shuffled(c, 1e-6, shuffle_ensemble(c, 4, 5, NullModel::whole_event), o5.omori);
+  EXPECT_EQ(p.omori_whole_event->shuffled[0].chi2, direct.shuffled[0].chi2);
+  EXPECT_EQ(p.omori_whole_event->shuffled[0].p_rank, direct.shuffled[0].p_rank);
 }
 
 TEST(StreamedStats, EqualPooledOnEtas) {
@@ -216,6 +240,39 @@ TEST(StreamedStats, FromTheShufflesFileAsFromMemory) {
   EXPECT_EQ(fingerprint(compute_stats(c, file, o), "file"),
             fingerprint(compute_stats_pooled(c, members, o), "file_pooled"));
   std::remove(path.c_str());
+}
+
+// granseis.shuffles v1 (no /shuffles@model) is the paper's shuffle; v2 records the model.
+TEST(StreamedStats, ShufflesFilesSayWhichNullModel) {
+  const Catalog c = independent(500, 1, 22);
+  const std::string v1 = ::testing::TempDir() + "shuffles_v1.h5", v2 = ::testing::TempDir() + "shuffles_v2.h5";
+  {
+    auto f = io::File::open(v1, io::Mode::write);
+    io::write_schema(f, {"granseis.shuffles", 1});
+    const auto m = shuffle_ensemble(c, 7, 2);
+    for (const char* col : {"onset", "duration", "size", "peak"}) {
+      std::vector<double> rows;
+      for (const auto& s : m) {
+        const auto& v = std::string(col) == "onset" ? s.onset : std::string(col) == "duration" ? s.duration
+                        : std::string(col) == "size"  ? s.size : s.peak;
+        rows.insert(rows.end(), v.begin(), v.end());
+      }
+      f.write_matrix(std::string("/shuffles/") + col, rows, 2, c.count(),
+                     std::string(col) == "size" ? "J" : std::string(col) == "peak" ? "W" : "s");
+    }
+    f.write("/shuffles/replica", c.replica, "1");
+    f.close();
+    auto g = io::File::open(v2, io::Mode::write);
+    io::write_schema(g, io::kShufflesSchema);
+    const std::vector<Catalog> w = shuffle_ensemble(c, 7, 2, NullModel::whole_event);
+    write_shuffles(g, EnsembleView(w, NullModel::whole_event));
+    g.close();
+  }
+  EXPECT_EQ(ShufflesFile(v1).model(), NullModel::paper);
+  EXPECT_EQ(ShufflesFile(v1).member(1).size, shuffle_catalog(c, derive_seed(7, 1)).size);
+  EXPECT_EQ(ShufflesFile(v2).model(), NullModel::whole_event);
+  std::remove(v1.c_str());
+  std::remove(v2.c_str());
 }
 
 // --- exact streamed order statistics --------------------------------------------------------

@@ -8,6 +8,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <vector>
+#include <sstream>
+#include <iterator>
 
 #include "io/hdf5.hpp"
 #include "run_tool.hpp"
@@ -151,6 +154,90 @@ TEST_F(StatsCli, EmptyOrTinyCatalogIsAClearError) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(is_one_line_error(r, "gs-stats")) << r.err;
   EXPECT_FALSE(std::filesystem::exists(path("out.h5")));
+}
+
+// Issue 14, point 3: without --shuffles the tables are still written (the ratio table's
+// shuffled columns NaN, not missing), exit 0; the summary goes to stdout (results), not
+// stderr, and -q drops it.
+TEST_F(StatsCli, TablesWithoutShufflesAndSummaryOnStdout) {
+  ASSERT_EQ(run_tool("gs-synth", "-q --events 3000 --seed 3 -o " + path("c.h5"), path("")).exit_code, 0);
+  const auto r = run_tool("gs-stats", "--bootstrap 5 -i " + path("c.h5") + " -o " + path("st.h5") + " --tables " +
+                                          path("tables"), path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\nbeta "), std::string::npos) << r.out;
+  EXPECT_EQ(r.err.find("\nbeta "), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(path("st.h5")));
+  std::ifstream ratio(path("tables/ratio.txt"));
+  std::string line;
+  int rows = 0;
+  while (std::getline(ratio, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    ++rows;
+    std::istringstream cols(line);
+    std::vector<std::string> v{std::istream_iterator<std::string>(cols), {}};
+    ASSERT_EQ(v.size(), 5u) << line;
+    EXPECT_EQ(v[3], "nan");
+  }
+  EXPECT_GT(rows, 10);
+  for (const auto& e : std::filesystem::recursive_directory_iterator(path("")))
+    EXPECT_EQ(e.path().string().find(".partial"), std::string::npos) << e.path();
+  const auto q = run_tool("gs-stats", "-q --bootstrap 5 -i " + path("c.h5") + " -o " + path("st2.h5"), path(""));
+  EXPECT_EQ(q.exit_code, 0);
+  EXPECT_EQ(q.out, "");
+}
+
+// All or nothing: when the tables cannot be written (their directory is a file), gs-stats
+// fails with exit 4 and leaves no stats.h5, and no partial files, behind.
+TEST_F(StatsCli, NoFinishedLookingStatsBesideMissingTables) {
+  ASSERT_EQ(run_tool("gs-synth", "-q --events 2000 --seed 3 -o " + path("c.h5"), path("")).exit_code, 0);
+  std::ofstream(path("tables")) << "not a directory\n";
+  const auto r = run_tool("gs-stats", "-q --bootstrap 5 -i " + path("c.h5") + " -o " + path("st.h5") + " --tables " +
+                                          path("tables"), path(""));
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_TRUE(is_one_line_error(r, "gs-stats")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(path("st.h5")));
+  for (const auto& e : std::filesystem::directory_iterator(path("")))
+    EXPECT_EQ(e.path().string().find(".partial"), std::string::npos) << e.path();
+}
+
+// Issue 14, point 1, as a user runs it: an iid catalog whose durations grow with size. The
+// paper's shuffle flags every tested Omori class; the whole-event tests, generated beside it
+// or from gs-shuffle --model whole-event, do not, and the files say which model is which.
+TEST_F(StatsCli, WholeEventNullModelBesideThePapers) {
+  ASSERT_EQ(run_tool("gs-synth", "-q --model independent --events 6000 --beta 1.5 --t0 0.02 --gamma 1.2 --rest "
+                                 "exponential --rest-mean 1 --seed 7 -o " + path("c.h5"), path("")).exit_code, 0);
+  ASSERT_EQ(run_tool("gs-shuffle", "-q -k 30 --seed 3 -i " + path("c.h5") + " -o " + path("paper.h5"), path("")).exit_code, 0);
+  ASSERT_EQ(run_tool("gs-shuffle", "-q -k 30 --seed 3 --model whole-event -i " + path("c.h5") + " -o " + path("whole.h5"),
+                     path("")).exit_code, 0);
+  EXPECT_EQ(gs::io::File::open(path("paper.h5"), gs::io::Mode::read).attr_string("/shuffles", "model"), "paper");
+  EXPECT_EQ(gs::io::File::open(path("whole.h5"), gs::io::Mode::read).attr_string("/shuffles", "model"), "whole_event");
+  for (const char* shuffles : {"paper", "whole"}) {
+    SCOPED_TRACE(shuffles);
+    const std::string st = path(std::string("st_") + shuffles + ".h5");
+    const auto r = run_tool("gs-stats", "-q --bootstrap 5 --s-c 1e-6 -i " + path("c.h5") + " --shuffles " +
+                                            path(std::string(shuffles) + ".h5") + " -o " + st, path(""));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto f = gs::io::File::open(st, gs::io::Mode::read);
+    const bool paper = std::string(shuffles) == "paper";
+    EXPECT_EQ(f.attr_string("/catalog", "null_model"), paper ? "paper" : "whole_event");
+    EXPECT_EQ(f.attr_int("/significance_whole_event", "generated"), paper ? 1 : 0);
+    EXPECT_EQ(f.attr_int("/significance_whole_event", "members"), 30);
+    double smallest_paper = 1, smallest_whole = 1;
+    int tested = 0;
+    for (int k = 0; f.exists("/significance/omori/class_" + std::to_string(k)); ++k) {
+      const std::string c = "/omori/class_" + std::to_string(k);
+      if (f.attr_int("/significance" + c, "too_few")) {
+        EXPECT_TRUE(std::isnan(f.attr_double("/significance" + c, "p")));
+        continue;
+      }
+      ++tested;
+      smallest_paper = std::min(smallest_paper, f.attr_double("/significance" + c, "p"));
+      smallest_whole = std::min(smallest_whole, f.attr_double("/significance_whole_event" + c, "p"));
+    }
+    EXPECT_GE(tested, 3);
+    if (paper) EXPECT_LT(smallest_paper, 1e-10);
+    EXPECT_GT(smallest_whole, 1e-4);  // several classes: a Bonferroni-safe bound
+  }
 }
 
 }  // namespace
