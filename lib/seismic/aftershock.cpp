@@ -127,6 +127,7 @@ void ProductivityAccumulator::start() {
   }
   multiplicity_.clear();
   multiplicity_.shrink_to_fit();
+  search_ = SortedSearch(sizes_);
   y_.emplace(*bins_);
   pred_.emplace(*bins_);
 }
@@ -137,8 +138,7 @@ void ProductivityAccumulator::add2(const AftershockSequences& m) {
   for (std::size_t k = 0; k < m.count(); ++k) {
     if (m.censored(k)) continue;
     // F = #{pooled sizes < S} / n, as empirical_cdf_below over the pooled sizes.
-    const auto it = std::lower_bound(sizes_.begin(), sizes_.end(), size[k]);
-    const double F = static_cast<double>(below_[static_cast<std::size_t>(it - sizes_.begin())]) / n;
+    const double F = static_cast<double>(below_[search_.lower_bound(sizes_, size[k])]) / n;
     y_->add(size[k], static_cast<double>(m.n_aftershocks[k]));
     pred_->add(size[k], F / (1.0 - F));
   }

@@ -75,6 +75,7 @@
 
 #include "seismic/binning.hpp"
 #include "seismic/catalog.hpp"
+#include "seismic/sorted_search.hpp"
 #include "seismic/stats_common.hpp"
 #include "seismic/stats_select.hpp"
 
@@ -201,6 +202,7 @@ class ProductivityAccumulator {
   std::vector<double> sizes_;                // distinct selected sizes, ascending
   std::vector<std::size_t> below_;           // below_[i] = pooled sizes < sizes_[i]
   std::vector<std::size_t> multiplicity_;    // during pass 1
+  SortedSearch search_;                      // lower_bound in sizes_, from start()
   std::size_t n_ = 0, closed_ = 0, censored_ = 0;
   std::optional<LogBins> bins_;
   std::optional<BinMeansAccumulator> y_, pred_;

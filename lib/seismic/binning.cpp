@@ -40,12 +40,9 @@ std::size_t LogBins::index(double v) const {
   if (!(v >= edges_.front()) || !(v <= edges_.back())) return npos;  // also NaN
   const std::size_t n = size();
   if (v == edges_.back()) return n - 1;
-  auto k = static_cast<std::size_t>((std::log(v) - log_lo_) / log_step_);
-  if (k >= n) k = n - 1;
-  // Rounding in log() can put v one bin off near an edge; the edges decide.
-  while (k > 0 && v < edges_[k]) --k;
-  while (k + 1 < n && v >= edges_[k + 1]) ++k;
-  return k;
+  // The edges decide: the last edge ≤ v (a search of a few dozen cached edges is cheaper
+  // than the log() that would guess it, and never off by one).
+  return static_cast<std::size_t>(std::upper_bound(edges_.begin(), edges_.end(), v) - edges_.begin()) - 1;
 }
 
 Histogram log_histogram(const LogBins& bins, const std::vector<double>& v, double total) {

@@ -148,11 +148,12 @@ KsTwoSampleAccumulator::KsTwoSampleAccumulator(std::vector<double> a) : na_(a.si
   }
   below_.assign(a_.size() + 1, 0);
   equal_.assign(a_.size(), 0);
+  search_ = SortedSearch(a_);
 }
 
 void KsTwoSampleAccumulator::add(const std::vector<double>& b) {
   for (double v : b) {
-    const auto j = static_cast<std::size_t>(std::lower_bound(a_.begin(), a_.end(), v) - a_.begin());
+    const std::size_t j = search_.lower_bound(a_, v);
     if (j < a_.size() && a_[j] == v)
       ++equal_[j];
     else

@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "seismic/sorted_search.hpp"
 #include "seismic/stats_common.hpp"
 
 namespace gs::seismic {
@@ -54,6 +55,7 @@ class KsTwoSampleAccumulator {
 
  private:
   std::vector<double> a_;                  // distinct values of a, ascending
+  SortedSearch search_;                    // lower_bound in a_
   std::vector<std::size_t> a_le_;          // #a <= a_[j]
   std::vector<std::size_t> below_, equal_;  // #b in (a_[j−1], a_[j]), #b == a_[j]; below_ has
                                             // one more entry: #b > a_.back()

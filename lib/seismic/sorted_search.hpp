@@ -1,0 +1,36 @@
+// std::lower_bound on a sorted vector of doubles, with a bucket index in front of it.
+//
+// gs-stats looks up ~10^6 values per ensemble member in ~10^6 sorted values (the pooled
+// sizes' CDF, the actual ratios of the KS test); a plain binary search misses the cache at
+// nearly every step. For values ≥ 0 the IEEE bit pattern orders like the value, so its top
+// bits (key) cut the range into up to 2^18 buckets: start[k] = first position whose key is
+// ≥ k. Every value of a lower bucket is < v and every value of a higher one > v, so
+// std::lower_bound within v's bucket gives exactly the position std::lower_bound on the
+// whole vector gives (NaN included: 0), with one or two cache misses. A vector with a
+// negative (or −0.0) first value gets no index: plain std::lower_bound.
+//
+// lower_bound must be given the vector the index was built on, unchanged. Memory: 8 bytes per bucket,
+// buckets = the power of 2 ≥ the vector's size, at most 2^18 (2 MB).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace gs::seismic {
+
+class SortedSearch {
+ public:
+  SortedSearch() = default;
+  explicit SortedSearch(const std::vector<double>& sorted);
+  // == std::lower_bound(sorted.begin(), sorted.end(), v) − sorted.begin()
+  std::size_t lower_bound(const std::vector<double>& sorted, double v) const;
+
+ private:
+  std::size_t key(double v) const;
+  std::uint64_t base_ = 0;
+  unsigned shift_ = 0;
+  std::vector<std::size_t> start_;  // size buckets + 1; empty: no index
+};
+
+}  // namespace gs::seismic
