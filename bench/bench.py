@@ -443,6 +443,9 @@ def section_analysis(res, a):
     st["shuffles_bytes"] = os.path.getsize(shuf)
     st["total_wall_s"] = sum(st[n]["wall_s"] for n, _ in steps)
     st["events"] = ne
+    # Issue 14's goal for gs-stats on 1e6 events x 100 shuffles: <= 60 s on this machine
+    # (312 s when it was filed); a ratio, never a gate. Quick runs use fewer events.
+    st["gs_stats_vs_goal_60s"] = st["gs-stats"]["wall_s"] / 60.0 * (1e6 / ne)
     out["stats_pipeline"] = st
     for f in (shuf,):
         os.remove(f)  # gigabytes; regenerated on each run
@@ -665,6 +668,9 @@ def report(res):
                  "(peak RSS %.0f MB); total %.1f s" % (
                      s["events"], s["gs-synth"]["wall_s"], s["shuffles_bytes"] / 1e9, s["gs-shuffle"]["wall_s"],
                      s["gs-stats"]["wall_s"], s["gs-stats"]["peak_rss_kb"] / 1024, s["total_wall_s"]))
+        if "gs_stats_vs_goal_60s" in s:
+            L.append("   gs-stats / issue 14's goal (60 s for 1e6 events x 100 shuffles, scaled linearly in events): "
+                     "%.2f (1.0 meets it; 312 s = 5.2 when the issue was filed)" % s["gs_stats_vs_goal_60s"])
         L.append("")
     E = res.get("estimate")
     if E:
