@@ -206,21 +206,41 @@ void ProductivitySignificanceStream::member_error(const std::string& what) {
 
 void ProductivitySignificanceStream::add(const AftershockSequences& seq) {
   if (!error_.empty()) return;
-  if (seq.count() < 2) return member_error(too_few_events(seq));
+  add_curve(curve(seq));
+}
+
+ProductivityMemberCurve ProductivitySignificanceStream::curve(const AftershockSequences& seq) const {
+  ProductivityMemberCurve c;
+  if (seq.count() < 2) {
+    c.error = too_few_events(seq);
+    return c;
+  }
   try {
     try {
       const Productivity p = productivity(seq, o_);
-      members_.push_back(p.bins.y_mean);
-      alphas_.push_back(p.alpha.value);
+      c.y_mean = p.bins.y_mean;
+      c.alpha = p.alpha.value;
+      c.has_alpha = true;
     } catch (const InputError&) {
       ProductivityOptions no_fit = o_;
       no_fit.fit_lo = 0;
       no_fit.fit_hi = kInf;
-      members_.push_back(productivity(seq, no_fit).bins.y_mean);
+      c.y_mean = productivity(seq, no_fit).bins.y_mean;
     }
   } catch (const InputError& e) {
-    error_ = e.what();
+    c.error = e.what();
   }
+  return c;
+}
+
+void ProductivitySignificanceStream::add_curve(const ProductivityMemberCurve& c) {
+  if (!error_.empty()) return;
+  if (!c.error.empty()) {
+    error_ = c.error;
+    return;
+  }
+  members_.push_back(c.y_mean);
+  if (c.has_alpha) alphas_.push_back(c.alpha);
 }
 
 ProductivityComparison ProductivitySignificanceStream::finish() const {
@@ -258,15 +278,33 @@ void OmoriSignificanceStream::member_error(const std::string& what) {
 
 void OmoriSignificanceStream::add(const AftershockSequences& seq) {
   if (!error_.empty()) return;
-  if (seq.count() < 2) return member_error(too_few_events(seq));
+  add_curve(curve(seq));
+}
+
+OmoriMemberCurve OmoriSignificanceStream::curve(const AftershockSequences& seq) const {
+  OmoriMemberCurve c;
+  if (!error_.empty()) return c;  // same_ was never set up; add_curve ignores it anyway
+  if (seq.count() < 2) {
+    c.error = too_few_events(seq);
+    return c;
+  }
   try {
-    const OmoriRates m = omori_rates(seq, same_);
-    for (std::size_t c = 0; c < members_.size(); ++c) {
-      members_[c].push_back(m.classes[c].rate);
-      ps_[c].push_back(m.classes[c].p.value);
-    }
+    c.rates = omori_rates(seq, same_);
   } catch (const InputError& e) {
-    error_ = e.what();
+    c.error = e.what();
+  }
+  return c;
+}
+
+void OmoriSignificanceStream::add_curve(const OmoriMemberCurve& m) {
+  if (!error_.empty()) return;
+  if (!m.error.empty()) {
+    error_ = m.error;
+    return;
+  }
+  for (std::size_t c = 0; c < members_.size(); ++c) {
+    members_[c].push_back(m.rates.classes[c].rate);
+    ps_[c].push_back(m.rates.classes[c].p.value);
   }
 }
 

@@ -80,11 +80,28 @@ OmoriComparison omori_vs_shuffled(const Catalog& catalog, double s_c,
 // above return for those members, bit for bit, and throws what they would throw (the first
 // error: too few members, the actual catalog's, else the first failing member's). What is
 // kept per member is its binned curve (a few dozen numbers), not the member.
+//
+// add(seq) is add_curve(curve(seq)): curve() reads only the options, so members' curves may
+// be computed in parallel and then added in member order (the same result, bit for bit).
+struct ProductivityMemberCurve {
+  std::vector<double> y_mean;
+  double alpha = kNaN;
+  bool has_alpha = false;
+  std::string error;  // the member cannot give a curve: finish() throws this
+};
+
+struct OmoriMemberCurve {
+  OmoriRates rates;
+  std::string error;
+};
+
 class ProductivitySignificanceStream {
  public:
   ProductivitySignificanceStream(const Catalog& catalog, double s_c, std::size_t members,
                                  const ProductivityOptions& options = {});
   void add(const AftershockSequences& member);
+  ProductivityMemberCurve curve(const AftershockSequences& member) const;
+  void add_curve(const ProductivityMemberCurve& curve);
   void member_error(const std::string& what);
   ProductivityComparison finish() const;
 
@@ -101,6 +118,8 @@ class OmoriSignificanceStream {
   OmoriSignificanceStream(const Catalog& catalog, double s_c, std::size_t members,
                           const OmoriOptions& options = {});
   void add(const AftershockSequences& member);
+  OmoriMemberCurve curve(const AftershockSequences& member) const;
+  void add_curve(const OmoriMemberCurve& curve);
   void member_error(const std::string& what);
   OmoriComparison finish() const;
 

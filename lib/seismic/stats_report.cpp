@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -9,7 +10,12 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "seismic/random.hpp"
 #include "seismic/shuffle.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace gs::seismic {
 namespace {
@@ -480,22 +486,54 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
   r.null_model = shuffles.model();
   if (K >= 2 && r.null_model == NullModel::paper) {
     start_whole_event(r, o, K);
-    const ShuffledEnsemble members(catalog, r.whole_event_seed, r.whole_event_members, NullModel::whole_event);
-    ProductivitySignificanceStream prod(catalog, r.s_c, members.size(), o.productivity);
-    OmoriSignificanceStream omori(catalog, r.s_c, members.size(), o.omori);
+    // The members gs-shuffle --model whole-event --seed S writes (seed derive_seed(S, k)),
+    // made and reduced to their curves a few at a time in parallel (one per thread, so
+    // memory is one catalog per thread), then added in member order: the same result as
+    // streaming them one by one through add().
+    const std::size_t Kw = r.whole_event_members;
+    ProductivitySignificanceStream prod(catalog, r.s_c, Kw, o.productivity);
+    OmoriSignificanceStream omori(catalog, r.s_c, Kw, o.omori);
     bool made = false;
     attempt("whole_event_shuffles", [&] {
-      members.for_each([&](std::size_t, const Catalog& member) {
-        const MemberSelection m = select_member(member, r.s_c);
-        if (!m.ok) {
-          prod.member_error(m.error);
-          omori.member_error(m.error);
-          return;
+#ifdef _OPENMP
+      const std::size_t batch = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
+#else
+      const std::size_t batch = 1;
+#endif
+      for (std::size_t k0 = 0; k0 < Kw; k0 += batch) {
+        const std::size_t nb = std::min(batch, Kw - k0);
+        std::vector<ProductivityMemberCurve> pc(nb);
+        std::vector<OmoriMemberCurve> oc(nb);
+        std::vector<std::string> unselected(nb);
+        std::vector<std::exception_ptr> failed_member(nb);
+#pragma omp parallel for schedule(static, 1)
+        for (long i = 0; i < static_cast<long>(nb); ++i) {
+          const auto u = static_cast<std::size_t>(i);
+          try {
+            const Catalog member = shuffle_catalog(catalog, derive_seed(r.whole_event_seed, k0 + u), NullModel::whole_event);
+            const MemberSelection m = select_member(member, r.s_c);
+            if (!m.ok) {
+              unselected[u] = m.error;
+              continue;
+            }
+            const AftershockSequences seq = find_sequences(m.sel);
+            pc[u] = prod.curve(seq);
+            oc[u] = omori.curve(seq);
+          } catch (...) {
+            failed_member[u] = std::current_exception();
+          }
         }
-        const AftershockSequences seq = find_sequences(m.sel);
-        prod.add(seq);
-        omori.add(seq);
-      });
+        for (std::size_t u = 0; u < nb; ++u) {
+          if (failed_member[u]) std::rethrow_exception(failed_member[u]);
+          if (!unselected[u].empty()) {
+            prod.member_error(unselected[u]);
+            omori.member_error(unselected[u]);
+            continue;
+          }
+          prod.add_curve(pc[u]);
+          omori.add_curve(oc[u]);
+        }
+      }
       made = true;
     });
     if (made) {
