@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <future>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -439,7 +440,27 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
       prod_sig.emplace(catalog, r.s_c, K, o.productivity);
       omori_sig.emplace(catalog, r.s_c, K, o.omori);
     }
+    // A member's significance curves (productivity and Omori rates on their own) are
+    // computed beside the next member's reading and pooled sums when there is a second
+    // thread; they are added in member order, before anything else touches the streams.
+    struct Curves {
+      ProductivityMemberCurve prod;
+      OmoriMemberCurve omori;
+    };
+    std::future<Curves> pending;
+    auto flush = [&] {
+      if (!pending.valid()) return;
+      const Curves c = pending.get();
+      prod_sig->add_curve(c.prod);
+      omori_sig->add_curve(c.omori);
+    };
+#ifdef _OPENMP
+    const bool beside = omp_get_max_threads() > 1;
+#else
+    const bool beside = false;
+#endif
     shuffles.for_each([&](std::size_t, const Catalog& member) {
+      if (prod_sig) flush();
       const MemberSelection m = select_member(member, r.s_c);
       interevent.add(0, member, m);
       for (std::size_t i = 1; i < o.s_c.size(); ++i) interevent.add(i, member, select_member(member, o.s_c[i]));
@@ -453,13 +474,16 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
       }
       ratio.add(m.sel);
       corr.add(m.sel);
-      const AftershockSequences seq = find_sequences(m.sel);
+      AftershockSequences seq = find_sequences(m.sel);
       aftershocks.add(member, m, seq);
       if (prod_sig) {
-        prod_sig->add(seq);
-        omori_sig->add(seq);
+        pending = std::async(beside ? std::launch::async : std::launch::deferred,
+                             [&prod_sig, &omori_sig, seq = std::move(seq)] {
+                               return Curves{prod_sig->curve(seq), omori_sig->curve(seq)};
+                             });
       }
     });
+    if (prod_sig) flush();
     interevent.start2();
     aftershocks.start2();
     ratio.start2();
