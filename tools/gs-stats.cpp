@@ -4,11 +4,15 @@
 
 #include "cli/tool.hpp"
 #include "core/error.hpp"
+#include "core/random.hpp"
 #include "io/output.hpp"
 #include "io/schemas.hpp"
 #include "io/table.hpp"
 #include "seismic/catalog_file.hpp"
 #include "seismic/stats_report.hpp"
+
+// The random stream of the generated whole-event members, apart from the bootstrap's.
+constexpr std::uint64_t kWholeEventStream = 0x77686f6c65ULL;  // "whole"
 
 int main(int argc, char** argv) {
   gs::cli::Tool tool("gs-stats",
@@ -56,7 +60,8 @@ int main(int argc, char** argv) {
       if (!(hi > lo)) throw gs::UsageError(std::string("--") + name + "-fit-hi must exceed --" + name + "-fit-lo");
     }
     o.powerlaw.seed = seed;
-    o.whole_event_seed = seed;
+    // Not --seed itself: the bootstrap's resample b and whole-event member k would share a stream.
+    o.whole_event_seed = gs::derive_seed(seed, kWholeEventStream);
     o.productivity.min_mainshocks = o.omori.min_mainshocks;
     auto& prov = tool.provenance();
     prov.add_input(in);

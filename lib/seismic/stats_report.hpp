@@ -15,8 +15,8 @@
 // Omori rates are also run against whole events, side by side (/significance_whole_event):
 // when the shuffles are the paper's, against K' = whole_event_members (0: K) whole-event
 // shuffles generated here from whole_event_seed — the members `gs-shuffle --model
-// whole-event --seed whole_event_seed -k K'` writes, streamed, never held; when they are
-// whole events already, the same results are reported under both names.
+// whole-event --seed whole_event_seed -k K'` writes, never all held (one per thread at a
+// time); when they are whole events already, the same results are reported under both names.
 #pragma once
 
 #include <cstdint>
