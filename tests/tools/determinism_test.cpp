@@ -96,6 +96,26 @@ TEST_F(Determinism, ShuffleIsBitIdenticalRunToRunAndForEveryThreadCount) {
 }
 
 // The provenance is where the runs differ; the data comparison above must not depend on it.
+// gs-stats runs its bootstrap, the generated whole-event members and each member's own
+// curves on several threads; the file is the same bits for every thread count.
+TEST_F(Determinism, StatsIsBitIdenticalForEveryThreadCount) {
+  run("gs-synth", "--model independent --events 3000 --t0 0.02 --gamma 1.2 --seed 5 -o " + path("cat.h5"));
+  run("gs-shuffle", "-k 8 --seed 9 -i " + path("cat.h5") + " -o " + path("s.h5"));
+  std::map<std::string, std::string> first;
+  for (const char* threads : {"1", "2", "3"}) {
+    ::setenv("OMP_NUM_THREADS", threads, 1);
+    run("gs-stats", "--bootstrap 8 --s-c 1e-6 --s-c 1e-5 -i " + path("cat.h5") + " --shuffles " + path("s.h5") + " -o " +
+                        path("st.h5"));
+    const auto d = data_of(path("st.h5"));
+    if (first.empty()) {
+      first = d;
+      EXPECT_EQ(d.count("/significance_whole_event/omori/class_0/member_mean"), 1u);
+    } else {
+      EXPECT_EQ(d, first) << "OMP_NUM_THREADS=" << threads;
+    }
+  }
+}
+
 TEST_F(Determinism, ProvenanceRecordsTheSeed) {
   run("gs-synth", "--seed 77 -o " + path("a.h5"));
   const auto f = gs::io::File::open(path("a.h5"), gs::io::Mode::read);
