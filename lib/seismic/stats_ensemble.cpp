@@ -101,13 +101,33 @@ EnsembleComparison compare_with_ensemble(const std::vector<double>& actual,
     c.chi2 = a.chi2;
     c.p = chi2_survival(a.chi2, static_cast<double>(c.dof));
     std::size_t at_least = 1;  // the actual curve itself
+    c.member_chi2.assign(members.size(), kNaN);
     for (std::size_t j = 1; j < curves.size(); ++j) {
       const Chi2Sum m = chi2_against(*curves[j], curves, j);
+      if (m.dof > 0) c.member_chi2[j - 1] = m.chi2;
       if (m.dof > 0 && m.chi2 >= a.chi2) ++at_least;
     }
     c.p_rank = static_cast<double>(at_least) / static_cast<double>(curves.size());
   }
   return c;
+}
+
+void combine_classes(OmoriComparison& r) {
+  double actual = 0;
+  std::vector<double> member;
+  for (const EnsembleComparison& c : r.shuffled) {
+    if (c.too_few || c.dof == 0) continue;
+    ++r.classes_tested;
+    actual += c.chi2;
+    member.resize(c.member_chi2.size(), 0.0);
+    for (std::size_t j = 0; j < c.member_chi2.size(); ++j)
+      if (std::isfinite(c.member_chi2[j])) member[j] += c.member_chi2[j];
+  }
+  if (r.classes_tested == 0) return;
+  std::size_t at_least = 1;
+  for (double m : member)
+    if (m >= actual) ++at_least;
+  r.p_rank_all = static_cast<double>(at_least) / static_cast<double>(member.size() + 1);
 }
 
 void mark_too_few(EnsembleComparison& c, std::size_t mainshocks, std::size_t min_mainshocks) {
@@ -174,6 +194,7 @@ OmoriComparison omori_vs_shuffled(const Catalog& catalog, double s_c,
     mark_too_few(r.shuffled.back(), r.actual.classes[c].mainshocks, o.min_mainshocks);
     r.member_p.push_back(mean_sd(ps[c]));
   }
+  combine_classes(r);
   return r;
 }
 
@@ -316,6 +337,7 @@ OmoriComparison OmoriSignificanceStream::finish() const {
     mark_too_few(r.shuffled.back(), r.actual.classes[c].mainshocks, same_.min_mainshocks);
     r.member_p.push_back(mean_sd(ps_[c]));
   }
+  combine_classes(r);
   return r;
 }
 

@@ -46,6 +46,7 @@ struct EnsembleComparison {
   std::vector<std::size_t> members;  // per bin
   double chi2 = kNaN, p = kNaN, p_rank = kNaN;
   std::size_t dof = 0;
+  std::vector<double> member_chi2;  // each member's chi2 against the other K (NaN: no usable bin)
   std::size_t mainshocks = 0;      // of the actual catalog in the compared class (mark_too_few)
   std::size_t min_mainshocks = 0;  // the minimum it was held to
   bool too_few = false;            // mainshocks < min_mainshocks: no p-value
@@ -65,10 +66,16 @@ ProductivityComparison productivity_vs_shuffled(const Catalog& catalog, double s
                                                 const std::vector<Catalog>& shuffled,
                                                 const ProductivityOptions& options = {});
 
+// p_rank_all: one test for "the Omori rates differ in any class", without a correction for
+// testing several: the rank p-value of the sum of the classes' chi2 (over the classes that
+// are not too_few and have a usable bin), the same sum taken for every member against the
+// others — calibrated like p_rank, whatever the classes' correlations.
 struct OmoriComparison {
   OmoriRates actual;
   std::vector<EnsembleComparison> shuffled;  // per class, of rate
   std::vector<Estimate> member_p;            // per class
+  double p_rank_all = kNaN;
+  std::size_t classes_tested = 0;
 };
 
 OmoriComparison omori_vs_shuffled(const Catalog& catalog, double s_c,

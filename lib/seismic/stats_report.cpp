@@ -700,6 +700,8 @@ void write_significance(io::File& f, const std::string& root, const std::optiona
     write_estimate(f, g, "member_alpha", prod->member_alpha, "1");
   }
   if (omori) {
+    f.set_attr(root + "/omori", "p_rank_all", omori->p_rank_all, "1");
+    f.set_attr(root + "/omori", "classes_tested", static_cast<std::int64_t>(omori->classes_tested), "1");
     for (std::size_t k = 0; k < omori->shuffled.size(); ++k) {
       const std::string g = root + "/omori/class_" + std::to_string(k);
       write_comparison(f, g, omori->shuffled[k], "1/s");
@@ -992,6 +994,7 @@ std::vector<SummaryRow> summary_rows(const StatsReport& r) {
       line("productivity_vs_" + tag + "_rank_p", prod->shuffled.p_rank, nan, nan, nan);
     }
     if (omori) {
+      line("omori_vs_" + tag + "_rank_p_all_classes", omori->p_rank_all, nan, nan, nan);
       for (std::size_t k = 0; k < omori->shuffled.size(); ++k) {
         line("omori_vs_" + tag + "_chi2_p_class" + std::to_string(k), omori->shuffled[k].p, nan, nan, nan);
         line("omori_vs_" + tag + "_rank_p_class" + std::to_string(k), omori->shuffled[k].p_rank, nan, nan, nan);

@@ -59,13 +59,18 @@ struct Rate {
   }
 };
 
-Rate false_positives(NullModel model, bool omori) {
+Rate false_positives(NullModel model, bool omori, Rate* all_classes = nullptr) {
   Rate r;
   for (int i = 0; i < kCatalogs; ++i) {
     const Catalog c = iid_catalog(1000 + i);
     const auto members = shuffle_ensemble(c, 77 + i, kMembers, model);
     if (omori) {
-      for (const EnsembleComparison& e : omori_vs_shuffled(c, 1e-6, members).shuffled) r.add(e);
+      const OmoriComparison oc = omori_vs_shuffled(c, 1e-6, members);
+      for (const EnsembleComparison& e : oc.shuffled) r.add(e);
+      if (all_classes && oc.classes_tested > 0) {
+        ++all_classes->tests;
+        if (oc.p_rank_all < 0.05) ++all_classes->below;
+      }
     } else {
       r.add(productivity_vs_shuffled(c, 1e-6, members).shuffled);
     }
@@ -75,9 +80,13 @@ Rate false_positives(NullModel model, bool omori) {
 
 TEST(NullCalibration, WholeEventTestsHaveTheirNominalFalsePositiveRate) {
   const double q = 5.0 / (kMembers + 1);
-  for (bool omori : {true, false}) {
-    const Rate r = false_positives(NullModel::whole_event, omori);
-    SCOPED_TRACE(omori ? "omori" : "productivity");
+  Rate all;
+  const Rate per_class = false_positives(NullModel::whole_event, true, &all);
+  const Rate productivity = false_positives(NullModel::whole_event, false);
+  for (const auto& [what, r] : {std::pair{"omori per class", per_class}, std::pair{"omori, all classes", all},
+                                std::pair{"productivity", productivity}}) {
+    SCOPED_TRACE(what);
+    RecordProperty(what, std::to_string(r.below) + " of " + std::to_string(r.tests) + " below 0.05");
     ASSERT_GE(r.tests, kCatalogs);  // every catalog gives at least one test
     // Two-sided binomial bounds at 1e-3 each side (tests within a catalog share events, so
     // this is a little generous; the paper shuffle below is far outside it).
@@ -90,9 +99,11 @@ TEST(NullCalibration, WholeEventTestsHaveTheirNominalFalsePositiveRate) {
 }
 
 TEST(NullCalibration, PaperShuffleCriesWolfOnIidCatalogsWithDurations) {
-  const Rate r = false_positives(NullModel::paper, true);
+  Rate all;
+  const Rate r = false_positives(NullModel::paper, true, &all);
   ASSERT_GE(r.tests, kCatalogs);
   EXPECT_GT(r.below, r.tests / 2) << r.below << " of " << r.tests;
+  EXPECT_EQ(all.below, all.tests);  // every catalog "triggered"
 }
 
 TEST(NullCalibration, SmallClassesSayTooFew) {
@@ -136,6 +147,7 @@ TEST(NullCalibration, EtasIsStillFlaggedAgainstWholeEvents) {
     }
   EXPECT_LT(p_rank, 1e-3);
   EXPECT_LT(p_chi2, 1e-3);
+  EXPECT_LT(oc.p_rank_all, 1e-3);
 }
 
 }  // namespace
