@@ -1,7 +1,10 @@
 #include "io/output.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 
+#include "core/error.hpp"
 #include "core/fault.hpp"
 
 namespace gs::io {
@@ -36,7 +39,10 @@ void OutputSet::add_tables(const std::string& path, const std::vector<TableBlock
 
 void OutputSet::commit() {
   fault_point("output-set-commit");
-  for (const std::string& p : paths_) durable_rename(partial_path(p), p);
+  // Each partial was synced to disk when it was made; the renames need no second fsync.
+  for (const std::string& p : paths_)
+    if (std::rename(partial_path(p).c_str(), p.c_str()) != 0)
+      throw IoError(p + ": cannot rename finished output into place: " + std::strerror(errno));
   done_ = true;
 }
 
