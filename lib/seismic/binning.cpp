@@ -3,11 +3,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "core/error.hpp"
 
 namespace gs::seismic {
+namespace {
+std::uint64_t bits_of(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+}  // namespace
 
 LogBins::LogBins(double lo, double hi, std::size_t n) {
   if (!(lo > 0) || !(hi > lo) || !std::isfinite(hi) || n == 0)
@@ -19,6 +27,18 @@ LogBins::LogBins(double lo, double hi, std::size_t n) {
   for (std::size_t k = 0; k <= n; ++k) edges_[k] = std::exp(log_lo_ + log_step_ * k);
   edges_.front() = lo;  // exact end points
   edges_.back() = hi;
+  // index(): positive doubles order like their IEEE bit patterns; kBucketsPerBin buckets per
+  // bin over [lo, hi] by the top bits, first_[b] = the first edge whose bucket is >= b.
+  base_ = bits_of(lo);
+  const std::uint64_t range = bits_of(hi) - base_;
+  const std::uint64_t buckets = kBucketsPerBin * n;
+  while ((range >> shift_) >= buckets) ++shift_;
+  first_.assign(static_cast<std::size_t>(range >> shift_) + 2, static_cast<std::uint32_t>(n + 1));
+  std::size_t b = 0;
+  for (std::size_t k = 0; k <= n; ++k) {
+    const std::size_t bk = static_cast<std::size_t>((bits_of(edges_[k]) - base_) >> shift_);
+    while (b <= bk) first_[b++] = static_cast<std::uint32_t>(k);
+  }
 }
 
 LogBins LogBins::per_decade(double lo, double hi, std::size_t per_decade) {
@@ -40,9 +60,12 @@ std::size_t LogBins::index(double v) const {
   if (!(v >= edges_.front()) || !(v <= edges_.back())) return npos;  // also NaN
   const std::size_t n = size();
   if (v == edges_.back()) return n - 1;
-  // The edges decide: the last edge ≤ v (a search of a few dozen cached edges is cheaper
-  // than the log() that would guess it, and never off by one).
-  return static_cast<std::size_t>(std::upper_bound(edges_.begin(), edges_.end(), v) - edges_.begin()) - 1;
+  // The edges decide: the last edge ≤ v. Edges of a lower bucket than v's are < v, those of
+  // a higher one > v, so it is found from the first edge of v's bucket (no log(), never off
+  // by one; usually zero or one step).
+  std::size_t k = first_[static_cast<std::size_t>((bits_of(v) - base_) >> shift_)];
+  while (k <= n && edges_[k] <= v) ++k;
+  return k - 1;
 }
 
 Histogram log_histogram(const LogBins& bins, const std::vector<double>& v, double total) {

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -43,8 +44,12 @@ class LogBins {
   std::size_t index(double v) const;   // bin of v, or npos
 
  private:
+  static constexpr std::uint64_t kBucketsPerBin = 8;
   std::vector<double> edges_;
   double log_lo_ = 0, log_step_ = 0;
+  std::uint64_t base_ = 0;             // bit pattern of lo
+  unsigned shift_ = 0;                 // bucket = (bits(v) − base_) >> shift_
+  std::vector<std::uint32_t> first_;   // per bucket: first edge in it or above
 };
 
 struct Histogram {
