@@ -75,6 +75,7 @@
 
 #include "seismic/binning.hpp"
 #include "seismic/catalog.hpp"
+#include "seismic/sorted_search.hpp"
 #include "seismic/stats_common.hpp"
 #include "seismic/stats_select.hpp"
 
@@ -108,6 +109,7 @@ struct ProductivityOptions {
   double fit_lo = 0, fit_hi = kInf;  // range of S_ms
   std::size_t min_count = 2;
   Estimate beta;  // optional: gives alpha_independent = beta − 1
+  std::size_t min_mainshocks = 10;  // actual-vs-shuffled only: fewer is "too few" (stats_ensemble.hpp)
 };
 
 struct Productivity {
@@ -132,6 +134,8 @@ struct OmoriOptions {
                                       // and largest delay). Fix it to compare catalogs.
   double fit_lo = 0, fit_hi = kInf;   // range of delays t
   std::size_t min_count = 1;          // bins with fewer aftershocks are not fitted
+  std::size_t min_mainshocks = 10;    // actual-vs-shuffled only: a class with fewer is "too
+                                      // few" instead of a p-value (stats_ensemble.hpp)
 };
 
 struct OmoriClass {
@@ -198,6 +202,7 @@ class ProductivityAccumulator {
   std::vector<double> sizes_;                // distinct selected sizes, ascending
   std::vector<std::size_t> below_;           // below_[i] = pooled sizes < sizes_[i]
   std::vector<std::size_t> multiplicity_;    // during pass 1
+  SortedSearch search_;                      // lower_bound in sizes_, from start()
   std::size_t n_ = 0, closed_ = 0, censored_ = 0;
   std::optional<LogBins> bins_;
   std::optional<BinMeansAccumulator> y_, pred_;

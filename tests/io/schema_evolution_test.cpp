@@ -47,8 +47,11 @@ TEST_F(SchemaVersions, EveryKindWrittenTodayIsReadBack) {
     // A new version needs a reader test for the older ones: granseis.state v2 (added
     // /particles/frozen) reads v1 in tests/scene/rough_floor_test.cpp
     // (AVersionOneFileLoadsWithEveryGrainMobile), v3 (disk sliders) reads v2 in
-    // tests/scene/disk_slider_test.cpp (StateV3.AVersionTwoFileHasNoMembersAndTheWallSlider).
-    EXPECT_EQ(s->version, s == &gs::io::kStateSchema ? 3 : 1) << s->name << ": a new version needs a reader test for the older ones";
+    // tests/scene/disk_slider_test.cpp (StateV3.AVersionTwoFileHasNoMembersAndTheWallSlider);
+    // granseis.shuffles v2 (added /shuffles@model) reads v1 as the paper's shuffle in
+    // tests/seismic/stats_stream_test.cpp (ShufflesFilesSayWhichNullModel).
+    const int expected = s == &gs::io::kStateSchema ? 3 : s == &gs::io::kShufflesSchema ? 2 : 1;
+    EXPECT_EQ(s->version, expected) << s->name << ": a new version needs a reader test for the older ones";
   }
 }
 
