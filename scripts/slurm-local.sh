@@ -192,7 +192,11 @@ status() {
 
 [ $# -eq 1 ] || die "usage: $0 up|down|status"
 case $1 in
-  up|down) [ "$(id -u)" -eq 0 ] || die "must run as root (the daemons need it)"; "$1" ;;
+  up|down)
+    [ "$(id -u)" -eq 0 ] || die "must run as root (the daemons need it)"
+    # One `up` or `down` at a time (two `make test-slurm` of different trees share the cluster).
+    mkdir -p "$dir"; exec 9>"$dir/lock"; flock 9
+    "$1" ;;
   status) status ;;
   *) die "usage: $0 up|down|status" ;;
 esac
