@@ -12,10 +12,11 @@
 #      signal (scancel -b --signal=TERM, what --signal=B:TERM@lead sends), the job
 #      checkpoints, requeues itself and, in its second run, finishes: same bits again, and
 #      the stage's own log holds both runs (exit 5, then exit 0).
-# Waiting is polling with a deadline ($CHECK_SLURM_DEADLINE s each, default 300), never a
+# Waiting is polling with a deadline ($CHECK_SLURM_DEADLINE s each, default 120; each run
+# waited for takes ~15 s on 2 busy cores), never a
 # timing assertion. Files in build/test-slurm.XXXXXX, removed when every check passes.
 set -eu -o pipefail
-deadline=${CHECK_SLURM_DEADLINE:-300}
+deadline=${CHECK_SLURM_DEADLINE:-120}
 
 # poll: wait until CMD succeeds; fail after the deadline, or as soon as process $pid (if
 # given, "-" for none) has ended. Usage: poll WHAT PID CMD...
@@ -83,6 +84,10 @@ if salloc -n2 -c1 -t 20 -J gs-test-slurm $make_cmd RUNS="$work/slurm" LAUNCH='sr
 else
   tail -n 5 "$work/slurm.log" >&2; bad "the ci pipeline under Slurm failed ($work/slurm.log)"
 fi
+
+# The comparison is not vacuous: two replicas' series (different seeds) must differ.
+if $here/same-bits.sh "$work/plain/ci/r1" "$work/plain/ci/r2" series.h5 > /dev/null 2>&1; then
+  bad "same-bits.sh finds no difference between two replicas' series"; fi
 
 # 2. pre-emption of a job step ----------------------------------------------------------------
 ref=slurm-preempt/r1
