@@ -28,6 +28,10 @@ fi
 {
   echo "== $(date -u +%FT%TZ) job ${SLURM_JOB_ID:-none} restart ${SLURM_RESTART_COUNT:-0} on $(hostname -s): $*"
 } >> "$log"
+# A job requeued or pre-empted by Slurm sends SIGTERM to this script too: note it and wait for
+# the command (srun forwards the signal to the step, gs-shear checkpoints), so that its exit
+# code is still logged. (A trapped signal is reset for the command, which gets it as usual.)
+trap 'echo "== $(date -u +%FT%TZ) SIGTERM" >> "$log"' TERM
 rc=0
 "$@" >> "$log" 2>&1 || rc=$?
 echo "== $(date -u +%FT%TZ) exit $rc" >> "$log"
