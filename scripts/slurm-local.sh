@@ -4,7 +4,8 @@
 # named `hostname -s` with this machine's CPUs, one partition `local`.
 #
 #   scripts/slurm-local.sh up       install (apt) what is missing, write the config, start the
-#                                   daemons, wait until the node takes jobs; idempotent
+#                                   daemons, wait until the node takes jobs and has run one
+#                                   (srun true); idempotent
 #   scripts/slurm-local.sh down     stop the daemons this script started (jobs are killed)
 #   scripts/slurm-local.sh status   daemons and node state; exit 0 when the node takes jobs
 #
@@ -16,8 +17,8 @@
 # write is never replaced: `up` refuses. Daemon state, logs and pid files are under
 # $SLURM_LOCAL_DIR (default /var/lib/granseis-slurm).
 #
-# Exit codes: 0 ok; 1 usage, not root, or a foreign slurm.conf; 2 a daemon did not start
-# (its log is printed); 3 status: not up.
+# Exit codes: 0 ok; 1 usage, not root, or a foreign slurm.conf; 2 a daemon did not start or
+# the node cannot run a job step (its log is printed); 3 status: not up.
 set -euo pipefail
 
 dir=${SLURM_LOCAL_DIR:-/var/lib/granseis-slurm}
@@ -70,7 +71,7 @@ start_munge() {
   chown munge:munge /run/munge /var/lib/munge /var/log/munge
   chmod 755 /run/munge
   say "starting munged"
-  runuser -u munge -- /usr/sbin/munged --pid-file=/run/munge/munged.pid
+  runuser -u munge -- /usr/sbin/munged --pid-file=/run/munge/munged.pid 9>&-
   wait_for munged munge_ok || die "munged does not answer (/var/log/munge/munged.log)" 2
   cp /run/munge/munged.pid "$dir/munged.pid"  # ours: `down` stops it
 }
@@ -144,7 +145,7 @@ up() {
   install_missing
   mkdir -p "$dir"
   start_munge
-  local changed=0
+  local changed=0 started=0
   write_conf && changed=1
   if [ $changed = 1 ]; then
     stop_daemon slurmd "$dir/slurmd.pid"
@@ -152,20 +153,26 @@ up() {
   fi
   if ! alive "$dir/slurmctld.pid" >/dev/null; then
     if pgrep -x slurmctld >/dev/null; then die "a slurmctld not started by this script is running (pid $(pgrep -x slurmctld | tr '\n' ' '))"; fi
-    say "starting slurmctld"
-    /usr/sbin/slurmctld -f "$conf" || { tail -n 20 "$dir/log/slurmctld.log" >&2; die "slurmctld did not start" 2; }
+    say "starting slurmctld"; started=1
+    /usr/sbin/slurmctld -f "$conf" 9>&- || { tail -n 20 "$dir/log/slurmctld.log" >&2; die "slurmctld did not start" 2; }
   fi
   wait_for slurmctld scontrol ping || { tail -n 20 "$dir/log/slurmctld.log" >&2; die "slurmctld does not answer" 2; }
   if ! alive "$dir/slurmd.pid" >/dev/null; then
     if pgrep -x slurmd >/dev/null; then die "a slurmd not started by this script is running (pid $(pgrep -x slurmd | tr '\n' ' '))"; fi
-    say "starting slurmd"
-    /usr/sbin/slurmd -f "$conf" -N "$node" || { tail -n 20 "$dir/log/slurmd.log" >&2; die "slurmd did not start" 2; }
+    say "starting slurmd"; started=1
+    /usr/sbin/slurmd -f "$conf" -N "$node" 9>&- || { tail -n 20 "$dir/log/slurmd.log" >&2; die "slurmd did not start" 2; }
   fi
   # A node left down or drained by an earlier run (e.g. killed daemons) is brought back.
   if sinfo -h -n "$node" -o %t 2>/dev/null | grep -qE '^(down|drain|drng|fail)'; then
     scontrol update nodename="$node" state=resume 2>/dev/null || true
   fi
   wait_for node node_up || { tail -n 20 "$dir/log/slurmd.log" >&2; sinfo >&2 || true; die "node $node does not take jobs" 2; }
+  # Freshly started (so no job holds the CPUs): can the node run a job step? slurmstepd
+  # needs what a container may deny.
+  if [ $started = 1 ]; then
+    timeout "$wait_s" srun -n1 -t 1 -J slurm-local-probe true ||
+      { tail -n 20 "$dir/log/slurmd.log" >&2; die "a one-task job step (srun true) failed" 2; }
+  fi
   say "up: node $node ($(sinfo -h -n "$node" -o %c) CPUs), partition $partition"
 }
 
@@ -195,6 +202,7 @@ case $1 in
   up|down)
     [ "$(id -u)" -eq 0 ] || die "must run as root (the daemons need it)"
     # One `up` or `down` at a time (two `make test-slurm` of different trees share the cluster).
+    # The daemons are started with fd 9 closed, or they would hold the lock for ever.
     mkdir -p "$dir"; exec 9>"$dir/lock"; flock 9
     "$1" ;;
   status) status ;;
