@@ -8,6 +8,7 @@
 #   make deps       install the Debian packages the build needs (idempotent)
 #   make demo       the README's main job: the demo case end to end
 #   make bench      benchmarks (reports ratios, never gates)
+#   make test-slurm the pipelines under a one-node Slurm on this machine (root; pipelines/slurm.mk)
 #
 # Layout: lib/<module>/*.cpp -> build/<mode>/lib/<module>/*.o, one static library
 # build/<mode>/libgranseis.a; tools/gs-<stage>.cpp -> bin/gs-<stage>;

@@ -21,6 +21,9 @@ else
 $(error pipelines/slurm.mk: include it after pipelines/granseis.mk (DEM_REPLICA is not defined))
 endif
 
+# The make it runs, named through another variable: a recipe that names $(MAKE) runs even
+# under make -n, and this one starts daemons and jobs.
+SLURM_CHECK_MAKE = $(MAKE) --no-print-directory
 .PHONY: test-slurm
 test-slurm: $(TOOLS)
-	pipelines/slurm/check-slurm.sh "$(MAKE) --no-print-directory" $(BIN)
+	pipelines/slurm/check-slurm.sh "$(SLURM_CHECK_MAKE)" $(BIN)
