@@ -30,6 +30,14 @@ poll() {
   done
 }
 
+# Did the run that wrote FILE resume? Its provenance says so: a /provenance@resumed line per
+# resume (since issue 16's --resume-or-start, whose command line is the same either way), or
+# before that a command line with --resume.
+resumed() {
+  h5dump -a /provenance/resumed "$1" > /dev/null 2>&1 ||
+    h5dump -a /provenance/command_line "$1" 2>/dev/null | grep -qE -- '--resume( |"|$)'
+}
+
 # --- inside an allocation (salloc): the pre-emption of a job step ----------------------------
 if [ "${1:-}" = --preempt ]; then
   work=$2 make_cmd=$3 bin=$4
@@ -51,8 +59,8 @@ if [ "${1:-}" = --preempt ]; then
   echo "check-slurm: step $SLURM_JOB_ID: SIGTERM -> exit 5, checkpoint and row log left; make again:"
   $make_cmd RUNS="$runs" LAUNCH='srun -n1 -c1' "$d/final.h5" > "$work/preempt-2.log" 2>&1 ||
     { tail -n 5 "$work/preempt-2.log" >&2; echo "check-slurm: FAIL: the re-run stage failed ($work/preempt-2.log)" >&2; exit 1; }
-  "$bin/gs-info" "$d/series.h5" | grep -q 'command_line.* --resume' ||
-    { echo "check-slurm: FAIL: the re-run stage did not resume (no --resume in the series' provenance)" >&2; exit 1; }
+  resumed "$d/series.h5" ||
+    { echo "check-slurm: FAIL: the re-run stage did not resume (the series' provenance records no resume)" >&2; exit 1; }
   for f in series.h5.checkpoint.h5 series.h5.partial; do
     [ ! -e "$d/$f" ] || { echo "check-slurm: FAIL: the finished stage left $f" >&2; exit 1; }
   done
