@@ -46,8 +46,9 @@ TEST_F(SchemaVersions, EveryKindWrittenTodayIsReadBack) {
     EXPECT_EQ(gs::io::require_schema(File::open(f, Mode::read), *s), s->version) << s->name;
     // A new version needs a reader test for the older ones: granseis.state v2 (added
     // /particles/frozen) reads v1 in tests/scene/rough_floor_test.cpp
-    // (AVersionOneFileLoadsWithEveryGrainMobile).
-    EXPECT_EQ(s->version, s == &gs::io::kStateSchema ? 2 : 1) << s->name << ": a new version needs a reader test for the older ones";
+    // (AVersionOneFileLoadsWithEveryGrainMobile), v3 (disk sliders) reads v2 in
+    // tests/scene/disk_slider_test.cpp (StateV3.AVersionTwoFileHasNoMembersAndTheWallSlider).
+    EXPECT_EQ(s->version, s == &gs::io::kStateSchema ? 3 : 1) << s->name << ": a new version needs a reader test for the older ones";
   }
 }
 

@@ -1,6 +1,7 @@
 // The disk sliders (scene/slider_disks.hpp): their geometry against the analytic construction,
 // the inside check, a bit-identical resume, and the fast case on a reduced bed.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include "io/hdf5.hpp"
 #include "io/schemas.hpp"
 #include "scene/shear.hpp"
+#include "io/output.hpp"
 #include "scene/slider_disks.hpp"
 #include "scene/state_file.hpp"
 
@@ -240,6 +242,47 @@ TEST_P(DiskSlider, FastPullSlidesOnTheBed) {
 INSTANTIATE_TEST_SUITE_P(Kinds, DiskSlider,
                          ::testing::Values(SliderKind::lined_grooves, SliderKind::disk_row),
                          [](const auto& i) { return std::string(i.param == SliderKind::disk_row ? "disk_row" : "lined_grooves"); });
+
+class StateV3 : public ScratchDir {
+ protected:
+  // The state written as an older version: without what that version lacks.
+  void save_as(const std::string& file, const Scene& s, int version, std::vector<std::string> drop) {
+    io::write_output(file, {io::kStateSchema.name, version}, io::Provenance::begin("test", 0, nullptr),
+                     [&](io::File& f) {
+                       write_state(f, s);
+                       for (const auto& d : drop) ASSERT_GE(H5Ldelete(f.id(), d.c_str(), H5P_DEFAULT), 0) << d;
+                       if (version < 3)
+                         for (const char* a : {"kind", "liner_radius", "liner_spacing"})
+                           ASSERT_GE(H5Adelete_by_name(f.id(), "/slider", a, H5P_DEFAULT), 0) << a;
+                     });
+  }
+};
+
+// A v2 file (before disk sliders) has no members and the wall slider, and steps exactly as
+// the v3 file of the same state.
+TEST_F(StateV3, AVersionTwoFileHasNoMembersAndTheWallSlider) {
+  const Scene a = load_state(relaxed_state(kSmall));
+  save_as(path("v2.h5"), a, 2, {"/particles/body", "/particles/body_x", "/particles/body_y"});
+  Scene b = load_state(path("v2.h5"), 1);
+  EXPECT_EQ(b.system.particles().body, std::vector<std::int32_t>(a.system.particles().size(), -1));
+  EXPECT_EQ(b.info.slider.kind, SliderKind::walls);
+  Scene c = load_state(relaxed_state(kSmall), 1);
+  b.system.run(50);
+  c.system.run(50);
+  EXPECT_EQ(b.system.particles().x, c.system.particles().x);
+  EXPECT_EQ(b.system.body(0).vy, c.system.body(0).vy);
+}
+
+TEST_F(StateV3, AVersionThreeFileWithoutMembershipIsRefused) {
+  const Scene a = load_state(relaxed_state(kSmall, 1, SliderKind::disk_row));
+  save_as(path("v3.h5"), a, 3, {"/particles/body"});
+  try {
+    load_state(path("v3.h5"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), path("v3.h5") + ": /particles/body is missing (required in granseis.state v3)");
+  }
+}
 
 }  // namespace
 }  // namespace gs::scene

@@ -156,7 +156,7 @@ class RoughFloorFile : public ScratchDir {
 };
 
 TEST_F(RoughFloorFile, TheFrozenFlagRoundTripsThroughTheStateFile) {
-  EXPECT_EQ(io::kStateSchema.version, 2);
+  EXPECT_GE(io::kStateSchema.version, 2);
   for (const std::string& in : {std::string(), rough_relaxed()}) {
     const Scene a = in.empty() ? make_bed(rough_spec()) : load_state(in);
     save_state(path("a.h5"), a, io::Provenance::begin("test", 0, nullptr));
