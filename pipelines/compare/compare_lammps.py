@@ -99,12 +99,15 @@ def observables(series, speed, mass, fast, skip_s=0.0):
     return o
 
 
-def one(work, seed, kind, mode, pull, dur, skip_s):
+def one(work, seed, kind, mode, pull, dur, skip_s, report_only=False):
     speed = 1e-4 if pull == "slow" else 1.0
-    d, relaxed = bed(work, seed, kind, "1e4" if mode == "stable" else "1")
+    d = os.path.join(work, "%s-seed%d-gr%s" % (kind, seed, "1e4" if mode == "stable" else "1"))
     out = os.path.join(d, "%s-%s.series.h5" % (mode, pull))
     log = os.path.join(d, "log.txt")
+    if report_only and not os.path.exists(out):
+        raise RuntimeError("not run (--report-only)")
     if not os.path.exists(out):
+        d, relaxed = bed(work, seed, kind, "1e4" if mode == "stable" else "1")
         if mode == "lammps":
             deck = os.path.join(d, "deck-" + pull)
             run([os.path.join(BIN, "gs-to-lammps"), "-i", relaxed, "-o", deck, "--speed", repr(speed),
@@ -115,7 +118,7 @@ def one(work, seed, kind, mode, pull, dur, skip_s):
             extra = ["--damping", "exact", "--drop-history"] if mode == "exact" else []
             run([os.path.join(BIN, "gs-shear"), "-i", relaxed, "-o", out, "--state-out", out + ".state",
                  "--speed", repr(speed), "--duration", repr(dur), "--sample-every", "10", "--max-overlap", "0.9",
-                 "--checkpoint-every", "0", "--threads", "1", "-q"] + extra, log=log)
+                 "--checkpoint-every", "600", "--resume-or-start", "--threads", "1", "-q"] + extra, log=log)
     return (kind, mode, pull, seed), observables(out, speed, 0.008752, pull == "fast", skip_s)
 
 
@@ -145,6 +148,7 @@ def main():
     ap.add_argument("--slow", type=float, default=100.0, help="slow pull [s]")
     ap.add_argument("--fast", type=float, default=3.0, help="fast pull [s]")
     ap.add_argument("--skip", type=float, default=10.0, help="slow pull: leave out its first seconds [s]")
+    ap.add_argument("--report-only", action="store_true", help="tabulate the runs already made, run nothing")
     ap.add_argument("-j", type=int, default=2)
     a = ap.parse_args()
     seeds = [int(s) for s in a.seeds.split(",")]
@@ -152,15 +156,22 @@ def main():
     jobs = [(s, k, m, p, a.slow if p == "slow" else a.fast, a.skip) for k in kinds for s in seeds for p in ("fast", "slow")
             for m in modes]
     # Beds first (two jobs must not build the same bed), then the runs.
-    for s in seeds:
+    for s in seeds if not a.report_only else []:
         for k in kinds:
             for gr in sorted({"1e4" if m == "stable" else "1" for m in modes}):
                 bed(a.work, s, k, gr)
     res = {}
     with cf.ThreadPoolExecutor(max_workers=a.j) as ex:
-        for key, obs in ex.map(lambda j: one(a.work, *j), jobs):
-            res["/".join(map(str, key))] = obs
-            print("compare-lammps: %s done" % "/".join(map(str, key)), file=sys.stderr, flush=True)
+        futures = {ex.submit(one, a.work, *j, a.report_only): j for j in jobs}
+        for fu in cf.as_completed(futures):
+            s_, k_, m_, p_ = futures[fu][:4]
+            name = "%s/%s/%s/%d" % (k_, m_, p_, s_)
+            try:
+                res[name] = fu.result()[1]
+                print("compare-lammps: %s done" % name, file=sys.stderr, flush=True)
+            except Exception as e:  # one failed run is reported in the table, not fatal
+                res[name] = {"error": str(e)}
+                print("compare-lammps: %s FAILED: %s" % (name, e), file=sys.stderr, flush=True)
     L = ["# granseis vs LAMMPS, scene for scene (make compare-lammps)", "",
          "N = 800 scaled scene, seeds %s, slow %g s at 0.1 mm/s (first %g s left out), fast %g s at 1 m/s; "
          "mean ± sd over seeds." % (a.seeds, a.slow, a.skip, a.fast), "lammps: LAMMPS 29 Sep 2021 on gs-to-lammps's deck; exact: gs-shear --damping exact "
@@ -175,6 +186,9 @@ def main():
                 if p == "slow" and key in ("mean_F_N", "v_cv", "depth_m"):
                     continue
                 cells = [fmt([res.get("%s/%s/%s/%d" % (k, m, p, s), {}).get(key) for s in seeds]) for m in modes]
+                if key == ROWS[0][0]:
+                    n = [sum("error" not in res.get("%s/%s/%s/%d" % (k, m, p, s), {"error": 1}) for s in seeds) for m in modes]
+                    L.append("| runs (seeds) | %s |" % " | ".join(str(x) for x in n))
                 L.append("| %s | %s |" % (name, " | ".join(cells)))
             L.append("")
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
