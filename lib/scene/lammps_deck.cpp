@@ -156,7 +156,11 @@ LammpsDeck lammps_deck(const Scene& s, const LammpsDeckOptions& o) {
      << (b.lock_rotation ? "off" : "on") << "\n"
      << "fix             planar all enforce2d\n"
      << "compute         ket grains ke\ncompute         ker grains erotate/sphere\n"
-     << "variable        angle equal asin((y[" << mb + 1 << "]-y[" << ma + 1 << "])/" << g17(span) << ")\n"
+     // atan2 of the two members' separation (x minimum-imaged): the angle in (-pi, pi]; the
+     // importer unwraps it into a continuous angle (a tumbling slider turns many times).
+     << "variable        mdx equal x[" << mb + 1 << "]-x[" << ma + 1 << "]\n"
+     << "variable        angle equal atan2(y[" << mb + 1 << "]-y[" << ma + 1 << "],v_mdx-" << g17(box.length)
+     << "*round(v_mdx/" << g17(box.length) << "))\n"
      << "variable        px equal xcm(members,x)\nvariable        py equal xcm(members,y)\n"
      << "variable        pvx equal vcm(members,x)\nvariable        pvy equal vcm(members,y)\n"
      << "variable        pw equal omega(members,z)\nvariable        pp equal v_F*v_pvx\n"

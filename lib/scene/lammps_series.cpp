@@ -82,6 +82,18 @@ LammpsSeriesReport import_lammps_series(const std::string& print_file, const std
   }
   const std::size_t n = rows.size() / nc;
   if (n < 2) throw InputError(print_file + ": fewer than two rows (did the LAMMPS run start?)");
+  // The deck prints the angle in (-pi, pi]: unwrapped here (a sample is 10 steps, far less
+  // than half a turn), so a slider that tumbles shows its turns as gs-shear's angle does.
+  std::size_t ac = 0;
+  while (std::string(io::kSeriesColumns[ac].name) != "angle") ++ac;
+  double turns = 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    const double raw = rows[k * nc + ac] + turns, prev = rows[(k - 1) * nc + ac];
+    const double jump = raw - prev;
+    if (jump > M_PI) turns -= 2 * M_PI;
+    if (jump < -M_PI) turns += 2 * M_PI;
+    rows[k * nc + ac] = raw + (jump > M_PI ? -2 * M_PI : jump < -M_PI ? 2 * M_PI : 0.0);
+  }
 
   io::AtomicOutput o(out);
   io::File& f = o.file();

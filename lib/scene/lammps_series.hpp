@@ -5,7 +5,8 @@
 // granseis.series columns, then one row of 11 numbers per sample) and scene.meta (the
 // deck's constants: speed, spring_k, dt, sample_every, ...). Refuses, naming the file and
 // line, a title that is not the series columns, a short or non-numeric row, a non-finite
-// value, or a time that does not increase. The series carries /series@engine = "lammps".
+// value, or a time that does not increase. The angle (printed in (-pi, pi]) is unwrapped into
+// a continuous one. The series carries /series@engine = "lammps".
 #pragma once
 
 #include <string>

@@ -99,6 +99,7 @@ TEST(LammpsDeck, InputOrdersFixesAsLammpsNeeds) {
   at("pair_coeff      1 2 hertz 1000000 500000 damping viscoelastic tangential linear_history 1 10000 1\n");
   at("rolling sds 10 10000 10");  // grain pairs keep rolling, the slider's contacts have none
   at("wall/gran granular");
+  at("atan2(");  // the angle in (-pi, pi], unwrapped on import
   ASSERT_EQ(d.caveats.size(), 2u);  // stable damping, contact history
   EXPECT_NE(d.caveats[0].find("stable"), std::string::npos);
 }
@@ -141,6 +142,23 @@ TEST_F(LammpsSeries, RowsComeBackAsASeries) {
   EXPECT_EQ(f.attr_string("/series", "engine"), "lammps");
   EXPECT_DOUBLE_EQ(f.attr_double("/series", "sample_interval"), 2e-4);
   EXPECT_EQ(f.unit("/series/power"), "W");
+}
+
+// The deck prints atan2's angle in (-pi, pi]; a slider turning through pi comes back as one
+// continuous angle (as gs-shear writes it), whichever way it turns and however often.
+TEST_F(LammpsSeries, TheAngleIsUnwrapped) {
+  meta();
+  std::string rows;
+  const double th[] = {3.0, 3.1, -3.1, -3.0, 3.1, 3.0, -3.1};  // +, +, back, back
+  for (int k = 0; k < 7; ++k)
+    rows += std::to_string(1.5 + 1e-3 * k) + " 0 0.1 0.02 0 0 " + std::to_string(th[k]) + " 0 0 0 0.1\n";
+  write("series.txt", title() + rows);
+  import_lammps_series(path("series.txt"), path("scene.meta"), path("s.h5"), io::Provenance::begin("test", 0, nullptr));
+  const auto a = io::File::open(path("s.h5"), io::Mode::read).read_doubles("/series/angle");
+  const double tp = 2 * M_PI;
+  const std::vector<double> want{3.0, 3.1, tp - 3.1, tp - 3.0, 3.1, 3.0, tp - 3.1};
+  ASSERT_EQ(a.size(), want.size());
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], want[k], 1e-12) << k;
 }
 
 TEST_F(LammpsSeries, BadRowsAreRefusedNamingTheLine) {
