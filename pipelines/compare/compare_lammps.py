@@ -47,6 +47,9 @@ def run(cmd, cwd=None, log=None):
     return p.stdout
 
 
+LOCK = []  # ["--lock-rotation"] with --lock-rotation
+
+
 def bed(work, seed, kind, gamma_r):
     d = os.path.join(work, "%s-seed%d-gr%s" % (kind, seed, gamma_r))
     os.makedirs(d, exist_ok=True)
@@ -57,7 +60,8 @@ def bed(work, seed, kind, gamma_r):
              "--length", "0.15444", "--fill-fraction", "2.9137", "--seed", str(seed), "--substrate-gamma-r", gamma_r, "-o",
              os.path.join(d, "bed.h5"), "-q"], log=log)
         run([os.path.join(BIN, "gs-relax"), "--config", os.path.join(CFG, "relax.toml"), "-i",
-             os.path.join(d, "bed.h5"), "-o", relaxed, "--slider-kind", kind, "--threads", "1", "-q"] + SCENE, log=log)
+             os.path.join(d, "bed.h5"), "-o", relaxed, "--slider-kind", kind, "--threads", "1", "-q"] + SCENE + LOCK,
+            log=log)
     return d, relaxed
 
 
@@ -149,11 +153,16 @@ def main():
     ap.add_argument("--fast", type=float, default=3.0, help="fast pull [s]")
     ap.add_argument("--skip", type=float, default=10.0, help="slow pull: leave out its first seconds [s]")
     ap.add_argument("--report-only", action="store_true", help="tabulate the runs already made, run nothing")
+    ap.add_argument("--lock-rotation", action="store_true", help="sliders that cannot turn (gs-relax --lock-rotation)")
+    ap.add_argument("--pulls", default="fast,slow")
     ap.add_argument("-j", type=int, default=2)
     a = ap.parse_args()
+    if a.lock_rotation:
+        LOCK.append("--lock-rotation")
+    pulls = a.pulls.split(",")
     seeds = [int(s) for s in a.seeds.split(",")]
     kinds, modes = a.kinds.split(","), a.modes.split(",")
-    jobs = [(s, k, m, p, a.slow if p == "slow" else a.fast, a.skip) for k in kinds for s in seeds for p in ("fast", "slow")
+    jobs = [(s, k, m, p, a.slow if p == "slow" else a.fast, a.skip) for k in kinds for s in seeds for p in pulls
             for m in modes]
     # Beds first (two jobs must not build the same bed), then the runs.
     for s in seeds if not a.report_only else []:
@@ -173,12 +182,13 @@ def main():
                 res[name] = {"error": str(e)}
                 print("compare-lammps: %s FAILED: %s" % (name, e), file=sys.stderr, flush=True)
     L = ["# granseis vs LAMMPS, scene for scene (make compare-lammps)", "",
-         "N = 800 scaled scene, seeds %s, slow %g s at 0.1 mm/s (first %g s left out), fast %g s at 1 m/s; "
-         "mean ± sd over seeds." % (a.seeds, a.slow, a.skip, a.fast), "lammps: LAMMPS 29 Sep 2021 on gs-to-lammps's deck; exact: gs-shear --damping exact "
+         "N = 800 scaled scene, seeds %s; %s; mean ± sd over seeds." % (a.seeds, "; ".join(
+             ("slow %g s at 0.1 mm/s (first %g s left out)" % (a.slow, a.skip)) if p == "slow" else
+             ("fast %g s at 1 m/s" % a.fast) for p in pulls)), "lammps: LAMMPS 29 Sep 2021 on gs-to-lammps's deck; exact: gs-shear --damping exact "
          "--drop-history (like for like); stable: our recipe (paper's table, gamma_r = 1e4, stable mode).", ""]
     for k in kinds:
-        for p in ("slow", "fast"):
-            L.append("## %s, %s" % (k, p))
+        for p in [q for q in ("slow", "fast") if q in pulls]:
+            L.append("## %s, %s%s" % (k, p, ", rotation locked" if a.lock_rotation else ""))
             L.append("")
             L.append("| | " + " | ".join(modes) + " |")
             L.append("|---|" + "---|" * len(modes))
