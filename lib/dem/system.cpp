@@ -155,11 +155,21 @@ std::size_t System::add_body_member(int body, double bx, double by, double radiu
   return i;
 }
 
+void System::update_body_rotations() {
+  body_cos_.resize(bodies_.size());
+  body_sin_.resize(bodies_.size());
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    body_cos_[b] = std::cos(bodies_[b].theta);
+    body_sin_[b] = std::sin(bodies_[b].theta);
+  }
+}
+
 void System::place_members(bool positions) {
+  update_body_rotations();
   for (std::size_t i : members_) {
     const std::size_t b = static_cast<std::size_t>(p_.body[i]);
     const RigidBody& rb = bodies_[b];
-    const double c = std::cos(rb.theta), s = std::sin(rb.theta);
+    const double c = body_cos_[b], s = body_sin_[b];
     const double rx = c * p_.body_x[i] - s * p_.body_y[i];
     const double ry = s * p_.body_x[i] + c * p_.body_y[i];
     if (positions) {
@@ -175,9 +185,11 @@ void System::place_members(bool positions) {
 }
 
 void System::add_member_reactions() {
+  // body_cos_, body_sin_ are the pose's of this step (update_wall_lab, after the drift).
   for (std::size_t i : members_) {
-    RigidBody& rb = bodies_[static_cast<std::size_t>(p_.body[i])];
-    const double c = std::cos(rb.theta), s = std::sin(rb.theta);
+    const std::size_t b = static_cast<std::size_t>(p_.body[i]);
+    RigidBody& rb = bodies_[b];
+    const double c = body_cos_[b], s = body_sin_[b];
     const double rx = c * p_.body_x[i] - s * p_.body_y[i];
     const double ry = s * p_.body_x[i] + c * p_.body_y[i];
     rb.contact_fx += p_.fx[i];
@@ -210,8 +222,6 @@ void System::validate() const {
     auto who = [&] { return "dem: " + describe_particle(p_, i); };
     if (!(p_.radius[i] > 0 && std::isfinite(p_.radius[i]))) throw UsageError(who() + ": radius must be > 0");
     if (!(p_.mass[i] > 0 && std::isfinite(p_.mass[i]))) throw UsageError(who() + ": mass must be > 0");
-    if (p_.body[i] >= static_cast<std::int32_t>(bodies_.size()) || p_.body[i] < -1)
-      throw UsageError(who() + ": member of unknown body " + std::to_string(p_.body[i]));
     if (p_.frozen[i] && p_.body[i] >= 0)
       throw UsageError(who() + ": frozen and a body member (a disk is one or the other)");
     if (p_.frozen[i] && (p_.vx[i] != 0 || p_.vy[i] != 0 || p_.omega[i] != 0))
@@ -274,12 +284,7 @@ void System::validate() const {
 void System::update_wall_lab() {
   const std::size_t ne = walls_.size();
   wall_lab_.resize(ne);
-  body_cos_.resize(bodies_.size());
-  body_sin_.resize(bodies_.size());
-  for (std::size_t b = 0; b < bodies_.size(); ++b) {
-    body_cos_[b] = std::cos(bodies_[b].theta);
-    body_sin_[b] = std::sin(bodies_[b].theta);
-  }
+  update_body_rotations();
   for (std::size_t e = 0; e < ne; ++e) {
     const WallElement& w = walls_.elements[e];
     double c = 1, s = 0, ox = 0, oy = 0;
@@ -342,8 +347,8 @@ void System::setup(bool compute_forces_now) {
   // Members first: validate() checks every disk's position, a member's is its body's pose.
   members_.clear();
   for (std::size_t i = 0; i < p_.size(); ++i) {
-    if (p_.body[i] < 0) continue;
-    if (p_.body[i] >= static_cast<std::int32_t>(bodies_.size()))
+    if (p_.body[i] == -1) continue;
+    if (p_.body[i] < -1 || p_.body[i] >= static_cast<std::int32_t>(bodies_.size()))
       throw UsageError("dem: " + describe_particle(p_, i) + " belongs to no existing body");
     members_.push_back(i);
   }

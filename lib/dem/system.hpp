@@ -166,6 +166,8 @@ class System {
   std::size_t first_bad_particle(std::size_t begin, std::size_t end) const;  // end if none
   [[noreturn]] void throw_bad_particle(std::size_t i) const;
   void check_bodies() const;
+  // body_cos_, body_sin_ of every body's current theta.
+  void update_body_rotations();
   // Members at their bodies' poses (x, y) and rigid motion (vx, vy, omega), x wrapped.
   void place_members(bool positions);
   // Adds the members' contact loads to their bodies' contact reactions, in index order.
