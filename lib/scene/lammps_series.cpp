@@ -86,13 +86,10 @@ LammpsSeriesReport import_lammps_series(const std::string& print_file, const std
   // than half a turn), so a slider that tumbles shows its turns as gs-shear's angle does.
   std::size_t ac = 0;
   while (std::string(io::kSeriesColumns[ac].name) != "angle") ++ac;
-  double turns = 0;
   for (std::size_t k = 1; k < n; ++k) {
-    const double raw = rows[k * nc + ac] + turns, prev = rows[(k - 1) * nc + ac];
-    const double jump = raw - prev;
-    if (jump > M_PI) turns -= 2 * M_PI;
-    if (jump < -M_PI) turns += 2 * M_PI;
-    rows[k * nc + ac] = raw + (jump > M_PI ? -2 * M_PI : jump < -M_PI ? 2 * M_PI : 0.0);
+    double& a = rows[k * nc + ac];
+    const double prev = rows[(k - 1) * nc + ac];  // already unwrapped
+    a += 2 * M_PI * std::round((prev - a) / (2 * M_PI));
   }
 
   io::AtomicOutput o(out);

@@ -237,7 +237,9 @@ TEST_P(DiskSlider, FastPullSlidesOnTheBed) {
   // two grain diameters of bed under its base, does not climb out of it, and does not tip.
   EXPECT_GT(*lo - depth, 4 * 2.5e-3) << "reached the floor";
   EXPECT_LT(*hi, y0 + 0.02) << "climbed out of the bed";
-  EXPECT_LT(std::max(-*tlo, *thi), 0.5) << "tipped over";  // measured 0.19 (lined), 0.30 (row)
+  // Measured 0.19 (lined), 0.30 (row); a slider that tips over turns through radians (the
+  // scaled scene's short slider at 1 m/s rolls tens of them, docs/compare-lammps.md).
+  EXPECT_LT(std::max(-*tlo, *thi), 0.5) << "tipped over";
 }
 
 // At rest the floor carries the bed and the slider once: the members' weight acts only
