@@ -26,6 +26,12 @@ void PowerDistribution::add(const double* udot, std::size_t n) {
   samples_ += n;
 }
 
+void PowerDistribution::merge(const PowerDistribution& other) {
+  for (std::size_t k = 0; k < counts_.size(); ++k) counts_[k] += other.counts_[k];
+  samples_ += other.samples_;
+  non_positive_ += other.non_positive_;
+}
+
 double PowerDistribution::quantile(double q) const {
   if (!(q >= 0 && q <= 1)) throw UsageError("power quantile must be in [0, 1]");
   if (samples_ == 0) return std::numeric_limits<double>::quiet_NaN();
@@ -38,6 +44,15 @@ double PowerDistribution::quantile(double q) const {
     if (seen >= rank) return bins_.center(k);
   }
   return bins_.center(counts_.size() - 1);
+}
+
+double PowerDistribution::fraction_above(double x) const {
+  if (samples_ == 0) return std::numeric_limits<double>::quiet_NaN();
+  std::uint64_t above = 0;
+  for (std::size_t k = 0; k < counts_.size(); ++k) {
+    if (bins_.center(k) > x) above += counts_[k];
+  }
+  return static_cast<double>(above) / static_cast<double>(samples_);
 }
 
 }  // namespace gs::seismic

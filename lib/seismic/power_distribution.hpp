@@ -27,11 +27,15 @@ class PowerDistribution {
   PowerDistribution();
 
   void add(const double* udot, std::size_t n);  // non-finite samples are the caller's error
+  void merge(const PowerDistribution& other);
 
   std::uint64_t samples() const { return samples_; }
   std::uint64_t non_positive() const { return non_positive_; }
   // q in [0, 1]; NaN when no sample was added. Throws gs::UsageError for q outside [0, 1].
   double quantile(double q) const;
+  // Fraction of the samples above x (whole bins: those whose centre lies above x), i.e. of the
+  // time for a uniformly sampled series; NaN when no sample was added.
+  double fraction_above(double x) const;
 
  private:
   LogBins bins_;

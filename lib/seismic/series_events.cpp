@@ -1,5 +1,6 @@
 #include "seismic/series_events.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "core/error.hpp"
@@ -28,38 +29,67 @@ std::string threshold_warning(const SeriesEventsSummary& summary, double thresho
   return {};
 }
 
-Catalog extract_catalog(const std::vector<std::string>& series_files, const EventOptions& options,
-                        std::size_t chunk, SeriesEventsSummary* summary) {
+namespace {
+
+// Walks the segments of one run in order, chunk by chunk, checking each seam.
+template <class Visit>
+void for_each_chunk(const SeriesRun& run, std::size_t chunk, Visit&& visit) {
   if (chunk == 0) throw UsageError("chunk size must be positive");
-  Catalog catalog;
-  SeriesEventsSummary sum;
-  for (std::size_t r = 0; r < series_files.size(); ++r) {
-    const auto file = io::File::open(series_files[r], io::Mode::read);
+  if (run.empty()) throw UsageError("a replica needs at least one series file");
+  double prev_last = 0, prev_interval = 0;
+  std::string prev_path;
+  std::vector<double> tb, pb;
+  for (const auto& path : run) {
+    const auto file = io::File::open(path, io::Mode::read);
     io::require_schema(file, io::kSeriesSchema);
-    if (file.unit("/series/power") != "W") {
-      throw InputError(file.path() + ": /series/power: unit is not W");
-    }
+    if (file.unit("/series/power") != "W") throw InputError(file.path() + ": /series/power: unit is not W");
     const io::ColumnReader t(file, "/series/t"), power(file, "/series/power");
-    if (t.size() != power.size()) {
-      throw InputError(file.path() + ": /series/power: length differs from /series/t");
-    }
-    std::vector<Event> events;
-    EventDetector detector(options, [&](const Event& e) { events.push_back(e); });
-    std::vector<double> tb, pb;
-    double first_t = 0, last_t = 0;
+    if (t.size() != power.size()) throw InputError(file.path() + ": /series/power: length differs from /series/t");
+    const double interval = run.size() > 1 ? file.attr_double("/series", "sample_interval") : 0.0;
     for (std::size_t off = 0; off < t.size(); off += chunk) {
       tick("series", off, t.size());
       t.read(off, chunk, tb);
       power.read(off, chunk, pb);
+      if (off == 0 && !prev_path.empty() && !tb.empty()) {
+        const double gap = tb.front() - prev_last;
+        if (std::abs(interval - prev_interval) > 1e-9 * prev_interval || !(gap > 0) ||
+            gap > 2 * interval * (1 + 1e-9)) {
+          char buf[200];
+          std::snprintf(buf, sizeof buf, " (starts %.6g s after it ends; sample interval %.6g s, before %.6g s)",
+                        gap, interval, prev_interval);
+          throw InputError(file.path() + ": does not continue " + prev_path + buf +
+                           ": not the next segment of the same run");
+        }
+      }
       try {
-        detector.feed(tb, pb);
+        visit(tb, pb, off == 0);
       } catch (const InputError& e) {
         throw InputError(file.path() + ": /series: " + e.what());
       }
-      sum.power.add(pb.data(), pb.size());
-      if (off == 0 && !tb.empty()) first_t = tb.front();
-      if (!tb.empty()) last_t = tb.back();
+      if (!tb.empty()) prev_last = tb.back();
     }
+    prev_path = file.path();
+    prev_interval = interval;
+  }
+}
+
+}  // namespace
+
+Catalog extract_catalog(const std::vector<SeriesRun>& runs, const EventOptions& options, std::size_t chunk,
+                        SeriesEventsSummary* summary) {
+  Catalog catalog;
+  SeriesEventsSummary sum;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    std::vector<Event> events;
+    EventDetector detector(options, [&](const Event& e) { events.push_back(e); });
+    bool first = true;
+    double first_t = 0, last_t = 0;
+    for_each_chunk(runs[r], chunk, [&](const std::vector<double>& tb, const std::vector<double>& pb, bool) {
+      detector.feed(tb, pb);
+      sum.power.add(pb.data(), pb.size());
+      if (first && !tb.empty()) first_t = tb.front(), first = false;
+      if (!tb.empty()) last_t = tb.back();
+    });
     detector.finish();
     sum.samples += detector.samples();
     sum.events += events.size();
@@ -73,6 +103,40 @@ Catalog extract_catalog(const std::vector<std::string>& series_files, const Even
   }
   if (summary) *summary = sum;
   return catalog;
+}
+
+PowerDistribution read_power_distribution(const SeriesRun& run, std::size_t chunk) {
+  PowerDistribution d;
+  for_each_chunk(run, chunk, [&](const std::vector<double>&, const std::vector<double>& pb, bool) {
+    for (double p : pb) {
+      if (!std::isfinite(p)) throw InputError("a power sample is not finite");
+    }
+    d.add(pb.data(), pb.size());
+  });
+  return d;
+}
+
+SeriesCatalog catalog_from_series(const std::vector<SeriesRun>& runs, const ThresholdChoice& choice,
+                                  std::size_t chunk) {
+  SeriesCatalog out;
+  EventOptions options;
+  options.threshold = choice.fixed;
+  out.rule = "fixed";
+  if (choice.from_floor) {
+    PowerDistribution pooled;
+    for (const auto& run : runs) {
+      const auto d = read_power_distribution(run, chunk);
+      out.per_replica.push_back(floor_threshold(d, choice.sigmas, run.front()));
+      pooled.merge(d);
+    }
+    out.floor = floor_threshold(pooled, choice.sigmas, runs.front().front());
+    options.threshold = out.floor.threshold;
+    out.rule = describe(out.floor);
+  }
+  out.threshold = options.threshold;
+  out.catalog = extract_catalog(runs, options, chunk, &out.summary);
+  out.paper_active_fraction = out.summary.power.fraction_above(kPaperThreshold);
+  return out;
 }
 
 }  // namespace gs::seismic

@@ -8,8 +8,15 @@
 #include "seismic/catalog.hpp"
 #include "seismic/events.hpp"
 #include "seismic/power_distribution.hpp"
+#include "seismic/threshold_rule.hpp"
 
 namespace gs::seismic {
+
+// One replica: a series file, or the consecutive segments of one run (each gs-shear started
+// from the previous one's final state), read as one series so that an event across a seam
+// is one event. Each segment must begin within two sample intervals after the previous one
+// ends, with the same sample interval.
+using SeriesRun = std::vector<std::string>;
 
 struct SeriesEventsSummary {
   std::uint64_t samples = 0;
@@ -33,9 +40,33 @@ constexpr double kFloorActiveFraction = 0.5;
 // events). Empty when neither.
 std::string threshold_warning(const SeriesEventsSummary& summary, double threshold);
 
-// Each file (a granseis.series) is one replica, numbered in the order given. Reads
-// /series/t and /series/power in chunks of `chunk` samples.
-Catalog extract_catalog(const std::vector<std::string>& series_files, const EventOptions& options,
-                        std::size_t chunk, SeriesEventsSummary* summary = nullptr);
+// Replica r is runs[r], numbered in the order given. Reads /series/t and /series/power in
+// chunks of `chunk` samples.
+Catalog extract_catalog(const std::vector<SeriesRun>& runs, const EventOptions& options, std::size_t chunk,
+                        SeriesEventsSummary* summary = nullptr);
+
+// The distribution of the power samples of one run (the first pass of the floor rule).
+PowerDistribution read_power_distribution(const SeriesRun& run, std::size_t chunk);
+
+// How Udot_c is chosen: given (the paper's 1e-6 W by default), or by the floor rule from
+// the pooled samples of every replica (threshold_rule.hpp).
+struct ThresholdChoice {
+  bool from_floor = false;
+  double fixed = kPaperThreshold;  // W
+  double sigmas = kFloorSigmas;
+};
+
+struct SeriesCatalog {
+  Catalog catalog;
+  SeriesEventsSummary summary;
+  double threshold = 0;                  // the Udot_c used [W]
+  std::string rule;                      // "fixed" or describe(floor)
+  FloorThreshold floor;                  // pooled over replicas (from_floor only)
+  std::vector<FloorThreshold> per_replica;  // each replica's own (from_floor only)
+  double paper_active_fraction = 0;      // fraction of samples above the paper's 1e-6 W
+};
+
+SeriesCatalog catalog_from_series(const std::vector<SeriesRun>& runs, const ThresholdChoice& choice,
+                                  std::size_t chunk);
 
 }  // namespace gs::seismic

@@ -84,7 +84,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     if (longest <= kMaxStreamed) {
       gs::seismic::EventOptions o;
-      gs::seismic::extract_catalog({p}, o, 257);
+      gs::seismic::extract_catalog({{p}}, o, 257);
     }
   });
   return 0;

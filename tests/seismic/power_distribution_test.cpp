@@ -10,6 +10,7 @@
 #include "seismic/power_distribution.hpp"
 #include "seismic/random.hpp"
 #include "seismic/series_events.hpp"
+#include "seismic/threshold_rule.hpp"
 
 namespace gs::seismic {
 namespace {
@@ -74,6 +75,45 @@ TEST(PowerDistribution, EmptyIsNaNAndABadQuantileIsRefused) {
   EXPECT_TRUE(std::isnan(d.quantile(0.5)));
   EXPECT_THROW(d.quantile(1.5), UsageError);
   EXPECT_THROW(d.quantile(std::nan("")), UsageError);
+}
+
+TEST(PowerDistribution, FractionAboveCountsWholeBinsAndMergeAddsCounts) {
+  std::vector<double> v = {-1.0, 0.0, 1e-7, 2e-7, 1e-6, 1e-5};
+  PowerDistribution a, b;
+  a.add(v.data(), 3);
+  b.add(v.data() + 3, 3);
+  a.merge(b);
+  EXPECT_EQ(a.samples(), 6u);
+  EXPECT_EQ(a.non_positive(), 2u);
+  EXPECT_DOUBLE_EQ(a.fraction_above(5e-7), 2.0 / 6.0);
+  EXPECT_DOUBLE_EQ(a.fraction_above(0.0), 4.0 / 6.0);
+}
+
+TEST(FloorThreshold, RecoversALogNormalFloorsMedianAndWidth) {
+  Rng rng(11);
+  std::vector<double> v(100000);
+  for (auto& x : v) x = 3e-7 * std::pow(10.0, 0.25 * rng.normal());
+  PowerDistribution d;
+  d.add(v.data(), v.size());
+  const auto f = floor_threshold(d, 3.0, "test");
+  EXPECT_NEAR(std::log10(f.median), std::log10(3e-7), 0.01);
+  EXPECT_NEAR(f.sigma_log10, 0.25, 0.01);
+  EXPECT_NEAR(std::log10(f.threshold), std::log10(3e-7) + 0.75, 0.04);
+  // Above Udot_c: the normal tail beyond 3 sigma, 0.135 %.
+  EXPECT_NEAR(d.fraction_above(f.threshold), 0.00135, 0.0004);
+}
+
+TEST(FloorThreshold, RefusesASeriesWithoutAFloor) {
+  std::vector<double> v(100, 0.0);
+  v.insert(v.end(), 10, 1e-3);
+  PowerDistribution zero;
+  zero.add(v.data(), v.size());
+  EXPECT_THROW(floor_threshold(zero, 3.0, "s.h5"), InputError);
+  const std::vector<double> flat(100, 1e-6);
+  PowerDistribution one_bin;
+  one_bin.add(flat.data(), flat.size());
+  EXPECT_THROW(floor_threshold(one_bin, 3.0, "s.h5"), InputError);
+  EXPECT_THROW(floor_threshold(one_bin, -1.0, "s.h5"), UsageError);
 }
 
 SeriesEventsSummary summary_with(double active, double span, std::uint64_t events) {

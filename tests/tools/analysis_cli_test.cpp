@@ -16,15 +16,17 @@ namespace {
 // A granseis.series whose power is a train of `events` triangular pulses of height 2 W on a
 // `floor` W floor (default 0), each 10 samples wide, spaced 50 samples apart: with Udot_c = 1 W
 // every pulse is one event of duration 5 dt·... computed below.
+// Samples [from, to) of it (to < 0: to the end) make one segment of the series.
 void write_pulse_series(const std::string& path, int events, double dt, double nan_at = -1,
-                        double floor = 0) {
+                        double floor = 0, int from = 0, int to = -1) {
   gs::io::Provenance prov = gs::io::Provenance::begin("test", 0, nullptr);
   gs::io::write_output(path, gs::io::kSeriesSchema, prov, [&](gs::io::File& f) {
     std::vector<gs::io::AppendableTable::Column> cols;
     for (const auto& c : gs::io::kSeriesColumns) cols.push_back({c.name, c.unit});
     gs::io::AppendableTable table(f, "/series", cols, 64);
-    const int n = 50 * events + 20;
-    for (int k = 0; k < n; ++k) {
+    f.set_attr("/series", "sample_interval", dt, "s");
+    const int n = to < 0 ? 50 * events + 20 : to;
+    for (int k = from; k < n; ++k) {
       const int phase = k % 50;
       // Pulse: 0 at phase 10, rising 0.4 per sample to 2 at phase 15, back to 0 at phase 20.
       double p = floor;
@@ -71,6 +73,87 @@ TEST_F(AnalysisCli, EventsRecordsTheTimeAboveTheThresholdAndThePowerPercentiles)
   EXPECT_EQ(f.attr_double("/events", "power_median"), 0.0);
   EXPECT_NEAR(f.attr_double("/events", "power_p90"), 0.8, 0.8 * 0.012);  // rank 333
   EXPECT_EQ(f.attr_unit("/events", "power_p90"), "W");
+}
+
+TEST_F(AnalysisCli, SegmentsOfOneRunGiveTheCatalogOfTheWholeSeries) {
+  const double dt = 0.01;
+  write_pulse_series(path("whole.h5"), 7, dt);
+  // Cut inside the fourth pulse (samples 160..170 are above 1 W around 165) and after the sixth.
+  write_pulse_series(path("a.h5"), 7, dt, -1, 0, 0, 165);
+  write_pulse_series(path("b.h5"), 7, dt, -1, 0, 165, 290);
+  write_pulse_series(path("c.h5"), 7, dt, -1, 0, 290);
+  ASSERT_EQ(run_tool("gs-events", "-q -i " + path("whole.h5") + " -o " + path("w.h5") + " --threshold 1", path("")).exit_code, 0);
+  const auto joined = run_tool("gs-events", "-q -i " + path("a.h5") + " " + path("b.h5") + " " + path("c.h5") +
+                                                " --segments 3 -o " + path("j.h5") + " --threshold 1", path(""));
+  ASSERT_EQ(joined.exit_code, 0) << joined.err;
+  const auto w = gs::seismic::load_catalog(path("w.h5")), j = gs::seismic::load_catalog(path("j.h5"));
+  ASSERT_EQ(j.count(), 7u);
+  EXPECT_EQ(j.onset, w.onset);
+  EXPECT_EQ(j.size, w.size);
+  EXPECT_EQ(j.duration, w.duration);
+  EXPECT_EQ(j.replica, std::vector<std::int32_t>(7, 0));
+  // As three replicas, the pulse across the first seam is cut in two and both halves dropped.
+  ASSERT_EQ(run_tool("gs-events", "-q -i " + path("a.h5") + " " + path("b.h5") + " " + path("c.h5") + " -o " +
+                         path("r.h5") + " --threshold 1", path("")).exit_code, 0);
+  EXPECT_EQ(gs::seismic::load_catalog(path("r.h5")).count(), 6u);
+}
+
+TEST_F(AnalysisCli, SegmentsThatDoNotContinueEachOtherAreRefused) {
+  const double dt = 0.01;
+  write_pulse_series(path("a.h5"), 7, dt, -1, 0, 0, 165);
+  write_pulse_series(path("gap.h5"), 7, dt, -1, 0, 175);  // ten samples missing
+  auto r = run_tool("gs-events", "-q -i " + path("a.h5") + " " + path("gap.h5") + " --segments 2 -o " + path("j.h5"), path(""));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("gap.h5: does not continue"), std::string::npos) << r.err;
+  r = run_tool("gs-events", "-q -i " + path("gap.h5") + " " + path("a.h5") + " --segments 2 -o " + path("j.h5"), path(""));
+  EXPECT_EQ(r.exit_code, 2) << "a segment that starts before the previous one ends";
+  r = run_tool("gs-events", "-q -i " + path("a.h5") + " " + path("gap.h5") + " --segments 3 -o " + path("j.h5"), path(""));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--segments"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(path("j.h5")));
+}
+
+// A creep floor log-normal in Udot (median 1e-7 W, 0.2 decades) with 1e-4 W slips: the floor
+// rule puts Udot_c at 10^(-7 + 3 x 0.2) W, and finds every slip.
+TEST_F(AnalysisCli, TheFloorRuleSitsThreeUpperWidthsAboveTheFloor) {
+  gs::io::Provenance prov = gs::io::Provenance::begin("test", 0, nullptr);
+  const int n = 200000, slips = 40;
+  gs::io::write_output(path("s.h5"), gs::io::kSeriesSchema, prov, [&](gs::io::File& f) {
+    std::vector<gs::io::AppendableTable::Column> cols;
+    for (const auto& c : gs::io::kSeriesColumns) cols.push_back({c.name, c.unit});
+    gs::io::AppendableTable table(f, "/series", cols, 4096);
+    std::uint64_t x = 12345;
+    auto uniform = [&] { x = x * 6364136223846793005ull + 1442695040888963407ull; return ((x >> 11) + 0.5) / 9007199254740992.0; };
+    for (int k = 0; k < n; ++k) {
+      const double g = std::sqrt(-2 * std::log(uniform())) * std::cos(2 * M_PI * uniform());
+      double p = std::pow(10.0, -7 + 0.2 * g);
+      if (k % (n / slips) >= 100 && k % (n / slips) < 110) p = 1e-4;
+      std::vector<double> row(cols.size(), 0.0);
+      row[0] = k * 1e-3;
+      row[8] = p;
+      table.append(row.data());
+    }
+    table.flush();
+  });
+  const auto r = run_tool("gs-events", "-q -i " + path("s.h5") + " -o " + path("c.h5") + " --threshold-rule floor", path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto f = gs::io::File::open(path("c.h5"), gs::io::Mode::read);
+  const double want = std::pow(10.0, -7 + 3 * 0.2);
+  // Quantiles to half a bin (0.005 decades) and to their sampling error (~0.003 decades at
+  // n = 2e5; the slips shift the median by 0.2 % of the samples, ~0.001 decades).
+  EXPECT_NEAR(std::log10(f.attr_double("/events", "threshold")), std::log10(want), 0.05);
+  EXPECT_NEAR(f.attr_double("/events", "floor_sigma_log10"), 0.2, 0.015);
+  EXPECT_NE(f.attr_string("/events", "threshold_rule").find("floor"), std::string::npos);
+  EXPECT_EQ(f.attr_double("/events", "threshold_paper"), 1e-6);
+  // Slips fill 0.2 % of the samples; the floor exceeds 1e-6 W only 5 sigma out.
+  EXPECT_NEAR(f.attr_double("/events", "paper_active_fraction"), 0.002, 2e-4);
+  const auto c = gs::seismic::load_catalog(path("c.h5"));
+  // Every slip; floor noise above 3 sigma adds events of a sample or two, at 0.13 % of the
+  // floor's samples each (about 260), all far smaller than a slip.
+  std::size_t big = 0;
+  for (double s : c.size) big += s > 1e-4 * 5e-3;
+  EXPECT_EQ(big, static_cast<std::size_t>(slips));
+  EXPECT_EQ(run_tool("gs-events", "-q -i " + path("s.h5") + " -o " + path("d.h5") + " --threshold-rule floor --threshold 1e-6", path("")).exit_code, 1);
 }
 
 TEST_F(AnalysisCli, InfoListsEveryInputOnItsOwnIndentedLine) {
