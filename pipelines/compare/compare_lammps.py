@@ -7,6 +7,8 @@ The scaled scene of issue 13 (N = 800, L = 0.15444 m: the paper's bed depth; sli
             + gs-relax --slider-kind K  -> relaxed.h5
   lammps    gs-to-lammps + lmp + gs-from-lammps  (exact law, no contact history at start)
   exact     gs-shear --damping exact --drop-history  (like for like with lammps)
+  twin      exact with dt x (1 + 1e-12): when it parts from exact and how far it strays is our
+            own sensitivity to round-off (--modes lammps,exact,twin)
   stable    our recipe: a bed packed with the paper's table (gamma_r = 1e4), relaxed and sheared
             in its `stable` mode
 each pulled slow (0.1 mm/s) and fast (1 m/s), from the relaxed state. Observables per run
@@ -103,6 +105,23 @@ def observables(series, speed, mass, fast, skip_s=0.0):
     return o
 
 
+# The twin: `exact` with dt changed by one part in 10^12. How soon it parts from `exact`, and
+# how far its observables then stray, is our own sensitivity to round-off-sized differences;
+# LAMMPS parting from `exact` no sooner, and by no more, is a difference of arithmetic, not
+# of physics.
+TWIN_DT_SCALE = "1.000000000001"
+
+
+def parting_time(a, b, rel=1e-6):
+    """First t at which the spring forces of two series differ by more than rel x max |F|."""
+    ra, rb = series_table(a), series_table(b)
+    scale = max(abs(r[1]) for r in ra) or 1.0
+    for x, y in zip(ra, rb):
+        if abs(x[1] - y[1]) > rel * scale:
+            return x[0] - ra[0][0]
+    return float("inf")
+
+
 def one(work, seed, kind, mode, pull, dur, skip_s, report_only=False):
     speed = 1e-4 if pull == "slow" else 1.0
     d = os.path.join(work, "%s-seed%d-gr%s" % (kind, seed, "1e4" if mode == "stable" else "1"))
@@ -119,7 +138,9 @@ def one(work, seed, kind, mode, pull, dur, skip_s, report_only=False):
             run(["lmp", "-nocite", "-screen", "none", "-log", "log.lammps", "-in", "in.scene.lmp"], cwd=deck, log=log)
             run([os.path.join(BIN, "gs-from-lammps"), "-i", os.path.join(deck, "series.txt"), "-o", out, "-q"], log=log)
         else:
-            extra = ["--damping", "exact", "--drop-history"] if mode == "exact" else []
+            extra = ["--damping", "exact", "--drop-history"] if mode in ("exact", "twin") else []
+            if mode == "twin":
+                extra += ["--dt-scale", TWIN_DT_SCALE]
             run([os.path.join(BIN, "gs-shear"), "-i", relaxed, "-o", out, "--state-out", out + ".state",
                  "--speed", repr(speed), "--duration", repr(dur), "--sample-every", "10", "--max-overlap", "0.9",
                  "--checkpoint-every", "600", "--resume-or-start", "--threads", "1", "-q"] + extra, log=log)
@@ -185,7 +206,7 @@ def main():
          "N = 800 scaled scene, seeds %s; %s; mean ± sd over seeds." % (a.seeds, "; ".join(
              ("slow %g s at 0.1 mm/s (first %g s left out)" % (a.slow, a.skip)) if p == "slow" else
              ("fast %g s at 1 m/s" % a.fast) for p in pulls)), "lammps: LAMMPS 29 Sep 2021 on gs-to-lammps's deck; exact: gs-shear --damping exact "
-         "--drop-history (like for like); stable: our recipe (paper's table, gamma_r = 1e4, stable mode).", ""]
+         "--drop-history (like for like); stable: our recipe (paper's table, gamma_r = 1e4, stable mode); twin: exact with dt x (1 + 1e-12), our own sensitivity to round-off.", ""]
     for k in kinds:
         for p in [q for q in ("slow", "fast") if q in pulls]:
             L.append("## %s, %s%s" % (k, p, ", rotation locked" if a.lock_rotation else ""))
@@ -201,6 +222,23 @@ def main():
                     L.append("| runs (seeds) | %s |" % " | ".join(str(x) for x in n))
                 L.append("| %s | %s |" % (name, " | ".join(cells)))
             L.append("")
+    others = [m for m in ("lammps", "twin") if m in modes]
+    if "exact" in modes and others:
+        L.append("## When the series part from `exact` (|dF| > 1e-6 max |F|), seconds after the start")
+        L.append("")
+        L.append("| kind, pull, seed | " + " | ".join(others) + " |")
+        L.append("|---|" + "---|" * len(others))
+        for k in kinds:
+            for p in pulls:
+                for s_ in seeds:
+                    d = os.path.join(a.work, "%s-seed%d-gr1" % (k, s_))
+                    ex = os.path.join(d, "exact-%s.series.h5" % p)
+                    cells = []
+                    for m in others:
+                        o = os.path.join(d, "%s-%s.series.h5" % (m, p))
+                        cells.append("%.4g" % parting_time(ex, o) if os.path.exists(ex) and os.path.exists(o) else "-")
+                    L.append("| %s, %s, %d | %s |" % (k, p, s_, " | ".join(cells)))
+        L.append("")
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(a.out + ".md", "w") as f:
         f.write("\n".join(L) + "\n")
