@@ -67,6 +67,8 @@ TEST_F(AnalysisCli, EventsRecordsTheTimeAboveTheThresholdAndThePowerPercentiles)
   // 7 events of 5 dt in a series of 370 samples (369 dt).
   EXPECT_NEAR(f.attr_double("/events", "active_fraction"), 35.0 / 369.0, 1e-12);
   EXPECT_EQ(f.attr_unit("/events", "active_fraction"), "1");
+  EXPECT_NEAR(f.attr_double("/events", "span"), 369 * dt, 1e-12);  // the simulated time analysed
+  EXPECT_EQ(f.attr_unit("/events", "span"), "s");
   // 307 of the 370 samples are 0; then 14 each of 0.4, 0.8, 1.2, 1.6 and 7 of 2.0 W.
   EXPECT_EQ(f.attr_double("/events", "power_median"), 0.0);
   EXPECT_NEAR(f.attr_double("/events", "power_p90"), 0.8, 0.8 * 0.012);  // rank 333
