@@ -15,6 +15,7 @@ inwin(t, tau) = (t - tau >= tz0 && t <= tz1)
 undefine STATS_*
 stats ev using (($5 == 0 && $6 == $6 && inwin($1, $6) && $1 + $2 <= tz1) ? $3 : NaN) nooutput
 mark = exists("STATS_max")
+t1 = NaN; T1 = NaN  # no event to mark: the shading below selects nothing
 if (mark) { smark = STATS_max
   stats ev using (($5 == 0 && $3 == smark) ? $1 : NaN) nooutput; t1 = STATS_min
   stats ev using (($5 == 0 && $3 == smark) ? $2 : NaN) nooutput; T1 = STATS_min
@@ -39,7 +40,7 @@ do for [fmt in formats] {
     set label 3 "τ_w" at t1 - tw1 / 2, udot * 0.01 center tc rgb C[4] front
     set label 4 sprintf(" S = %.2g J (shaded)", smark) at t1 + T1, udot * 0.3 left tc rgb C[2] front
   }
-  plot (mark ? zf : NaN) using 1:(($1 >= t1 && $1 <= t1 + T1 && $2 > udot) ? $2 : udot):(udot) with filledcurves fc rgb "#f4a6a6" fs solid 0.6 notitle, \
+  plot zf using 1:(($1 >= t1 && $1 <= t1 + T1 && $2 > udot) ? $2 : udot):(udot) with filledcurves fc rgb "#f4a6a6" fs solid 0.6 notitle, \
        zf using 1:($2 > 0 ? $2 : NaN) with lines lc rgb C[1] title "Udot = F·v (Udot > 0)", \
        udot with lines ls 100 title sprintf("Udot_c = %g W", udot)
   unset arrow; unset label 1; unset label 2; unset label 3; unset label 4
