@@ -5,6 +5,7 @@
 #   make paper           every figure of the paper at full size (days of CPU: see README)
 #   make fig-NAME        one paper figure and exactly the stages it needs (make fig-list)
 #   make study-NAME      one study up to its statistics tables (make study-list)
+#   make results         docs/results.md and its figures from results/ (no simulation; mk/results.mk)
 #   make LAUNCH='srun -n1 -c2' THREADS=2 -j64 paper     simulations as Slurm job steps
 #
 # Layout (README, "Pipelines and figures"):
@@ -18,3 +19,4 @@ include pipelines/mk/studies.mk
 include pipelines/mk/stages.mk
 include pipelines/mk/figures.mk
 include pipelines/mk/targets.mk
+include pipelines/mk/results.mk
