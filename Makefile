@@ -9,6 +9,7 @@
 #   make demo       the README's main job: the demo case end to end
 #   make bench      benchmarks (reports ratios, never gates)
 #   make test-slurm the pipelines under a one-node Slurm on this machine (root; pipelines/slurm.mk)
+#   make results    docs/results.md and its figures from results/ (analysis only; pipelines/mk/results.mk)
 #
 # Layout: lib/<module>/*.cpp -> build/<mode>/lib/<module>/*.o, one static library
 # build/<mode>/libgranseis.a; tools/gs-<stage>.cpp -> bin/gs-<stage>;
@@ -144,7 +145,9 @@ $(foreach m,$(TEST_MODULES),$(eval $(call TEST_RULE,$(m))))
 # every figure runs, pipelines/check-ci.sh checks the produced files and
 # pipelines/check-incremental.sh the incremental rebuilds (20-40 s on 2 cores); it fails if
 # any of these did; pipelines/check-smoke-plan.sh checks the plan of make paper-smoke (make
-# -n), pipelines/check-draw.sh the placeholder of a figure whose table is empty. flock
+# -n), pipelines/check-draw.sh the placeholder of a figure whose table is empty,
+# pipelines/check-results.sh make results on a stand-in (figures, the page's numbers
+# against the analysis outputs, incremental redraws; ~30 s). flock
 # serialises two `make test` of one tree (the incremental checks touch shared sources); the
 # pipeline's directory is removed when it passes, kept when it fails.
 test: $(TEST_BINS) $(TOOLS)
@@ -167,6 +170,8 @@ test: $(TEST_BINS) $(TOOLS)
 	  else fail=1; tail -n 30 $$runs.log; echo "test-pipeline: FAILED (files in $$runs, log $$runs.log)"; fi; \
 	  if ! pipelines/check-smoke-plan.sh "$(MAKE) --no-print-directory"; then fail=1; fi; \
 	  if ! pipelines/check-draw.sh; then fail=1; fi; \
+	  echo "== make test-results (make results on a stand-in results folder)"; \
+	  if ! pipelines/check-results.sh "$(MAKE) --no-print-directory"; then fail=1; fi; \
 	  echo "== make check-configs (every study's configs read by their tools)"; \
 	  if $(MAKE) --no-print-directory check-configs > build/check-configs.log 2>&1; then \
 	    echo "check-configs: $$(grep -c ' ok$$' build/check-configs.log) studies ok"; \
