@@ -49,6 +49,7 @@ for f in "${expected[@]}"; do
   [ "$(stat -c %s "$png")" -gt 10000 ] || bad "$png is suspiciously small"
 done
 grep 'drawing a placeholder' $tmp/results.log && bad "a figure was drawn as a placeholder (a table was empty)"
+grep 'results_page: warning' $tmp/results.log && bad "the page generator warned (a template token names no quantity?)"
 [ "$(ls $figs/*.png | wc -l)" = ${#expected[@]} ] || bad "$(ls $figs/*.png | wc -l) figures, expected ${#expected[@]}"
 
 # --- 2. tokens and links -------------------------------------------------------------------------
@@ -75,6 +76,8 @@ check_page() {  # PAGE: one line per number compared: "= what" when equal, "! wh
   same "$got" "$want" "events: page $got, catalog $want"
   want=$(sum paper events | awk '{ printf "%.0f", $2 }'); got=$(cell $p 'events gs-stats analysed' 2)
   same "$got" "$want" "stats events: page $got, summary $want"
+  got=$(cell $p 'statistics gs-stats skipped' 2)
+  same "$got" none "skipped: page '$got', expected none (configs/analysis-ci runs every statistic)"
   want=$(attr replicas); got=$(cell $p 'replicas (independent beds, pack seeds 1..R)' 2)
   same "$got" "$want" "replicas: page $got, catalog $want"
   want="$(attr threshold) W"; got=$(cell $p 'threshold Udot_c' 2)

@@ -12,8 +12,9 @@ tokens, {{...}}:
   {{fig:NAME}}            the path of figure NAME.png relative to the page (the file must exist)
   {{exponents_table}}     gs-exponents' rows, both null models side by side
   {{tests_table}}         the actual-versus-shuffled tests of each null model
-An unknown token, a missing figure, or a number a token needs that is absent is an error
-(exit 2): the page is never half filled.
+An unknown token, a missing figure or a missing input is an error (exit 2): the page is
+never half filled. A quantity gs-stats skipped (too few events) reads "– (not in gs-stats'
+summary)", with a warning on stderr; {{skipped}} lists what gs-stats skipped and why.
 
   results_page.py --template T --build DIR --results DIR --figures DIR -o OUT
 Standard library only.
@@ -231,6 +232,8 @@ def fill(a):
     d_base, d_base_range = spectrum_fit(os.path.join(a.results, "base", "spectrum.txt"))
     d_fast, d_fast_range = spectrum_fit(os.path.join(a.results, "fast", "spectrum.txt"))
     stats_note = [n for n in summaries["paper"][1] if n.startswith("null model")]
+    skipped = [f"{MODEL_TEXT[m]}: {n[len('skipped '):]}" for m in MODELS for n in summaries[m][1]
+               if n.startswith("skipped ")]
     span = cat.get("span")
     facts = {
         "events": cat["count"],
@@ -248,6 +251,7 @@ def fill(a):
         "shuffles_paper": shuffles["paper"].get("count", "?"), "seed_paper": shuffles["paper"]["seed"],
         "shuffles_whole_event": shuffles["whole-event"].get("count", "?"), "seed_whole_event": shuffles["whole-event"]["seed"],
         "stats_null_note": stats_note[0] if stats_note else "",
+        "skipped": "; ".join(skipped) if skipped else "none",
         "base_speed_mm": base["speed_mm"], "base_window": base["window"], "base_samples": base["samples"],
         "fast_speed_mm": fast["speed_mm"], "fast_window": fast["window"], "fast_samples": fast["samples"],
         "zoom_window": zoom["window"],
@@ -275,8 +279,9 @@ def fill(a):
             if model not in summaries:
                 raise PageError(f"{a.template}: {{{{{key}}}}}: no null model {model}")
             row = summaries[model][0].get(q)
-            if row is None:
-                raise PageError(f"{a.template}: {{{{{key}}}}}: {q} is not in {model}'s summary.txt")
+            if row is None:  # a statistic gs-stats skipped (the page lists why), or a typo
+                print(f"results_page: warning: {{{{{key}}}}}: no {q} in {model}'s summary.txt", file=sys.stderr)
+                return "– (not in gs-stats' summary)"
             return value_error(row) if kind == "q" else g("%.2g", row[0])
         raise PageError(f"{a.template}: unknown token {{{{{key}}}}}")
 
