@@ -110,6 +110,7 @@ RESULTS_PAGE_INPUTS := $(RB)/catalog-info.txt $(RB)/exponents.txt $(RB)/exponent
   $(RESULTS_MODELS:%=$(RB)/%/tables/summary.txt) $(RESULTS_MODELS:%=$(RB)/%/shuffles-info.txt) $(RESULTS_MODELS:%=$(RB)/%/stats-info.txt) \
   $(rbase)/series.txt $(rbase)/zoom.txt $(rbase)/spectrum.txt $(rfast)/series.txt $(rfast)/spectrum.txt
 $(RESULTS_PAGE): docs/results.md.in pipelines/results_page.py $(RESULTS_PAGE_INPUTS) | $(RESULTS_FIG_FILES)
+	@mkdir -p $(@D)
 	python3 pipelines/results_page.py --template docs/results.md.in --build $(RB) --results $(RESULTS) \
 	  --figures $(RESULTS_FIGS) -o $@
 
