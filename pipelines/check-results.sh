@@ -106,6 +106,13 @@ check_page() {  # PAGE: one line per number compared: "= what" when equal, "! wh
       same "$got" "$want" "tests $q ($m): page '$got', summary '$want'"
     done
   done
+  # the figures' "Here:" lines ({{q:...}} and {{p:...}} tokens)
+  want="γ = $(sum paper gamma | ve), β = $(sum paper beta | ve)"
+  grep -qF "$want" $p && echo "= here: gamma, beta" || echo "! here: '$want' not on the page"
+  want="shuffled α = $(sum paper alpha_shuffled | ve) (the paper's shuffle),"
+  grep -qF "$want" $p && echo "= here: alpha_shuffled" || echo "! here: '$want' not on the page"
+  want="$(sum whole-event omori_vs_shuffled_rank_p_all_classes | pv) (whole events)."
+  grep -qF "$want" $p && echo "= here: omori rank p (whole events)" || echo "! here: '$want' not on the page"
   for c in base fast; do
     want=$(grep -o 'fit delta = [^ ]* +- [^ ]*' $res/$c/spectrum.txt | awk '{ printf "δ = %.3g ± %.2g", $4, $6 }')
     grep -qF "$want over" $p && echo "= delta ($c)" || echo "! delta ($c): '$want' not on the page"
