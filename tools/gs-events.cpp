@@ -96,7 +96,6 @@ int main(int argc, char** argv) {
       f.set_attr("/events", "span", sum.span, "s");
       f.set_attr("/events", "active_time", sum.active_time, "s");
       f.set_attr("/events", "active_fraction", sum.active_fraction(), "1");
-      f.set_attr("/events", "span", sum.span, "s");
       f.set_attr("/events", "power_p10", sum.power.quantile(0.1), "W");
       f.set_attr("/events", "power_median", sum.power.quantile(0.5), "W");
       f.set_attr("/events", "power_p90", sum.power.quantile(0.9), "W");
