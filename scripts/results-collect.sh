@@ -45,10 +45,15 @@ $BIN/gs-spectrum -i "$one" -o runs/results/spectrum-slow.h5 --table results/base
 # The zoom: 40 ms before to 60 ms after the onset of the segment's largest event.
 seg_cat=results/base/r${replicas[0]}/$(basename "$one" .series.h5).catalog.h5
 $BIN/gs-export catalog -i "$seg_cat" -o runs/results/zoom-events.txt --s-c 0 -q
-onset=$(awk '!/^#/ && $3 > best { best = $3; t = $1 } END { if (best > 0) print t }' runs/results/zoom-events.txt)
-if [[ -n $onset ]]; then
+# The window reaches back to the previous event's onset, so that the figure can mark T, tau
+# and tau_w (figures/events.gp); the previous event is the one before the largest.
+window=$(awk '!/^#/ && $3 > best { best = $3; t = $1; tau = $6 }
+              END { if (best > 0) { lo = (tau == "nan" || tau > 5) ? t - 0.04 : t - tau - 0.02; print lo, t + 0.06 } }' \
+         runs/results/zoom-events.txt)
+if [[ -n $window ]]; then
+  read -r lo hi <<< "$window"
   $BIN/gs-export series -i "$one" -o results/base/zoom.txt --columns t,power,vx --max-rows 100000 --decimation stride \
-    --t-min "$(awk -v t="$onset" 'BEGIN{print t - 0.04}')" --t-max "$(awk -v t="$onset" 'BEGIN{print t + 0.06}')" -q
+    --t-min "$lo" --t-max "$hi" -q
 fi
 
 if [[ -f runs/results/fast/series.h5 ]]; then
