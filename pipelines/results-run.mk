@@ -2,11 +2,12 @@
 # Not part of make paper or make test: days of CPU, run and continued a session at a time.
 #   make results-run                    both replicas side by side to RESULTS_SEGMENTS segments
 #   make results-run RESULTS_SEGMENTS=30  continue further (each segment is 100 s simulated)
+#   make results-fast                   the fast case (1 m/s) from replica 1's bed
 #   make results-collect                join the finished segments into results/base/catalog.h5 & co.
 # Replica 1 is loaded the paper's way, replica 2 fast (scripts/results-run.sh).
 RESULTS_SEGMENTS ?= 20
 
-.PHONY: results-run results-run-1 results-run-2 results-collect
+.PHONY: results-run results-run-1 results-run-2 results-collect results-fast
 results-run: results-run-1 results-run-2
 results-run-1: $(TOOLS)
 	scripts/results-run.sh 1 $(RESULTS_SEGMENTS) standard
@@ -14,3 +15,11 @@ results-run-2: $(TOOLS)
 	scripts/results-run.sh 2 $(RESULTS_SEGMENTS) fast
 results-collect: $(TOOLS)
 	scripts/results-collect.sh
+
+# The fast case (c = 1 m/s, 5 s; configs/paper-fast) from replica 1's relaxed bed.
+.PHONY: results-fast
+results-fast: runs/results/fast/series.h5
+runs/results/fast/series.h5: runs/results/r1/relaxed.h5 configs/paper-fast/shear.toml $(BIN)/gs-shear
+	@mkdir -p $(@D)
+	OMP_NUM_THREADS=1 $(BIN)/gs-shear --config configs/paper-fast/shear.toml --threads 1 --resume-or-start \
+	  -i $< -o $@ --state-out runs/results/fast/final.h5 --progress-every 60
