@@ -1,0 +1,101 @@
+#!/usr/bin/env python3
+"""The time-step lever of issue 15: are the catalog's statistics converged in dt?
+
+The paper sets dt = 0.05/omega_n; which contact's omega_n it means is open. Ours (configs/
+paper, omega-basis = "stiffest") is the stiffest contact's; the median contact's is 1.6-1.75x
+longer, i.e. that much cheaper per simulated second. On the scaled scene of compare-lammps
+(N = 800 at the paper's bed depth, the lined-grooves slider, our stable recipe with the
+paper's table), for each seed the same relaxed bed is pulled slow at
+
+  dt x 0.5        (the reference: half our step)
+  dt x 1          (ours, the stiffest basis)
+  dt x omega_stiffest/omega_median   (the median basis)
+
+and the rows of compare-lammps (creep, forces, events, sizes) are tabulated mean +- sd over
+seeds, with the events' rate and median size. Converged means: every row of a basis within
+the seed-to-seed spread of the dt/2 reference.
+
+  dt_study.py --out build/dt-study/table [--seeds 1,2,3] [--slow 300] [--skip 30] [-j 2]
+Standard library only; needs bin/gs-*.
+"""
+import argparse
+import concurrent.futures as cf
+import json
+import os
+import statistics
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import compare_lammps as cl  # noqa: E402  (the scaled scene, its beds and observables)
+
+KIND = "lined-grooves"
+
+
+def omega_ratio(relaxed):
+    vals = {}
+    for line in cl.run([os.path.join(cl.BIN, "gs-info"), relaxed]).splitlines():
+        for key in ("omega_median", "omega_stiffest"):
+            if "/timescales @%s =" % key in line:
+                vals[key] = float(line.split("=")[1].split()[0])
+    return vals["omega_stiffest"] / vals["omega_median"]
+
+
+def one(work, seed, scale_name, dur, skip):
+    d, relaxed = cl.bed(work, seed, KIND, "1e4")
+    scale = omega_ratio(relaxed) if scale_name == "median" else float(scale_name)
+    out = os.path.join(d, "dt-%s-%gs.series.h5" % (scale_name, dur))
+    if not os.path.exists(out):
+        cl.run([os.path.join(cl.BIN, "gs-shear"), "-i", relaxed, "-o", out, "--state-out", out + ".state",
+                "--speed", "1e-4", "--duration", repr(dur), "--sample-every", "10", "--dt-scale", repr(scale),
+                "--checkpoint-every", "600", "--resume-or-start", "--threads", "1", "-q"],
+               log=os.path.join(d, "log.txt"))
+    o = cl.observables(out, 1e-4, 0.008752, False, skip)
+    o["dt_scale"] = scale
+    o["events_per_s"] = o["events_S_gt_Sc"] / (dur - skip)
+    return o
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", default=os.path.join(cl.ROOT, "build", "dt-study", "table"))
+    ap.add_argument("--work", default=os.path.join(cl.ROOT, "build", "dt-study"))
+    ap.add_argument("--seeds", default="1,2,3")
+    ap.add_argument("--scales", default="0.5,1,median")
+    ap.add_argument("--slow", type=float, default=300.0, help="pull duration [s]")
+    ap.add_argument("--skip", type=float, default=30.0, help="leave out the first seconds [s]")
+    ap.add_argument("-j", type=int, default=2)
+    a = ap.parse_args()
+    seeds = [int(s) for s in a.seeds.split(",")]
+    scales = a.scales.split(",")
+    for s in seeds:  # beds first: two jobs must not build the same bed
+        cl.bed(a.work, s, KIND, "1e4")
+    res = {}
+    with cf.ThreadPoolExecutor(max_workers=a.j) as ex:
+        futures = {ex.submit(one, a.work, s, m, a.slow, a.skip): (s, m) for s in seeds for m in scales}
+        for fu in cf.as_completed(futures):
+            s, m = futures[fu]
+            try:
+                res["%s/%d" % (m, s)] = fu.result()
+                print("dt-study: dt x %s, seed %d done" % (m, s), file=sys.stderr, flush=True)
+            except Exception as e:
+                res["%s/%d" % (m, s)] = {"error": str(e)}
+                print("dt-study: dt x %s, seed %d FAILED: %s" % (m, s, e), file=sys.stderr, flush=True)
+    rows = [("dt_scale", "dt / ours")] + [r for r in cl.ROWS if r[0] not in ("mean_F_N", "v_cv", "depth_m")] + \
+        [("events_per_s", "events with S > 1e-6 J per second")]
+    L = ["# dt convergence on the scaled scene (pipelines/compare/dt_study.py)", "",
+         "N = 800, %s slider, stable recipe (paper's table), 0.1 mm/s for %g s (first %g s left out), "
+         "seeds %s; mean ± sd over seeds." % (KIND, a.slow, a.skip, a.seeds), "",
+         "| | " + " | ".join("dt x " + m for m in scales) + " |", "|---|" + "---|" * len(scales)]
+    for key, name in rows:
+        L.append("| %s | %s |" % (name, " | ".join(cl.fmt([res.get("%s/%d" % (m, s), {}).get(key) for s in seeds])
+                                                    for m in scales)))
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
+    with open(a.out + ".md", "w") as f:
+        f.write("\n".join(L) + "\n")
+    with open(a.out + ".json", "w") as f:
+        json.dump({"args": vars(a), "runs": res}, f, indent=1)
+    print("\n".join(L))
+
+
+if __name__ == "__main__":
+    main()
