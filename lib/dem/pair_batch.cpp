@@ -179,12 +179,221 @@ void evaluate_pair_batch(const PairBatchInput& in, const PairMaterial& mat, cons
 
 }  // namespace gs::dem
 
+#elif defined(__AVX2__)
+// AVX2 (e.g. AMD Zen 3, no AVX-512): the block above, four lanes at a time. The batch is still
+// eight pairs (the queue and the pair loop do not change); each half is evaluated with the
+// AVX-512 block's operations in its order, so the bits are again the scalar law's
+// (tests/dem/pair_batch_test.cpp). AVX2 has no gathers worth using, no compress-stores and no
+// scatters, so lanes are loaded from the queue's indices and written back one by one.
+#include <immintrin.h>
+
+#include <cstddef>
+
+namespace gs::dem {
+
+namespace {
+
+// GCC vector-extension operators on __m256d are the lane-wise IEEE operations; comparisons
+// give lane masks (-1 / 0) that `m ? a : b` selects with.
+using V = __m256d;
+constexpr int kLanes = 4;
+
+inline V splat(double v) { return _mm256_set1_pd(v); }
+inline V vsqrt(V a) { return _mm256_sqrt_pd(a); }
+inline V vabs(V a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a); }  // fabs: sign bit cleared
+// std::min / detail::apply_cap semantics: a < b ? a : b.
+inline V vmin(V a, V b) { return a < b ? a : b; }
+// Lane l: base[idx[l]].
+template <class Index>
+inline V gather(const double* base, const Index* idx) {
+  return _mm256_setr_pd(base[idx[0]], base[idx[1]], base[idx[2]], base[idx[3]]);
+}
+// Lane l: field f of the per-pair constants of queued pair k[l].
+inline V gather(const PairConstants* c, const std::int64_t* k, double PairConstants::*f) {
+  return _mm256_setr_pd(c[k[0]].*f, c[k[1]].*f, c[k[2]].*f, c[k[3]].*f);
+}
+inline V gather(const ContactHistory* h, const std::int64_t* k, double ContactHistory::*f) {
+  return _mm256_setr_pd(h[k[0]].*f, h[k[1]].*f, h[k[2]].*f, h[k[3]].*f);
+}
+
+// As the AVX-512 block's spring(): detail::project_history + the integration + the spring
+// force and its Coulomb cap, lane-wise, same operations in the same order.
+inline void spring(V& hx, V& hy, V vx, V vy, double k, V eta, V crit, V nx, V ny,
+                   const ContactStep& s, V& fx, V& fy) {
+  if (s.update_history) {
+    const V hn = hx * nx + hy * ny;
+    const auto rotate = vabs(hn) * k > detail::kFrameEpsilon * crit;
+    const V mag2 = hx * hx + hy * hy;
+    const V px = hx - hn * nx;
+    const V py = hy - hn * ny;
+    const V prj2 = px * px + py * py;
+    const V scale = prj2 > splat(0.0) ? vsqrt(mag2 / prj2) : splat(0.0);
+    hx = rotate ? px * scale : hx;
+    hy = rotate ? py * scale : hy;
+    hx = hx + vx * s.dt;
+    hy = hy + vy * s.dt;
+  }
+  fx = -k * hx - eta * vx;
+  fy = -k * hy - eta * vy;
+  const V f2 = fx * fx + fy * fy;
+  const auto capped = f2 > crit * crit;
+  const auto has_history = hx * hx + hy * hy != splat(0.0);
+  const V scale = crit / vsqrt(f2);
+  const V fxs = fx * scale, fys = fy * scale;
+  const double inv_k = 1.0 / k;
+  const V hxc = -((fxs + eta * vx) * inv_k);
+  const V hyc = -((fys + eta * vy) * inv_k);
+  const auto reset = capped & has_history;
+  hx = reset ? hxc : hx;
+  hy = reset ? hyc : hy;
+  fx = capped ? (has_history ? fxs : splat(0.0)) : fx;
+  fy = capped ? (has_history ? fys : splat(0.0)) : fy;
+}
+
+// Queue lanes h .. h+3, of which the first `live` are real: results into out's lanes h .. h+3,
+// the live lanes' history written back; returns their largest delta / min(overlap R).
+double evaluate_half(const PairBatchInput& in, const PairMaterial& mat, const PairQueue& q,
+                     int h, int live, PairBatchResult& out) {
+  const ContactStep& cs = in.step;
+  const std::int64_t* vk = q.k + h;
+  const std::int64_t* vi = q.i + h;
+  const std::int64_t* vj = q.j + h;
+
+  // Geometry (System::compute_forces' pair branch).
+  const V delx = _mm256_load_pd(q.delx + h), dely = _mm256_load_pd(q.dely + h);
+  const V rsq = _mm256_load_pd(q.rsq + h), radsum = _mm256_load_pd(q.radsum + h);
+  const V r = vsqrt(rsq);
+  const V rinv = 1.0 / r;
+  const V nx = delx * rinv, ny = dely * rinv;
+  const V delta = radsum - r;
+  const V ri = gather(in.radius, vi), rj = gather(in.radius, vj);
+  const V r_eff = gather(in.constants, vk, &PairConstants::r_eff);
+  const V m_eff = gather(in.constants, vk, &PairConstants::m_eff);
+  // Kinematics.
+  const V vx = gather(in.vx, vi) - gather(in.vx, vj);
+  const V vy = gather(in.vy, vi) - gather(in.vy, vj);
+  const V wi = gather(in.omega, vi), wj = gather(in.omega, vj);
+  const V wsum = ri * wi + rj * wj;
+  const V wrel = wi - wj;
+  // Damping (contact_damping with the per-pair constants).
+  const V a = vsqrt(delta * r_eff);
+  const V eta_n_exact = mat.eta_n0 * (a * m_eff);
+  V eta_n = eta_n_exact, eta_t = mat.x_gammat * eta_n_exact;
+  if (cs.damping_mode == DampingMode::stable) {
+    const V inv_mass_n = gather(in.constants, vk, &PairConstants::inv_mass_n);
+    const V cap_n = gather(in.constants, vk, &PairConstants::cap_n);
+    eta_n = vmin(eta_n_exact, cap_n);
+    const V inv_mass_t = inv_mass_n + (ri - 0.5 * delta) * gather(in.radius_over_inertia, vi) +
+                         (rj - 0.5 * delta) * gather(in.radius_over_inertia, vj);
+    const V cap_t = 1.0 / (cs.stable_safety * cs.dt * inv_mass_t);
+    eta_t = inv_mass_t <= splat(0.0) ? eta_t : vmin(eta_t, cap_t);
+  }
+  const V gamma_r = gather(in.constants, vk, &PairConstants::gamma_r);
+
+  // The law (evaluate_contact).
+  V xt = gather(in.history, vk, &ContactHistory::xt), yt = gather(in.history, vk, &ContactHistory::yt);
+  V xr = gather(in.history, vk, &ContactHistory::xr), yr = gather(in.history, vk, &ContactHistory::yr);
+  const V vnn = vx * nx + vy * ny;
+  const V fne = mat.k_n * delta * a;
+  const V fntot = fne + (-eta_n * vnn);
+  const V fncrit = vabs(fntot);
+  const V vtx = vx - nx * vnn;
+  const V vty = vy - ny * vnn;
+  const V vtrx = vtx + ny * wsum;
+  const V vtry = vty - nx * wsum;
+  V fsx, fsy;
+  spring(xt, yt, vtrx, vtry, mat.k_t, eta_t, mat.mu_t * fncrit, nx, ny, cs, fsx, fsy);
+  V frx = splat(0.0), fry = splat(0.0);
+  if (mat.has_rolling()) {
+    const V vrlx = -r_eff * (wrel * ny);
+    const V vrly = r_eff * (wrel * nx);
+    spring(xr, yr, vrlx, vrly, mat.k_r, gamma_r, mat.mu_r * fncrit, nx, ny, cs, frx, fry);
+  }
+  const V fx = nx * fntot + fsx;
+  const V fy = ny * fntot + fsy;
+  const V nxft = nx * fsy - ny * fsx;
+  const V tsi = -((ri - 0.5 * delta) * nxft);
+  const V tsj = -((rj - 0.5 * delta) * nxft);
+  const V troll = r_eff * (nx * fry - ny * frx);
+
+  _mm256_store_pd(out.fx + h, fx);
+  _mm256_store_pd(out.fy + h, fy);
+  _mm256_store_pd(out.ti + h, tsi + troll);
+  _mm256_store_pd(out.tj + h, tsj - troll);
+  const V ori = gather(in.overlap_radius, vi), orj = gather(in.overlap_radius, vj);
+  alignas(32) double hist[4][kLanes], ratio[kLanes];
+  _mm256_store_pd(hist[0], xt);
+  _mm256_store_pd(hist[1], yt);
+  _mm256_store_pd(hist[2], xr);
+  _mm256_store_pd(hist[3], yr);
+  _mm256_store_pd(ratio, delta / vmin(orj, ori));  // std::min(a, b) = b < a ? b : a
+  double max_ratio = 0;
+  for (int l = 0; l < live; ++l) {
+    in.history[vk[l]] = ContactHistory{hist[0][l], hist[1][l], hist[2][l], hist[3][l]};
+    if (ratio[l] > max_ratio) max_ratio = ratio[l];
+  }
+  return max_ratio;
+}
+
+}  // namespace
+
+unsigned contact_test_batch(const ContactTestInput& in, std::size_t k0, PairQueue& q) {
+  const std::int32_t* pi = in.pi + k0;
+  const std::int32_t* pj = in.pj + k0;
+  alignas(32) double dx[kPairBatch], dy[kPairBatch], rs[kPairBatch], sum[kPairBatch];
+  unsigned touching = 0;
+  const double half = 0.5 * in.box_length;  // NeighborList::dx, as selects
+  for (int h = 0; h < kPairBatch; h += kLanes) {
+    const V d = gather(in.x, pi + h) - gather(in.x, pj + h);
+    const V wrapped = d < splat(-half) ? d + in.box_length : (d > splat(half) ? d - in.box_length : d);
+    const V delx = in.periodic ? wrapped : d;
+    const V dely = gather(in.y, pi + h) - gather(in.y, pj + h);
+    const V rsq = delx * delx + dely * dely;
+    const V radsum = gather(in.radius, pi + h) + gather(in.radius, pj + h);
+    touching |= static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(rsq, radsum * radsum, _CMP_LT_OQ))) << h;
+    _mm256_store_pd(dx + h, delx);
+    _mm256_store_pd(dy + h, dely);
+    _mm256_store_pd(rs + h, rsq);
+    _mm256_store_pd(sum + h, radsum);
+  }
+  int c = q.count;
+  for (unsigned t = touching; t != 0; t &= t - 1) {  // in pair order
+    const int l = __builtin_ctz(t);
+    q.k[c] = static_cast<std::int64_t>(k0) + l;
+    q.i[c] = pi[l];
+    q.j[c] = pj[l];
+    q.delx[c] = dx[l];
+    q.dely[c] = dy[l];
+    q.rsq[c] = rs[l];
+    q.radsum[c] = sum[l];
+    ++c;
+  }
+  q.count = c;
+  unsigned was = 0;
+  for (int l = 0; l < kPairBatch; ++l) was |= (in.touch[k0 + static_cast<std::size_t>(l)] != 0 ? 1u : 0u) << l;
+  for (int l = 0; l < kPairBatch; ++l)
+    in.touch[k0 + static_cast<std::size_t>(l)] = static_cast<std::uint8_t>((touching >> l) & 1u);
+  return was & ~touching & 0xffu;
+}
+
+void evaluate_pair_batch(const PairBatchInput& in, const PairMaterial& mat, const PairQueue& q,
+                         PairBatchResult& out) {
+  const int lanes = q.count < kPairBatch ? q.count : kPairBatch;
+  out.max_ratio = evaluate_half(in, mat, q, 0, lanes < kLanes ? lanes : kLanes, out);
+  if (lanes > kLanes) {  // a short batch skips the idle half (its results are never read)
+    const double m = evaluate_half(in, mat, q, kLanes, lanes - kLanes, out);
+    if (m > out.max_ratio) out.max_ratio = m;
+  }
+}
+
+}  // namespace gs::dem
+
 #else
 
 #include <cstdlib>
 
 namespace gs::dem {
-// Builds without AVX-512 (ARCH=x86-64-v2, make asan): the System never calls these
+// Builds without AVX-512 or AVX2 (ARCH=x86-64-v2, make asan): the System never calls these
 // (kPairBatchAvailable is false); defined so that the call sites link.
 unsigned contact_test_batch(const ContactTestInput&, std::size_t, PairQueue&) { std::abort(); }
 void evaluate_pair_batch(const PairBatchInput&, const PairMaterial&, const PairQueue&,

@@ -1,4 +1,5 @@
-// Eight disk pairs of the contact law at once (AVX-512), bit-identical to the scalar law.
+// Eight disk pairs of the contact law at once (AVX-512, or AVX2 in two halves of four),
+// bit-identical to the scalar law.
 //
 // The System's pair loop tests contact pair by pair and queues the pairs in touch; every eight
 // (or at the end, or before a pair that must be summed in between) it evaluates the queue
@@ -9,8 +10,9 @@
 // of the values the branchy code would have computed, so a pair gets the same bits on either
 // path (tests/dem/pair_batch_test.cpp runs both).
 //
-// Compiled where the compiler targets AVX-512 F+DQ (`make ARCH=native` on such a CPU, the
-// default); elsewhere kPairBatchAvailable is false and the System uses the scalar loop.
+// Compiled where the compiler targets AVX-512 F+DQ or else AVX2 (`make ARCH=native` on such
+// a CPU, the default); elsewhere kPairBatchAvailable is false and the System uses the scalar
+// loop.
 #pragma once
 
 #include <cstddef>
@@ -21,7 +23,7 @@
 
 namespace gs::dem {
 
-#if defined(__AVX512F__) && defined(__AVX512DQ__)
+#if (defined(__AVX512F__) && defined(__AVX512DQ__)) || defined(__AVX2__)
 inline constexpr bool kPairBatchAvailable = true;
 #else
 inline constexpr bool kPairBatchAvailable = false;

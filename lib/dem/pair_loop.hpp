@@ -9,8 +9,8 @@
 // (evaluate_cross_pairs), and after a barrier j's owner starts j's sum with them (their
 // partners i < pa are j's smallest).
 //
-// Pairs in touch are queued and evaluated eight at a time where the build targets AVX-512
-// (pair_batch.hpp; same bits), the queue summed in order before anything after it.
+// Pairs in touch are queued and evaluated eight at a time where the build targets AVX-512 or
+// AVX2 (pair_batch.hpp; same bits), the queue summed in order before anything after it.
 #pragma once
 
 #include <cstddef>

@@ -67,8 +67,8 @@ struct SystemConfig {
   ContactLawOptions law;            // damping_mode exact | stable
   double max_overlap_fraction = 0.5;  // error if delta > this · min(R_i, R_j) (walls and body members: R_i of the disk)
   int threads = 0;                  // OpenMP threads for the force loop; 0 = OpenMP default
-  // Evaluate pairs eight at a time where the build targets AVX-512 (pair_batch.hpp). Same
-  // bits either way; false only to compare the two paths.
+  // Evaluate pairs eight at a time where the build targets AVX-512 or AVX2 (pair_batch.hpp).
+  // Same bits either way; false only to compare the two paths.
   bool batched_pairs = true;
 };
 

@@ -85,7 +85,7 @@ void expect_same_bits(const System& s, const System& v) {
 }
 
 TEST(PairBatch, SameBitsAsTheScalarLaw) {
-  if (!kPairBatchAvailable) GTEST_SKIP() << "this build does not target AVX-512 (ARCH)";
+  if (!kPairBatchAvailable) GTEST_SKIP() << "this build targets neither AVX-512 nor AVX2 (ARCH)";
   for (DampingMode mode : {DampingMode::stable, DampingMode::exact}) {
     System scalar = shaken_bed(mode, false, 1);
     scalar.setup();
