@@ -356,9 +356,11 @@ unsigned contact_test_batch(const ContactTestInput& in, std::size_t k0, PairQueu
     _mm256_store_pd(rs + h, rsq);
     _mm256_store_pd(sum + h, radsum);
   }
+  // Compress in pair order without a branch per lane: every lane is written at the next free
+  // slot, which only a touching lane advances (count <= 8 on entry, so slot 15 is the last
+  // one written).
   int c = q.count;
-  for (unsigned t = touching; t != 0; t &= t - 1) {  // in pair order
-    const int l = __builtin_ctz(t);
+  for (int l = 0; l < kPairBatch; ++l) {
     q.k[c] = static_cast<std::int64_t>(k0) + l;
     q.i[c] = pi[l];
     q.j[c] = pj[l];
@@ -366,7 +368,7 @@ unsigned contact_test_batch(const ContactTestInput& in, std::size_t k0, PairQueu
     q.dely[c] = dy[l];
     q.rsq[c] = rs[l];
     q.radsum[c] = sum[l];
-    ++c;
+    c += static_cast<int>((touching >> l) & 1u);
   }
   q.count = c;
   unsigned was = 0;

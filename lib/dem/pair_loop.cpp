@@ -104,6 +104,7 @@ inline PairForce PairLoop::evaluate(std::size_t k, std::size_t i, std::size_t j,
 }
 
 void PairLoop::evaluate_cross_pairs() {
+  if (pb_ >= d_.particles) return;  // the last (or only) share: no later thread
   PairList& P = *d_.pairs;
   for (std::size_t k = ka_; k < kb_; ++k) {
     const std::size_t i = static_cast<std::size_t>(P.i[k]);
