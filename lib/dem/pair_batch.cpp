@@ -410,7 +410,9 @@ namespace gs::dem {
 
 void PairQueue::pop_batch() {
   const int rest = count > kPairBatch ? count - kPairBatch : 0;
-  for (int l = 0; l < rest; ++l) {
+  // All eight lanes of the second batch, whatever rest is: a fixed-size copy is a few vector
+  // moves, where a copy of `rest` lanes became seven memmove calls per batch (3 % of a step).
+  for (int l = 0; l < kPairBatch; ++l) {
     k[l] = k[l + kPairBatch];
     i[l] = i[l + kPairBatch];
     j[l] = j[l + kPairBatch];

@@ -55,9 +55,10 @@ struct PairBatchInput {
 // Room for two batches: the eight-wide contact test may append up to eight at once.
 inline constexpr int kQueueCapacity = 2 * kPairBatch;
 struct PairQueue {
-  alignas(64) std::int64_t k[kQueueCapacity], i[kQueueCapacity], j[kQueueCapacity];
-  alignas(64) double delx[kQueueCapacity], dely[kQueueCapacity], rsq[kQueueCapacity],
-      radsum[kQueueCapacity];
+  // Zeroed once, so that pop_batch may copy whole batches, lanes past count included.
+  alignas(64) std::int64_t k[kQueueCapacity] = {}, i[kQueueCapacity] = {}, j[kQueueCapacity] = {};
+  alignas(64) double delx[kQueueCapacity] = {}, dely[kQueueCapacity] = {},
+                     rsq[kQueueCapacity] = {}, radsum[kQueueCapacity] = {};
   int count = 0;
   // Drops the first kPairBatch lanes (after they were evaluated), keeping the rest in order.
   void pop_batch();
