@@ -237,6 +237,9 @@ inline void spring(V& hx, V& hy, V vx, V vy, double k, V eta, V crit, V nx, V ny
   fy = -k * hy - eta * vy;
   const V f2 = fx * fx + fy * fy;
   const auto capped = f2 > crit * crit;
+  // No lane at its cap (most batches in a resting bed): F and xi stand, and the rescale's
+  // square root and division, which every lane would compute only to discard, are skipped.
+  if (_mm256_testz_si256(reinterpret_cast<__m256i>(capped), reinterpret_cast<__m256i>(capped))) return;
   const auto has_history = hx * hx + hy * hy != splat(0.0);
   const V scale = crit / vsqrt(f2);
   const V fxs = fx * scale, fys = fy * scale;
