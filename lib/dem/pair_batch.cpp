@@ -212,8 +212,21 @@ inline V gather(const double* base, const Index* idx) {
 inline V gather(const PairConstants* c, const std::int64_t* k, double PairConstants::*f) {
   return _mm256_setr_pd(c[k[0]].*f, c[k[1]].*f, c[k[2]].*f, c[k[3]].*f);
 }
-inline V gather(const ContactHistory* h, const std::int64_t* k, double ContactHistory::*f) {
-  return _mm256_setr_pd(h[k[0]].*f, h[k[1]].*f, h[k[2]].*f, h[k[3]].*f);
+// Rows r0..r3 of four doubles <-> columns c0..c3 (c_m lane l = r_l[m]); its own inverse.
+inline void transpose(V r0, V r1, V r2, V r3, V& c0, V& c1, V& c2, V& c3) {
+  const V t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);
+  const V t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+  c0 = _mm256_permute2f128_pd(t0, t2, 0x20);
+  c1 = _mm256_permute2f128_pd(t1, t3, 0x20);
+  c2 = _mm256_permute2f128_pd(t0, t2, 0x31);
+  c3 = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+// A ContactHistory is four doubles, one vector: four loads and a transpose instead of sixteen
+// scalar loads.
+static_assert(sizeof(ContactHistory) == 4 * sizeof(double), "ContactHistory is {xt, yt, xr, yr}");
+inline void load_history(const ContactHistory* h, const std::int64_t* k, V& xt, V& yt, V& xr, V& yr) {
+  auto row = [&](int l) { return _mm256_loadu_pd(&h[k[l]].xt); };
+  transpose(row(0), row(1), row(2), row(3), xt, yt, xr, yr);
 }
 
 // As the AVX-512 block's spring(): detail::project_history + the integration + the spring
@@ -294,8 +307,8 @@ double evaluate_half(const PairBatchInput& in, const PairMaterial& mat, const Pa
   const V gamma_r = gather(in.constants, vk, &PairConstants::gamma_r);
 
   // The law (evaluate_contact).
-  V xt = gather(in.history, vk, &ContactHistory::xt), yt = gather(in.history, vk, &ContactHistory::yt);
-  V xr = gather(in.history, vk, &ContactHistory::xr), yr = gather(in.history, vk, &ContactHistory::yr);
+  V xt, yt, xr, yr;
+  load_history(in.history, vk, xt, yt, xr, yr);
   const V vnn = vx * nx + vy * ny;
   const V fne = mat.k_n * delta * a;
   const V fntot = fne + (-eta_n * vnn);
@@ -323,18 +336,15 @@ double evaluate_half(const PairBatchInput& in, const PairMaterial& mat, const Pa
   _mm256_store_pd(out.fy + h, fy);
   _mm256_store_pd(out.ti + h, tsi + troll);
   _mm256_store_pd(out.tj + h, tsj - troll);
+  V row[kLanes];
+  transpose(xt, yt, xr, yr, row[0], row[1], row[2], row[3]);
+  for (int l = 0; l < live; ++l) _mm256_storeu_pd(&in.history[vk[l]].xt, row[l]);
   const V ori = gather(in.overlap_radius, vi), orj = gather(in.overlap_radius, vj);
-  alignas(32) double hist[4][kLanes], ratio[kLanes];
-  _mm256_store_pd(hist[0], xt);
-  _mm256_store_pd(hist[1], yt);
-  _mm256_store_pd(hist[2], xr);
-  _mm256_store_pd(hist[3], yr);
+  alignas(32) double ratio[kLanes];
   _mm256_store_pd(ratio, delta / vmin(orj, ori));  // std::min(a, b) = b < a ? b : a
   double max_ratio = 0;
-  for (int l = 0; l < live; ++l) {
-    in.history[vk[l]] = ContactHistory{hist[0][l], hist[1][l], hist[2][l], hist[3][l]};
+  for (int l = 0; l < live; ++l)
     if (ratio[l] > max_ratio) max_ratio = ratio[l];
-  }
   return max_ratio;
 }
 
