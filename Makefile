@@ -37,10 +37,11 @@ CPPFLAGS := -Ilib -isystem /usr/include/eigen3 -isystem /usr/include/hdf5/serial
 CXXSTD := -std=c++17
 OPENMP := -fopenmp
 
-# The CPU the release build targets. native: this machine's full ISA (AVX-512 here, about
-# 9 % faster on the paper bed); the results are the same bits on any ISA (no FMA contraction,
-# see FPFLAGS), so only portability differs: build with ARCH=x86-64-v2 for binaries that must
-# run on other (older) x86 CPUs, e.g. a cluster's compute nodes when building on a login node.
+# The CPU the release build targets. native: this machine's full ISA (AVX-512 on the Intel
+# Xeon, about 9 % faster on the paper bed; AVX2 on the AMD EPYC); the results are the same
+# bits on any ISA (no FMA contraction, see FPFLAGS), so only portability differs: build with
+# ARCH=x86-64-v2 for binaries that must run on other (older) x86 CPUs, e.g. a cluster's
+# compute nodes when building on a login node.
 ARCH ?= native
 ifeq ($(MODE),release)
 OPT := -O3 -march=$(ARCH) -fno-math-errno -DNDEBUG
