@@ -122,10 +122,16 @@ def parting_time(a, b, rel=1e-6):
     return float("inf")
 
 
+def series_path(d, mode, pull, dur):
+    """A run is cached under its duration too, so that a longer pull is never answered by a
+    shorter one made before."""
+    return os.path.join(d, "%s-%s-%gs.series.h5" % (mode, pull, dur))
+
+
 def one(work, seed, kind, mode, pull, dur, skip_s, report_only=False):
     speed = 1e-4 if pull == "slow" else 1.0
     d = os.path.join(work, "%s-seed%d-gr%s" % (kind, seed, "1e4" if mode == "stable" else "1"))
-    out = os.path.join(d, "%s-%s.series.h5" % (mode, pull))
+    out = series_path(d, mode, pull, dur)
     log = os.path.join(d, "log.txt")
     if report_only and not os.path.exists(out):
         raise RuntimeError("not run (--report-only)")
@@ -232,10 +238,10 @@ def main():
             for p in pulls:
                 for s_ in seeds:
                     d = os.path.join(a.work, "%s-seed%d-gr1" % (k, s_))
-                    ex = os.path.join(d, "exact-%s.series.h5" % p)
+                    ex = series_path(d, "exact", p, a.slow if p == "slow" else a.fast)
                     cells = []
                     for m in others:
-                        o = os.path.join(d, "%s-%s.series.h5" % (m, p))
+                        o = series_path(d, m, p, a.slow if p == "slow" else a.fast)
                         cells.append("%.4g" % parting_time(ex, o) if os.path.exists(ex) and os.path.exists(o) else "-")
                     L.append("| %s, %s, %d | %s |" % (k, p, s_, " | ".join(cells)))
         L.append("")
