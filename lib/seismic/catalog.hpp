@@ -74,18 +74,20 @@ struct Catalog {
     if (duration.size() != n || size.size() != n || peak.size() != n || replica.size() != n)
       throw InputError("catalog: columns have different lengths");
     std::vector<std::int32_t> seen;
+    // The row's text is made only for a message (once per row it cost more than the checks:
+    // gs-stats validates every member several times).
+    auto row_text = [](std::size_t i) { return " at event " + std::to_string(i); };
     for (std::size_t i = 0; i < n; ++i) {
-      const std::string row = " at event " + std::to_string(i);
       if (!std::isfinite(onset[i]) || !std::isfinite(duration[i]) || !std::isfinite(size[i]) ||
           !std::isfinite(peak[i]))
-        throw InputError("catalog: non-finite value" + row);
-      if (duration[i] < 0 || size[i] < 0) throw InputError("catalog: negative duration or size" + row);
+        throw InputError("catalog: non-finite value" + row_text(i));
+      if (duration[i] < 0 || size[i] < 0) throw InputError("catalog: negative duration or size" + row_text(i));
       if (i > 0 && replica[i] == replica[i - 1] && onset[i] < onset[i - 1])
-        throw InputError("catalog: onsets decrease" + row);
+        throw InputError("catalog: onsets decrease" + row_text(i));
       if (i == 0 || replica[i] != replica[i - 1]) {
         for (std::int32_t r : seen)
           if (r == replica[i])
-            throw InputError("catalog: replica " + std::to_string(r) + " is not contiguous" + row);
+            throw InputError("catalog: replica " + std::to_string(r) + " is not contiguous" + row_text(i));
         seen.push_back(replica[i]);
       }
     }

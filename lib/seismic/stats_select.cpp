@@ -1,6 +1,7 @@
 // Event selection by size threshold; definitions in stats_select.hpp.
 #include "seismic/stats_select.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -15,6 +16,12 @@ Selection select_events(const Catalog& c, double s_c) {
   if (std::isnan(s_c)) throw InputError("select_events: the size threshold S_c is NaN");
   Selection s;
   s.s_c = s_c;
+  // Sized once (gs-stats selects every member at every threshold in every pass).
+  const auto n_sel = static_cast<std::size_t>(
+      std::count_if(c.size.begin(), c.size.end(), [s_c](double v) { return v > s_c; }));
+  for (auto* v : {&s.onset, &s.duration, &s.size, &s.tau, &s.tau_w}) v->reserve(n_sel);
+  s.row.reserve(n_sel);
+  s.replica.reserve(n_sel);
   for (std::size_t i = 0; i < c.count(); ++i) {
     if (!(c.size[i] > s_c)) continue;
     if (!(c.size[i] > 0))
