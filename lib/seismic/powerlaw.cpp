@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "seismic/random.hpp"
+#include "seismic/sorted_search.hpp"
 #include "seismic/stats_select.hpp"
 
 namespace gs::seismic {
@@ -160,7 +161,7 @@ PowerLawFit fit_power_law_mle(const std::vector<double>& sizes, const PowerLawOp
     throw InputError("fit_power_law_mle: " + std::to_string(sizes.size()) +
                      " sizes, need at least min_tail = " + std::to_string(o.min_tail));
   std::vector<double> sorted = sizes;
-  std::sort(sorted.begin(), sorted.end());
+  sort_ascending(sorted);
   const Distinct u = make_distinct(sorted);
 
   std::vector<Candidate> candidates;

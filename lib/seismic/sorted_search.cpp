@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 namespace gs::seismic {
@@ -13,7 +14,39 @@ std::uint64_t bits_of(double v) {
   return b;
 }
 constexpr std::size_t kMaxBuckets = std::size_t{1} << 18;
+constexpr unsigned kRadixBits = 11;  // 6 passes cover 64 bits; 2^11 counters stay in L1
+constexpr std::size_t kRadix = std::size_t{1} << kRadixBits;
+constexpr std::size_t kRadixPasses = (64 + kRadixBits - 1) / kRadixBits;
+constexpr std::size_t kRadixMin = 4096;  // below this std::sort is as fast
 }  // namespace
+
+void sort_ascending(std::vector<double>& v) {
+  const std::size_t n = v.size();
+  const bool plain = std::all_of(v.begin(), v.end(), [](double x) { return !std::signbit(x) && !std::isnan(x); });
+  if (n < kRadixMin || !plain) {
+    std::sort(v.begin(), v.end());
+    return;
+  }
+  std::vector<std::uint64_t> a(n), b(n);
+  std::memcpy(a.data(), v.data(), n * sizeof(double));
+  std::vector<std::size_t> count(kRadixPasses * kRadix, 0);
+  for (const std::uint64_t u : a)
+    for (std::size_t p = 0; p < kRadixPasses; ++p) ++count[p * kRadix + ((u >> (p * kRadixBits)) & (kRadix - 1))];
+  for (std::size_t p = 0; p < kRadixPasses; ++p) {
+    std::size_t* c = count.data() + p * kRadix;
+    if (std::any_of(c, c + kRadix, [n](std::size_t x) { return x == n; })) continue;  // one digit: order kept
+    std::size_t sum = 0;
+    for (std::size_t d = 0; d < kRadix; ++d) {
+      const std::size_t here = c[d];
+      c[d] = sum;
+      sum += here;
+    }
+    const unsigned shift = static_cast<unsigned>(p * kRadixBits);
+    for (const std::uint64_t u : a) b[c[(u >> shift) & (kRadix - 1)]++] = u;
+    a.swap(b);
+  }
+  std::memcpy(v.data(), a.data(), n * sizeof(double));
+}
 
 SortedSearch::SortedSearch(const std::vector<double>& sorted) {
   if (sorted.size() < 16 || std::signbit(sorted.front()) || !(sorted.back() > sorted.front())) return;
@@ -32,6 +65,51 @@ SortedSearch::SortedSearch(const std::vector<double>& sorted) {
 }
 
 std::size_t SortedSearch::key(double v) const { return static_cast<std::size_t>((bits_of(v) - base_) >> shift_); }
+
+std::vector<std::size_t> SortedSearch::lower_bounds(const std::vector<double>& a, const std::vector<double>& v) const {
+  const std::size_t n = v.size();
+  std::vector<std::size_t> out(n);
+  const bool plain = std::all_of(v.begin(), v.end(), [](double x) { return !std::signbit(x) && !std::isnan(x); });
+  if (n < kRadixMin || n > UINT32_MAX || !plain) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = lower_bound(a, v[i]);
+    return out;
+  }
+  // LSD radix sort of (bit pattern, index) pairs, as sort_ascending.
+  std::vector<std::uint64_t> key(n), key2(n);
+  std::vector<std::uint32_t> idx(n), idx2(n);
+  std::memcpy(key.data(), v.data(), n * sizeof(double));
+  for (std::size_t i = 0; i < n; ++i) idx[i] = static_cast<std::uint32_t>(i);
+  std::vector<std::size_t> count(kRadixPasses * kRadix, 0);
+  for (const std::uint64_t u : key)
+    for (std::size_t p = 0; p < kRadixPasses; ++p) ++count[p * kRadix + ((u >> (p * kRadixBits)) & (kRadix - 1))];
+  for (std::size_t p = 0; p < kRadixPasses; ++p) {
+    std::size_t* c = count.data() + p * kRadix;
+    if (std::any_of(c, c + kRadix, [n](std::size_t x) { return x == n; })) continue;
+    std::size_t sum = 0;
+    for (std::size_t d = 0; d < kRadix; ++d) {
+      const std::size_t here = c[d];
+      c[d] = sum;
+      sum += here;
+    }
+    const unsigned shift = static_cast<unsigned>(p * kRadixBits);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t at = c[(key[i] >> shift) & (kRadix - 1)]++;
+      key2[at] = key[i];
+      idx2[at] = idx[i];
+    }
+    key.swap(key2);
+    idx.swap(idx2);
+  }
+  // Ascending values: std::lower_bound's position only moves up.
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double x;
+    std::memcpy(&x, &key[i], sizeof x);
+    while (j < a.size() && a[j] < x) ++j;
+    out[idx[i]] = j;
+  }
+  return out;
+}
 
 std::size_t SortedSearch::lower_bound(const std::vector<double>& a, double v) const {
   if (start_.empty()) return static_cast<std::size_t>(std::lower_bound(a.begin(), a.end(), v) - a.begin());

@@ -138,7 +138,7 @@ Chi2Test chi2_two_sample(const std::vector<std::size_t>& a, const std::vector<st
 }
 
 KsTwoSampleAccumulator::KsTwoSampleAccumulator(std::vector<double> a) : na_(a.size()) {
-  std::sort(a.begin(), a.end());
+  sort_ascending(a);
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a_.empty() || a_.back() != a[i]) {
       a_.push_back(a[i]);
@@ -152,14 +152,26 @@ KsTwoSampleAccumulator::KsTwoSampleAccumulator(std::vector<double> a) : na_(a.si
 }
 
 void KsTwoSampleAccumulator::add(const std::vector<double>& b) {
-  for (double v : b) {
-    const std::size_t j = search_.lower_bound(a_, v);
+  nb_ += b.size();
+  auto count = [this](double v, std::size_t j) {
     if (j < a_.size() && a_[j] == v)
       ++equal_[j];
     else
       ++below_[j];
+  };
+  if (std::any_of(b.begin(), b.end(), [](double v) { return std::isnan(v); })) {
+    for (double v : b) count(v, search_.lower_bound(a_, v));
+    return;
   }
-  nb_ += b.size();
+  // Only counts are kept, so b may be visited in ascending order: then lower_bound in a_ only
+  // moves up, a merge instead of a search per value (a cache miss or two each at 10^6).
+  std::vector<double> s = b;
+  sort_ascending(s);
+  std::size_t j = 0;
+  for (double v : s) {
+    while (j < a_.size() && a_[j] < v) ++j;
+    count(v, j);
+  }
 }
 
 KsTest KsTwoSampleAccumulator::finish() const {

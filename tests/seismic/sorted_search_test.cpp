@@ -19,6 +19,15 @@ void expect_same(const std::vector<double>& a, const std::vector<double>& querie
   for (double v : queries)
     EXPECT_EQ(s.lower_bound(a, v), static_cast<std::size_t>(std::lower_bound(a.begin(), a.end(), v) - a.begin()))
         << "v = " << v << " among " << a.size();
+  // In bulk, with and without the non-plain queries (NaN, -1, -0.0 force the one-by-one path).
+  for (std::size_t from : {std::size_t{0}, std::min<std::size_t>(4, queries.size())}) {
+    const std::vector<double> q(queries.begin() + static_cast<long>(from), queries.end());
+    const std::vector<std::size_t> got = s.lower_bounds(a, q);
+    ASSERT_EQ(got.size(), q.size());
+    for (std::size_t i = 0; i < q.size(); ++i)
+      ASSERT_EQ(got[i], static_cast<std::size_t>(std::lower_bound(a.begin(), a.end(), q[i]) - a.begin()))
+          << "bulk, v = " << q[i] << " among " << a.size();
+  }
 }
 
 TEST(SortedSearch, EqualsLowerBound) {
@@ -41,6 +50,40 @@ TEST(SortedSearch, EqualsLowerBound) {
   expect_same({}, {1.0});
   expect_same({-2.0, -1.0, 0.5, 1.0, 1.0, 3.0, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15}, {-3, -1, 0, 1, 2, 16});
   expect_same(std::vector<double>(100, 2.0), {1.0, 2.0, 3.0});
+}
+
+// sort_ascending is std::sort, bit for bit: the radix path (values >= +0: ties, zeros,
+// denormals, infinity, several decades) and the fallback (negative values, -0.0, NaN).
+TEST(SortAscending, EqualsStdSort) {
+  Rng rng(6);
+  auto expect_sorted_like_std = [](std::vector<double> v) {
+    std::vector<double> want = v;
+    std::sort(want.begin(), want.end());
+    sort_ascending(v);
+    ASSERT_EQ(v.size(), want.size());
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!(std::isnan(v[i]) && std::isnan(want[i]))) {
+        ASSERT_EQ(std::signbit(v[i]), std::signbit(want[i])) << i;
+      }
+    }
+    EXPECT_TRUE(std::equal(v.begin(), v.end(), want.begin(), [](double a, double b) {
+      return a == b || (std::isnan(a) && std::isnan(b));
+    }));
+  };
+  std::vector<double> v;
+  for (int i = 0; i < 50000; ++i) v.push_back(std::floor(1e3 * std::pow(rng.uniform_pos(), -2.0)) * 1e-9);
+  v.insert(v.end(), {0.0, 0.0, 5e-324, std::numeric_limits<double>::infinity(), 1e300});
+  expect_sorted_like_std(v);
+  std::vector<double> u(20000);
+  for (auto& x : u) x = rng.uniform();
+  expect_sorted_like_std(u);
+  expect_sorted_like_std(std::vector<double>(10000, 2.5));  // one value: every pass skipped
+  v.push_back(-1.0);
+  expect_sorted_like_std(v);
+  v.back() = -0.0;
+  expect_sorted_like_std(v);
+  expect_sorted_like_std({3.0, 1.0, 2.0});
+  expect_sorted_like_std({});
 }
 
 }  // namespace
