@@ -65,7 +65,7 @@ std::vector<double> aftershock_delays(const AftershockSequences& seq, std::size_
 
 std::vector<double> empirical_cdf_below(const std::vector<double>& sizes) {
   std::vector<double> sorted = sizes;
-  std::sort(sorted.begin(), sorted.end());
+  sort_ascending(sorted);
   std::vector<double> f(sizes.size());
   const double n = static_cast<double>(sizes.size());
   for (std::size_t i = 0; i < sizes.size(); ++i)
@@ -79,9 +79,15 @@ std::vector<double> empirical_cdf_below(const std::vector<double>& sizes) {
 
 ProductivityAccumulator::ProductivityAccumulator(const ProductivityOptions& o) : o_(o) {}
 
-void ProductivityAccumulator::add(const AftershockSequences& m) {
+std::vector<double> sorted_sizes(const AftershockSequences& m) {
   std::vector<double> v = m.events.size;
-  std::sort(v.begin(), v.end());
+  sort_ascending(v);
+  return v;
+}
+
+void ProductivityAccumulator::add(const AftershockSequences& m) { add(m, sorted_sizes(m)); }
+
+void ProductivityAccumulator::add(const AftershockSequences& m, const std::vector<double>& v) {
   // Merge the member's sorted sizes into the distinct sizes with their multiplicities.
   std::vector<double> sizes;
   std::vector<std::size_t> mult;
@@ -135,12 +141,15 @@ void ProductivityAccumulator::start() {
 void ProductivityAccumulator::add2(const AftershockSequences& m) {
   const std::vector<double>& size = m.events.size;
   const double n = static_cast<double>(n_);
+  const std::vector<std::size_t> at = search_.lower_bounds(sizes_, size);
   for (std::size_t k = 0; k < m.count(); ++k) {
     if (m.censored(k)) continue;
     // F = #{pooled sizes < S} / n, as empirical_cdf_below over the pooled sizes.
-    const double F = static_cast<double>(below_[search_.lower_bound(sizes_, size[k])]) / n;
-    y_->add(size[k], static_cast<double>(m.n_aftershocks[k]));
-    pred_->add(size[k], F / (1.0 - F));
+    const std::size_t b = bins_->index(size[k]);  // the same bins for both
+    if (b == LogBins::npos) continue;
+    const double F = static_cast<double>(below_[at[k]]) / n;
+    y_->add_in(b, size[k], static_cast<double>(m.n_aftershocks[k]));
+    pred_->add_in(b, size[k], F / (1.0 - F));
   }
 }
 
@@ -163,8 +172,13 @@ Productivity ProductivityAccumulator::finish() const {
 }
 
 Productivity productivity(const AftershockSequences& seq, const ProductivityOptions& o) {
+  return productivity(seq, sorted_sizes(seq), o);
+}
+
+Productivity productivity(const AftershockSequences& seq, const std::vector<double>& sorted,
+                          const ProductivityOptions& o) {
   ProductivityAccumulator acc(o);
-  acc.add(seq);
+  acc.add(seq, sorted);
   acc.start();
   acc.add2(seq);
   return acc.finish();
@@ -202,6 +216,9 @@ void OmoriAccumulator::add(const AftershockSequences& m) {
     s_lo_ = std::min(s_lo_, s);
     s_hi_ = std::max(s_hi_, s);
   }
+  // The delay range from the data is only needed when the options do not fix it (they do for
+  // every member of an actual-vs-shuffled comparison: one pass over all pairs saved).
+  if (o_.delay_lo > 0 || o_.delay_hi > 0) return;
   // Default classes cover every selected size (covering_bins of their range).
   const bool every = o_.class_edges.empty();
   for (std::size_t k = 0; k < m.count(); ++k) {
@@ -250,10 +267,12 @@ void OmoriAccumulator::add2(const AftershockSequences& m) {
     OmoriClass& cl = out_.classes[c];
     ++cl.mainshocks;
     cl.aftershocks += m.n_aftershocks[k];
+    // Onsets do not decrease within a replica, so neither do the delays t_j − t_k.
+    std::size_t cursor = 0;
     for (std::size_t j = k + 1; j < m.closer[k]; ++j) {
       const double d = t[j] - t[k];
       if (!(d > 0)) ++cl.zero_delays;
-      const std::size_t b = dbins_->index(d);
+      const std::size_t b = dbins_->index_upward(d, cursor);
       if (b != LogBins::npos) ++cl.count[b];
     }
   }

@@ -122,6 +122,11 @@ struct Productivity {
 };
 
 Productivity productivity(const AftershockSequences& seq, const ProductivityOptions& options = {});
+// The same with seq.events.size sorted ascending already (sorted_sizes(seq)): a caller that
+// needs them twice (gs-stats: a member's own curve and the pooled one) sorts once.
+Productivity productivity(const AftershockSequences& seq, const std::vector<double>& sorted,
+                          const ProductivityOptions& options = {});
+std::vector<double> sorted_sizes(const AftershockSequences& seq);
 
 // F(S) = #{selected events with size < S} / n, for each selected event.
 std::vector<double> empirical_cdf_below(const std::vector<double>& sizes);
@@ -193,6 +198,8 @@ class ProductivityAccumulator {
  public:
   explicit ProductivityAccumulator(const ProductivityOptions& options);
   void add(const AftershockSequences& member);   // pass 1: sizes (for F and the bins)
+  // The same with sorted = sorted_sizes(member).
+  void add(const AftershockSequences& member, const std::vector<double>& sorted);
   void start();                                  // throws as productivity() does
   void add2(const AftershockSequences& member);  // pass 2: the bin means
   Productivity finish() const;

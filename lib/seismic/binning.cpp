@@ -56,6 +56,15 @@ LogBins LogBins::per_decade(double lo, double hi, std::size_t per_decade) {
 
 double LogBins::center(std::size_t k) const { return std::sqrt(edges_[k] * edges_[k + 1]); }
 
+std::size_t LogBins::index_upward(double v, std::size_t& c) const {
+  if (!(v >= edges_.front()) || !(v <= edges_.back())) return npos;  // also NaN
+  const std::size_t n = size();
+  if (v == edges_.back()) return n - 1;
+  if (c > 0 && !(edges_[c - 1] <= v)) c = 0;
+  while (c <= n && edges_[c] <= v) ++c;
+  return c - 1;  // the last edge ≤ v (front ≤ v < back: 0 ≤ c − 1 < n)
+}
+
 std::size_t LogBins::index(double v) const {
   if (!(v >= edges_.front()) || !(v <= edges_.back())) return npos;  // also NaN
   const std::size_t n = size();
@@ -106,8 +115,9 @@ BinMeansAccumulator::BinMeansAccumulator(const LogBins& bins) : bins_(bins) {
   m2_.assign(n, 0.0);
 }
 
-void BinMeansAccumulator::add(double x, double y) {
-  const std::size_t k = bins_.index(x);
+void BinMeansAccumulator::add(double x, double y) { add_in(bins_.index(x), x, y); }
+
+void BinMeansAccumulator::add_in(std::size_t k, double x, double y) {
   if (k == LogBins::npos || !std::isfinite(y)) return;
   const double c = static_cast<double>(++b_.count[k]);
   b_.x_mean[k] += (x - b_.x_mean[k]) / c;

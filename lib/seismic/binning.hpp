@@ -42,6 +42,11 @@ class LogBins {
   double width(std::size_t k) const { return edges_[k + 1] - edges_[k]; }
   double center(std::size_t k) const;  // geometric mean of the edges
   std::size_t index(double v) const;   // bin of v, or npos
+  // index(v) for values met in non-decreasing order (the delays of one mainshock's
+  // aftershocks): `cursor` (0 before the first value) counts edges known to be ≤ v and only
+  // moves up, so a run costs O(values + bins) comparisons; a smaller value than the last
+  // starts again from 0. The same result as index(v) for any order.
+  std::size_t index_upward(double v, std::size_t& cursor) const;
 
  private:
   static constexpr std::uint64_t kBucketsPerBin = 8;
@@ -84,6 +89,9 @@ class BinMeansAccumulator {
  public:
   explicit BinMeansAccumulator(const LogBins& bins);
   void add(double x, double y);
+  // add(x, y) with k = the bins' index(x), found once by a caller with several accumulators
+  // on the same bins.
+  void add_in(std::size_t k, double x, double y);
   BinnedMeans finish() const;
 
  private:

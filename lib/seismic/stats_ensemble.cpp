@@ -231,6 +231,12 @@ void ProductivitySignificanceStream::add(const AftershockSequences& seq) {
 }
 
 ProductivityMemberCurve ProductivitySignificanceStream::curve(const AftershockSequences& seq) const {
+  if (seq.count() < 2) return curve(seq, {});
+  return curve(seq, sorted_sizes(seq));
+}
+
+ProductivityMemberCurve ProductivitySignificanceStream::curve(const AftershockSequences& seq,
+                                                              const std::vector<double>& sorted) const {
   ProductivityMemberCurve c;
   if (seq.count() < 2) {
     c.error = too_few_events(seq);
@@ -238,7 +244,7 @@ ProductivityMemberCurve ProductivitySignificanceStream::curve(const AftershockSe
   }
   try {
     try {
-      const Productivity p = productivity(seq, o_);
+      const Productivity p = productivity(seq, sorted, o_);
       c.y_mean = p.bins.y_mean;
       c.alpha = p.alpha.value;
       c.has_alpha = true;
@@ -246,7 +252,7 @@ ProductivityMemberCurve ProductivitySignificanceStream::curve(const AftershockSe
       ProductivityOptions no_fit = o_;
       no_fit.fit_lo = 0;
       no_fit.fit_hi = kInf;
-      c.y_mean = productivity(seq, no_fit).bins.y_mean;
+      c.y_mean = productivity(seq, sorted, no_fit).bins.y_mean;
     }
   } catch (const InputError& e) {
     c.error = e.what();

@@ -55,6 +55,16 @@ TEST(FitPowerLaw, RecoversExponentInRange) {
   EXPECT_EQ(f.n, 49u);
 }
 
+// index_upward walks non-decreasing values (and restarts on a smaller one) to index()'s bins.
+TEST(LogBins, IndexUpwardEqualsIndex) {
+  const gs::seismic::LogBins b = gs::seismic::LogBins::per_decade(1e-3, 1e2, 5);
+  std::vector<double> v = {0.0, 1e-4, 1e-3, 1e-3, 2e-3, b.upper(3), b.upper(3), 0.5, 1e2, b.lower(b.size() - 1), 1e2,
+                           1e3, 5.0, 5.0, 7.0, NAN, 8.0};
+  for (int i = 0; i < 2000; ++i) v.push_back(1e-3 * std::pow(10.0, 5.0 * i / 2000.0));
+  std::size_t cursor = 0;
+  for (double x : v) EXPECT_EQ(b.index_upward(x, cursor), b.index(x)) << x;
+}
+
 TEST(LogBins, EdgesAndIndex) {
   const LogBins b(1.0, 1000.0, 3);
   ASSERT_EQ(b.size(), 3u);
