@@ -170,4 +170,11 @@ void ShufflesFile::for_each(const Visitor& visit) const {
   }
 }
 
+void ShufflesFile::for_each_owned(const OwningVisitor& visit) const {
+  for (std::size_t k = 0; k < k_; ++k) {
+    tick("shuffled members", k, k_);
+    visit(k, member(k));
+  }
+}
+
 }  // namespace gs::seismic

@@ -46,6 +46,7 @@ class ShufflesFile : public Ensemble {
   std::size_t size() const override { return k_; }
   std::size_t events() const { return replica_.size(); }
   void for_each(const Visitor& visit) const override;
+  void for_each_owned(const OwningVisitor& visit) const override;
   // Member k alone (one row of each dataset); UsageError if k >= size().
   Catalog member(std::size_t k) const;
   NullModel model() const override { return model_; }

@@ -32,9 +32,16 @@ NullModel parse_null_model(const std::string& name);
 class Ensemble {
  public:
   using Visitor = std::function<void(std::size_t, const Catalog&)>;
+  // The same pass with each member handed over, for a caller that keeps a few at a time (gs-stats
+  // works on a batch of members in parallel). The default copies what for_each gives; a source
+  // that makes its members afresh moves them.
+  using OwningVisitor = std::function<void(std::size_t, Catalog&&)>;
   virtual ~Ensemble() = default;
   virtual std::size_t size() const = 0;
   virtual void for_each(const Visitor& visit) const = 0;
+  virtual void for_each_owned(const OwningVisitor& visit) const {
+    for_each([&visit](std::size_t k, const Catalog& member) { visit(k, Catalog(member)); });
+  }
   virtual NullModel model() const { return NullModel::paper; }
 };
 

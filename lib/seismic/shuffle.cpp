@@ -94,6 +94,10 @@ void shuffle_ensemble(const Catalog& catalog, std::uint64_t master_seed, std::si
   for (std::size_t k = 0; k < K; ++k) visit(k, shuffle_catalog(catalog, derive_seed(master_seed, k), model));
 }
 
+void ShuffledEnsemble::for_each_owned(const OwningVisitor& visit) const {
+  for (std::size_t k = 0; k < k_; ++k) visit(k, shuffle_catalog(catalog_, derive_seed(seed_, k), model_));
+}
+
 std::vector<Catalog> shuffle_ensemble(const Catalog& catalog, std::uint64_t master_seed,
                                       std::size_t K, NullModel model) {
   std::vector<Catalog> out;

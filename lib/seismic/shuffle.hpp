@@ -64,6 +64,7 @@ class ShuffledEnsemble : public Ensemble {
       : catalog_(catalog), seed_(master_seed), k_(K), model_(model) {}
   std::size_t size() const override { return k_; }
   void for_each(const Visitor& visit) const override { shuffle_ensemble(catalog_, seed_, k_, visit, model_); }
+  void for_each_owned(const OwningVisitor& visit) const override;
   NullModel model() const override { return model_; }
 
  private:

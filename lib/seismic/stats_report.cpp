@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
-#include <future>
+#include <functional>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -221,16 +221,17 @@ class PooledInterevent {
     sel_error_.assign(s_c.size(), "");
   }
   std::size_t thresholds() const { return s_c_.size(); }
-  void add(std::size_t i, const Catalog& member, const MemberSelection& m) {
-    events_[i] += member.count();
+  // sel: the member's selection at threshold i (m.sel, or where it was moved to) when m.ok.
+  void add(std::size_t i, std::size_t member_events, const MemberSelection& m, const Selection& sel) {
+    events_[i] += member_events;
     if (!m.ok) {
       if (!m.none && sel_error_[i].empty()) sel_error_[i] = m.error;
       return;
     }
-    selected_[i] += m.sel.count();
+    selected_[i] += sel.count();
     if (stop_.stage >= 0) return;
-    acc_[i].first.add(m.sel.tau);
-    acc_[i].second.add(m.sel.tau_w);
+    acc_[i].first.add(sel.tau);
+    acc_[i].second.add(sel.tau_w);
   }
   void start2() {
     if (stop_.stage >= 0) return;
@@ -257,10 +258,10 @@ class PooledInterevent {
   bool binning(std::size_t i, int which) const {
     return stop_.stage < 0 || i < stop_.i || (i == stop_.i && which < stop_.stage - 1);
   }
-  void add2(std::size_t i, const MemberSelection& m) {
+  void add2(std::size_t i, const MemberSelection& m, const Selection& sel) {
     if (!m.ok) return;
-    if (binning(i, 0)) acc_[i].first.bin(m.sel.tau);
-    if (binning(i, 1)) acc_[i].second.bin(m.sel.tau_w);
+    if (binning(i, 0)) acc_[i].first.bin(sel.tau);
+    if (binning(i, 1)) acc_[i].second.bin(sel.tau_w);
   }
   std::vector<IntereventStatistics> finish() const {
     std::vector<IntereventStatistics> out;
@@ -303,18 +304,24 @@ class PooledAftershocks {
       omori_error_ = e.what();
     }
   }
-  // seq: find_sequences(m.sel) when m.ok
-  void add(const Catalog& member, const MemberSelection& m, const AftershockSequences& seq) {
-    events_ += member.count();
+  // Pass 1 in three parts that touch disjoint state (so they may run at once, each in member
+  // order): the counts and Båth's ranges; productivity's sizes; Omori's ranges.
+  // seq: find_sequences(m.sel) when m.ok, sorted: sorted_sizes(seq).
+  void add(std::size_t member_events, const MemberSelection& m, const AftershockSequences& seq) {
+    events_ += member_events;
     if (!m.ok) {
       if (!m.none && sel_error_.empty()) sel_error_ = m.error;
       return;
     }
     selected_ += seq.count();
     censored_ += seq.n_censored;
-    prod_.add(seq);
-    if (omori_) omori_->add(seq);
     bath_.add(seq);
+  }
+  void add_productivity(const MemberSelection& m, const AftershockSequences& seq, const std::vector<double>& sorted) {
+    if (m.ok) prod_.add(seq, sorted);
+  }
+  void add_omori(const MemberSelection& m, const AftershockSequences& seq) {
+    if (m.ok && omori_) omori_->add(seq);
   }
   void start2() {
     stop_at_ = 3;
@@ -342,19 +349,22 @@ class PooledAftershocks {
     }
   }
   bool needs_pass3() const { return stop_at_ > 2; }
-  void add2(const MemberSelection& m) {
-    if (!m.ok || stop_at_ == 0) return;
-    const AftershockSequences seq = find_sequences(m.sel);
-    prod_.add2(seq);
-    if (stop_at_ > 1) omori_->add2(seq);
-    if (stop_at_ > 2) bath_.add2(seq);
+  // Pass 2 likewise in parts with disjoint state: productivity, Omori, Båth.
+  // seq: find_sequences(m.sel) when m.ok.
+  void add2_productivity(const MemberSelection& m, const AftershockSequences& seq) {
+    if (m.ok && stop_at_ > 0) prod_.add2(seq);
+  }
+  void add2_omori(const MemberSelection& m, const AftershockSequences& seq) {
+    if (m.ok && stop_at_ > 1) omori_->add2(seq);
+  }
+  void add2_bath(const MemberSelection& m, const AftershockSequences& seq) {
+    if (m.ok && stop_at_ > 2) bath_.add2(seq);
   }
   void start3() {
     if (stop_at_ > 2) bath_.start3();
   }
-  void add3(const MemberSelection& m) {
-    if (!m.ok || stop_at_ <= 2) return;
-    bath_.add3(find_sequences(m.sel));
+  void add3(const MemberSelection& m, const AftershockSequences& seq) {
+    if (m.ok && stop_at_ > 2) bath_.add3(seq);
   }
   AftershockReport finish() const {
     if (stop_at_ == 0) throw InputError(stop_);
@@ -394,6 +404,35 @@ class PooledAftershocks {
   std::size_t events_ = 0, selected_ = 0, censored_ = 0;
   std::string sel_error_, stop_;
   int stop_at_ = 3;  // stage that failed: 0 selection/productivity, 1 Omori, 2 Båth; 3 none
+};
+
+// The threads of the parallel member work (and members per batch).
+std::size_t member_threads() {
+#ifdef _OPENMP
+  return static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
+#else
+  return 1;
+#endif
+}
+
+// What a parallel loop over (member, stage) met: the exception a sequential loop over them
+// would have thrown first.
+class FirstError {
+ public:
+  void record(std::size_t member, std::size_t stage, std::exception_ptr e) {
+#pragma omp critical(gs_stats_first_error)
+    if (!e_ || std::pair(member, stage) < at_) {
+      e_ = std::move(e);
+      at_ = {member, stage};
+    }
+  }
+  void rethrow() const {
+    if (e_) std::rethrow_exception(e_);
+  }
+
+ private:
+  std::exception_ptr e_;
+  std::pair<std::size_t, std::size_t> at_;
 };
 
 }  // namespace
@@ -440,63 +479,145 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
       prod_sig.emplace(catalog, r.s_c, K, o.productivity);
       omori_sig.emplace(catalog, r.s_c, K, o.omori);
     }
-    // A member's significance curves (productivity and Omori rates on their own) are
-    // computed beside the next member's reading and pooled sums when there is a second
-    // thread; they are added in member order, before anything else touches the streams.
-    struct Curves {
-      ProductivityMemberCurve prod;
+    // Each pass works on batches of members (one per thread): first every member's own work
+    // in parallel (selections, sequences, sorted sizes, its significance curves: functions of
+    // the member alone), then the pooled accumulators, each fed the batch in member order —
+    // accumulators with disjoint state at once, one per thread. Every sum therefore runs
+    // over the same values in the same order as one member at a time: the same bits for any
+    // number of threads (tests/seismic/stats_stream_test.cpp).
+    const std::size_t n_thr = o.s_c.size();
+    struct Member {
+      std::size_t events = 0;
+      std::vector<MemberSelection> sel;  // per threshold; sel[0].sel moved into seq when ok
+      AftershockSequences seq;           // find_sequences of the primary selection
+      std::vector<double> sorted;        // sorted_sizes(seq), pass 1
+      ProductivityMemberCurve prod;      // the member's own curves, pass 1 (K >= 2)
       OmoriMemberCurve omori;
+      const MemberSelection& primary() const { return sel.front(); }
+      const Selection& selection(std::size_t i) const { return i == 0 ? seq.events : sel[i].sel; }
     };
-    std::future<Curves> pending;
-    auto flush = [&] {
-      if (!pending.valid()) return;
-      const Curves c = pending.get();
-      prod_sig->add_curve(c.prod);
-      omori_sig->add_curve(c.omori);
-    };
-#ifdef _OPENMP
-    const bool beside = omp_get_max_threads() > 1;
-#else
-    const bool beside = false;
-#endif
-    shuffles.for_each([&](std::size_t, const Catalog& member) {
-      if (prod_sig) flush();
-      const MemberSelection m = select_member(member, r.s_c);
-      interevent.add(0, member, m);
-      for (std::size_t i = 1; i < o.s_c.size(); ++i) interevent.add(i, member, select_member(member, o.s_c[i]));
-      if (!m.ok) {
-        aftershocks.add(member, m, AftershockSequences{});
-        ratio.member_error(m.error);
-        corr.member_error(m.error);
-        if (prod_sig) prod_sig->member_error(m.error);
-        if (omori_sig) omori_sig->member_error(m.error);
-        return;
-      }
-      ratio.add(m.sel);
-      corr.add(m.sel);
-      AftershockSequences seq = find_sequences(m.sel);
-      aftershocks.add(member, m, seq);
+    // pass 1 and 2 select at every threshold, pass 3 at the primary one only.
+    auto prepare = [&](const Catalog& c, Member& m, int pass) {
+      m.events = c.count();
+      m.sel.resize(pass == 3 ? 1 : n_thr);
+      for (std::size_t i = 0; i < m.sel.size(); ++i) m.sel[i] = select_member(c, o.s_c[i]);
+      if (!m.sel[0].ok) return;
+      m.seq = find_sequences(std::move(m.sel[0].sel));
+      if (pass != 1) return;
+      m.sorted = sorted_sizes(m.seq);
       if (prod_sig) {
-        pending = std::async(beside ? std::launch::async : std::launch::deferred,
-                             [&prod_sig, &omori_sig, seq = std::move(seq)] {
-                               return Curves{prod_sig->curve(seq), omori_sig->curve(seq)};
-                             });
+        m.prod = prod_sig->curve(m.seq, m.sorted);
+        m.omori = omori_sig->curve(m.seq);
+      }
+    };
+    const std::size_t batch = member_threads();
+    // run(pass, stages): prepare each member of a batch, then stage s (0..stages−1) feeds the
+    // batch to its accumulators in member order; what a sequential pass would have thrown
+    // first (the earliest member, then the earliest stage) is rethrown.
+    auto run = [&](int pass, std::size_t stages, const std::function<void(std::size_t, const Member&)>& stage) {
+      std::vector<Catalog> read;
+      read.reserve(batch);
+      auto flush = [&] {
+        const auto nb = static_cast<long>(read.size());
+        if (nb == 0) return;
+        std::vector<Member> ms(read.size());
+        FirstError first;
+#pragma omp parallel for schedule(dynamic, 1)
+        for (long u = 0; u < nb; ++u) {
+          try {
+            prepare(read[static_cast<std::size_t>(u)], ms[static_cast<std::size_t>(u)], pass);
+          } catch (...) {
+            first.record(static_cast<std::size_t>(u), 0, std::current_exception());
+          }
+        }
+        read.clear();  // the members themselves are no longer needed
+        first.rethrow();
+        const auto ns = static_cast<long>(stages);
+#pragma omp parallel for schedule(dynamic, 1)
+        for (long s = 0; s < ns; ++s) {
+          for (std::size_t u = 0; u < ms.size(); ++u) {
+            try {
+              stage(static_cast<std::size_t>(s), ms[u]);
+            } catch (...) {
+              first.record(u, static_cast<std::size_t>(s) + 1, std::current_exception());
+              break;
+            }
+          }
+        }
+        first.rethrow();
+      };
+      try {
+        shuffles.for_each_owned([&](std::size_t, Catalog&& member) {
+          read.push_back(std::move(member));
+          if (read.size() == batch) flush();
+        });
+      } catch (...) {
+        // A member that cannot be read: the members before it first, as one at a time would.
+        const std::exception_ptr e = std::current_exception();
+        flush();
+        std::rethrow_exception(e);
+      }
+      flush();
+    };
+    run(1, 7, [&](std::size_t s, const Member& m) {
+      const MemberSelection& p = m.primary();
+      switch (s) {
+        case 0:
+          for (std::size_t i = 0; i < n_thr; ++i) interevent.add(i, m.events, m.sel[i], m.selection(i));
+          break;
+        case 1:
+          if (p.ok) ratio.add(m.seq.events); else ratio.member_error(p.error);
+          break;
+        case 2:
+          if (p.ok) corr.add(m.seq.events); else corr.member_error(p.error);
+          break;
+        case 3:
+          aftershocks.add(m.events, p, m.seq);
+          break;
+        case 4:
+          aftershocks.add_productivity(p, m.seq, m.sorted);
+          break;
+        case 5:
+          aftershocks.add_omori(p, m.seq);
+          break;
+        case 6:
+          if (!prod_sig) break;
+          if (!p.ok) {
+            prod_sig->member_error(p.error);
+            omori_sig->member_error(p.error);
+          } else {
+            prod_sig->add_curve(m.prod);
+            omori_sig->add_curve(m.omori);
+          }
+          break;
       }
     });
-    if (prod_sig) flush();
     interevent.start2();
     aftershocks.start2();
     ratio.start2();
-    shuffles.for_each([&](std::size_t, const Catalog& member) {
-      const MemberSelection m = select_member(member, r.s_c);
-      interevent.add2(0, m);
-      for (std::size_t i = 1; i < o.s_c.size(); ++i) interevent.add2(i, select_member(member, o.s_c[i]));
-      aftershocks.add2(m);
-      if (m.ok) ratio.add2(m.sel);
+    run(2, 5, [&](std::size_t s, const Member& m) {
+      const MemberSelection& p = m.primary();
+      switch (s) {
+        case 0:
+          for (std::size_t i = 0; i < n_thr; ++i) interevent.add2(i, m.sel[i], m.selection(i));
+          break;
+        case 1:
+          aftershocks.add2_productivity(p, m.seq);
+          break;
+        case 2:
+          aftershocks.add2_omori(p, m.seq);
+          break;
+        case 3:
+          aftershocks.add2_bath(p, m.seq);
+          break;
+        case 4:
+          if (p.ok) ratio.add2(m.seq.events);
+          break;
+      }
     });
     aftershocks.start3();
     if (aftershocks.needs_pass3()) {
-      shuffles.for_each([&](std::size_t, const Catalog& member) { aftershocks.add3(select_member(member, r.s_c)); });
+      run(3, 1, [&](std::size_t, const Member& m) { aftershocks.add3(m.primary(), m.seq); });
     }
     attempt("ratio", [&] { r.ratio = ratio.finish(); });
     attempt("correlation", [&] { r.correlation = corr.finish(); });
@@ -519,11 +640,7 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
     OmoriSignificanceStream omori(catalog, r.s_c, Kw, o.omori);
     bool made = false;
     attempt("whole_event_shuffles", [&] {
-#ifdef _OPENMP
-      const std::size_t batch = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
-#else
-      const std::size_t batch = 1;
-#endif
+      const std::size_t batch = member_threads();
       for (std::size_t k0 = 0; k0 < Kw; k0 += batch) {
         const std::size_t nb = std::min(batch, Kw - k0);
         std::vector<ProductivityMemberCurve> pc(nb);

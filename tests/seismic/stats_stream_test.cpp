@@ -31,6 +31,10 @@
 #include "seismic/stats_significance.hpp"
 #include "seismic/synth.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 // --- heap accounting ----------------------------------------------------------------------
 namespace {
 std::atomic<long long> g_in_use{0}, g_peak{0};
@@ -173,6 +177,34 @@ TEST(StreamedStats, EqualPooledOnIndependentReplicas) {
   ASSERT_TRUE(r.aftershocks_shuffled && r.ratio && r.correlation && r.productivity_significance);
   EXPECT_EQ(r.interevent_shuffled.size(), 3u);
   EXPECT_EQ(r.ratio->r.members, 12u);
+}
+
+// compute_stats works on batches of members in parallel (one member per thread) and feeds
+// every pooled accumulator the members in order: the same report, bit for bit, with 1, 2 or
+// 3 threads (K = 5 fills no batch of 2 or 3 exactly), for either null model of the shuffles
+// and the whole-event members generated beside the paper's; and, with 3 threads, still the
+// in-memory computation's. Members of 6000 events take the radix sort (sort_ascending).
+TEST(StreamedStats, SameBitsWithAnyNumberOfThreads) {
+#ifndef _OPENMP
+  GTEST_SKIP() << "built without OpenMP";
+#else
+  const Catalog c = independent(6000, 2, 17);
+  const StatsOptions o = options({1e-6, 1e-5});
+  const int threads = omp_get_max_threads();
+  for (NullModel model : {NullModel::paper, NullModel::whole_event}) {
+    const std::string name = null_model_name(model);
+    std::vector<std::string> prints;
+    for (int t : {1, 2, 3}) {
+      omp_set_num_threads(t);
+      prints.push_back(fingerprint(compute_stats(c, ShuffledEnsemble(c, 7, 5, model), o), name + std::to_string(t)));
+    }
+    expect_streamed_equals_pooled(c, 5, o, "threads3_" + name, model);
+    omp_set_num_threads(threads);
+    EXPECT_GT(prints[0].size(), 1000u);
+    EXPECT_EQ(prints[0], prints[1]) << name;
+    EXPECT_EQ(prints[0], prints[2]) << name;
+  }
+#endif
 }
 
 // Paper shuffles get whole-event tests generated beside them; whole-event shuffles are their
