@@ -186,6 +186,36 @@ Productivity productivity(const AftershockSequences& seq, const std::vector<doub
 
 // --- Omori-Utsu rates ---------------------------------------------------------------------
 
+namespace {
+
+// The first j in [lo, hi) where pred(j) holds (hi: none), for pred false and then true along
+// j: a gallop from lo, then bisection (most answers lie near lo).
+template <class Pred>
+std::size_t first_where(std::size_t lo, std::size_t hi, Pred pred) {
+  if (lo >= hi || pred(lo)) return lo;
+  std::size_t bad = lo, good = hi;  // pred(bad) false; pred(good) true or good == hi
+  for (std::size_t step = 1;; step *= 2) {
+    const std::size_t probe = bad + step;
+    if (probe >= hi) break;
+    if (pred(probe)) {
+      good = probe;
+      break;
+    }
+    bad = probe;
+  }
+  while (good - bad > 1) {
+    const std::size_t mid = bad + (good - bad) / 2;
+    (pred(mid) ? good : bad) = mid;
+  }
+  return good;
+}
+
+// Sequences at least this long have their delays binned by searching for each bin's end
+// instead of visiting every aftershock (~50 bins, a few steps each).
+constexpr std::size_t kSearchFrom = 64;
+
+}  // namespace
+
 OmoriAccumulator::OmoriAccumulator(const OmoriOptions& o) : o_(o) {
   if (o.class_edges.empty()) {
     if (o.classes_per_decade == 0) throw InputError("omori_rates: bins per decade must be >= 1");
@@ -223,13 +253,13 @@ void OmoriAccumulator::add(const AftershockSequences& m) {
   const bool every = o_.class_edges.empty();
   for (std::size_t k = 0; k < m.count(); ++k) {
     if (m.censored(k) || (!every && class_of(size[k]) == AftershockSequences::npos)) continue;
-    for (std::size_t j = k + 1; j < m.closer[k]; ++j) {
-      const double d = t[j] - t[k];
-      if (d > 0) {
-        d_lo_ = std::min(d_lo_, d);
-        d_hi_ = std::max(d_hi_, d);
-      }
-    }
+    // The delays t_j − t_k do not decrease with j (nor do onsets within a replica), so the
+    // smallest positive one is the first positive one and the largest is the last.
+    const std::size_t lo = k + 1, hi = m.closer[k];
+    const std::size_t first = first_where(lo, hi, [&](std::size_t j) { return t[j] - t[k] > 0; });
+    if (first == hi) continue;
+    d_lo_ = std::min(d_lo_, t[first] - t[k]);
+    d_hi_ = std::max(d_hi_, t[hi - 1] - t[k]);
   }
 }
 
@@ -267,14 +297,31 @@ void OmoriAccumulator::add2(const AftershockSequences& m) {
     OmoriClass& cl = out_.classes[c];
     ++cl.mainshocks;
     cl.aftershocks += m.n_aftershocks[k];
-    // Onsets do not decrease within a replica, so neither do the delays t_j − t_k.
-    std::size_t cursor = 0;
-    for (std::size_t j = k + 1; j < m.closer[k]; ++j) {
-      const double d = t[j] - t[k];
-      if (!(d > 0)) ++cl.zero_delays;
-      const std::size_t b = dbins_->index_upward(d, cursor);
-      if (b != LogBins::npos) ++cl.count[b];
+    // Onsets do not decrease within a replica, so neither do the delays t_j − t_k: bin b
+    // (index()) holds the j from the first with delay ≥ e_b to the first with delay ≥ e_{b+1},
+    // the last bin also the delays equal to its upper edge.
+    const std::size_t lo = k + 1, hi = m.closer[k];
+    auto delay = [&t, k](std::size_t j) { return t[j] - t[k]; };
+    if (hi - lo < kSearchFrom) {
+      std::size_t cursor = 0;
+      for (std::size_t j = lo; j < hi; ++j) {
+        const double d = delay(j);
+        if (!(d > 0)) ++cl.zero_delays;
+        const std::size_t b = dbins_->index_upward(d, cursor);
+        if (b != LogBins::npos) ++cl.count[b];
+      }
+      continue;
     }
+    const std::vector<double>& e = dbins_->edges();
+    const std::size_t nb = dbins_->size();
+    cl.zero_delays += first_where(lo, hi, [&](std::size_t j) { return delay(j) > 0; }) - lo;
+    std::size_t p = first_where(lo, hi, [&](std::size_t j) { return e[0] <= delay(j); });
+    for (std::size_t b = 0; b < nb; ++b) {
+      const std::size_t q = first_where(p, hi, [&](std::size_t j) { return e[b + 1] <= delay(j); });
+      cl.count[b] += q - p;
+      p = q;
+    }
+    cl.count[nb - 1] += first_where(p, hi, [&](std::size_t j) { return delay(j) > e[nb]; }) - p;
   }
 }
 

@@ -125,6 +125,58 @@ TEST(Omori, PoissonCatalogIsFlat) {
     }
 }
 
+// The counts per delay bin equal a visit of every (mainshock, aftershock) pair binned by
+// LogBins::index — what omori_rates did before it searched long sequences for each bin's end
+// and took the delay range from each sequence's first positive and last delay: onsets on a
+// coarse grid (many equal onsets: zero delays, delays on bin edges, the largest delay on the
+// last edge), two replicas, and the delay range from the data and fixed.
+TEST(Omori, CountsEqualTheBinningOfEveryPair) {
+  Catalog c = testing::poisson_catalog(47, 20000, 1.0, 1.5, 1.0);
+  for (std::size_t i = 0; i < c.count(); ++i) {
+    c.onset[i] = std::floor(c.onset[i] * 4) / 4;  // a grid of 0.25 s: ties
+    c.duration[i] = 0;
+    c.replica[i] = i < c.count() / 2 ? 0 : 1;
+  }
+  const AftershockSequences seq = find_aftershocks(c, 0.0);
+  for (bool fixed : {false, true}) {
+    OmoriOptions o;
+    o.classes_per_decade = 1;
+    if (fixed) {
+      o.delay_lo = 0.25;
+      o.delay_hi = 64.0;
+    }
+    const OmoriRates om = omori_rates(seq, o);
+    const LogBins bins(om.delay_edges.front(), om.delay_edges.back(), om.delay_edges.size() - 1);
+    ASSERT_EQ(bins.edges(), om.delay_edges);
+    double d_lo = kInf, d_hi = 0;
+    std::size_t longest = 0;
+    for (const OmoriClass& cl : om.classes) {
+      std::vector<std::size_t> count(bins.size(), 0);
+      std::size_t zero = 0;
+      for (std::size_t k = 0; k < seq.count(); ++k) {
+        const double s = seq.events.size[k];
+        const bool last = &cl == &om.classes.back();
+        if (seq.censored(k) || !(s >= cl.s_lo) || (last ? s > cl.s_hi : s >= cl.s_hi)) continue;
+        longest = std::max(longest, seq.n_aftershocks[k]);
+        for (std::size_t j = k + 1; j < seq.closer[k]; ++j) {
+          const double d = seq.events.onset[j] - seq.events.onset[k];
+          if (!(d > 0)) ++zero;
+          if (d > 0) d_lo = std::min(d_lo, d), d_hi = std::max(d_hi, d);
+          const std::size_t b = bins.index(d);
+          if (b != LogBins::npos) ++count[b];
+        }
+      }
+      EXPECT_EQ(cl.count, count) << "fixed " << fixed << ", class [" << cl.s_lo << ", " << cl.s_hi << ")";
+      EXPECT_EQ(cl.zero_delays, zero);
+    }
+    EXPECT_GT(longest, 1000u);  // the search path is taken
+    if (!fixed) {
+      EXPECT_EQ(om.delay_edges.front(), d_lo);
+      EXPECT_GE(om.delay_edges.back(), d_hi);
+    }
+  }
+}
+
 TEST(Omori, DefaultClassesAreDecadesAndEmptyClassesStayUnfitted) {
   const Catalog c = testing::poisson_catalog(44, 5000, 1.0, 1.5, 1.0);
   const OmoriRates om = omori_rates(find_aftershocks(c, 0.0));
