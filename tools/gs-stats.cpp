@@ -1,4 +1,6 @@
 // gs-stats: every statistic of the paper for a catalog and its shuffled null model.
+#include <malloc.h>
+
 #include <iostream>
 #include <optional>
 
@@ -15,6 +17,11 @@
 constexpr std::uint64_t kWholeEventStream = 0x77686f6c65ULL;  // "whole"
 
 int main(int argc, char** argv) {
+  // Every pass allocates and frees member-sized buffers (megabytes, a few dozen per member);
+  // glibc would hand each back to the kernel and fault it in afresh (a fifth of the CPU time
+  // at 1e6 events). Keep freed memory for the next member instead: peak RSS is unchanged.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   gs::cli::Tool tool("gs-stats",
                      "Statistics of an avalanche catalog against its shuffled ensemble: P(S) with "
                      "the MLE exponent beta (KS-chosen x_min, bootstrap error) and the GR b-value; "

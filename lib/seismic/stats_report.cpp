@@ -529,8 +529,9 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
           } catch (...) {
             first.record(static_cast<std::size_t>(u), 0, std::current_exception());
           }
+          read[static_cast<std::size_t>(u)] = Catalog{};  // the member itself is no longer needed
         }
-        read.clear();  // the members themselves are no longer needed
+        read.clear();
         first.rethrow();
         const auto ns = static_cast<long>(stages);
 #pragma omp parallel for schedule(dynamic, 1)
