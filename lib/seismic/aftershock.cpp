@@ -141,13 +141,13 @@ void ProductivityAccumulator::start() {
 void ProductivityAccumulator::add2(const AftershockSequences& m) {
   const std::vector<double>& size = m.events.size;
   const double n = static_cast<double>(n_);
-  const std::vector<std::size_t> at = search_.lower_bounds(sizes_, size);
+  const std::vector<std::size_t> below = search_.lower_bounds(sizes_, size, below_);  // every size is in sizes_
   for (std::size_t k = 0; k < m.count(); ++k) {
     if (m.censored(k)) continue;
     // F = #{pooled sizes < S} / n, as empirical_cdf_below over the pooled sizes.
     const std::size_t b = bins_->index(size[k]);  // the same bins for both
     if (b == LogBins::npos) continue;
-    const double F = static_cast<double>(below_[at[k]]) / n;
+    const double F = static_cast<double>(below[k]) / n;
     y_->add_in(b, size[k], static_cast<double>(m.n_aftershocks[k]));
     pred_->add_in(b, size[k], F / (1.0 - F));
   }

@@ -66,12 +66,16 @@ SortedSearch::SortedSearch(const std::vector<double>& sorted) {
 
 std::size_t SortedSearch::key(double v) const { return static_cast<std::size_t>((bits_of(v) - base_) >> shift_); }
 
-std::vector<std::size_t> SortedSearch::lower_bounds(const std::vector<double>& a, const std::vector<double>& v) const {
+namespace {
+// lower_bounds with each position j mapped through map(j).
+template <class Map>
+std::vector<std::size_t> bulk_lower_bounds(const SortedSearch& s, const std::vector<double>& a,
+                                           const std::vector<double>& v, Map map) {
   const std::size_t n = v.size();
   std::vector<std::size_t> out(n);
   const bool plain = std::all_of(v.begin(), v.end(), [](double x) { return !std::signbit(x) && !std::isnan(x); });
   if (n < kRadixMin || n > UINT32_MAX || !plain) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = lower_bound(a, v[i]);
+    for (std::size_t i = 0; i < n; ++i) out[i] = map(s.lower_bound(a, v[i]));
     return out;
   }
   // LSD radix sort of (bit pattern, index) pairs, as sort_ascending.
@@ -106,9 +110,19 @@ std::vector<std::size_t> SortedSearch::lower_bounds(const std::vector<double>& a
     double x;
     std::memcpy(&x, &key[i], sizeof x);
     while (j < a.size() && a[j] < x) ++j;
-    out[idx[i]] = j;
+    out[idx[i]] = map(j);
   }
   return out;
+}
+}  // namespace
+
+std::vector<std::size_t> SortedSearch::lower_bounds(const std::vector<double>& a, const std::vector<double>& v) const {
+  return bulk_lower_bounds(*this, a, v, [](std::size_t j) { return j; });
+}
+
+std::vector<std::size_t> SortedSearch::lower_bounds(const std::vector<double>& a, const std::vector<double>& v,
+                                                    const std::vector<std::size_t>& of) const {
+  return bulk_lower_bounds(*this, a, v, [&of](std::size_t j) { return j < of.size() ? of[j] : npos; });
 }
 
 std::size_t SortedSearch::lower_bound(const std::vector<double>& a, double v) const {

@@ -36,6 +36,11 @@ class SortedSearch {
   // and merged with `sorted`: no search per value (~3x faster at 10^6 random values);
   // others are searched one by one.
   std::vector<std::size_t> lower_bounds(const std::vector<double>& sorted, const std::vector<double>& values) const;
+  // of[lower_bound(sorted, v)] for every v of values (npos where that position has no entry of
+  // `of`): a table lookup per value done in the ascending visit, where its reads are in order.
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> lower_bounds(const std::vector<double>& sorted, const std::vector<double>& values,
+                                        const std::vector<std::size_t>& of) const;
 
  private:
   std::size_t key(double v) const;

@@ -23,10 +23,16 @@ void expect_same(const std::vector<double>& a, const std::vector<double>& querie
   for (std::size_t from : {std::size_t{0}, std::min<std::size_t>(4, queries.size())}) {
     const std::vector<double> q(queries.begin() + static_cast<long>(from), queries.end());
     const std::vector<std::size_t> got = s.lower_bounds(a, q);
+    std::vector<std::size_t> of(a.size());  // a table per position; a.size() has no entry
+    for (std::size_t j = 0; j < of.size(); ++j) of[j] = 3 * j + 1;
+    const std::vector<std::size_t> mapped = s.lower_bounds(a, q, of);
     ASSERT_EQ(got.size(), q.size());
-    for (std::size_t i = 0; i < q.size(); ++i)
-      ASSERT_EQ(got[i], static_cast<std::size_t>(std::lower_bound(a.begin(), a.end(), q[i]) - a.begin()))
-          << "bulk, v = " << q[i] << " among " << a.size();
+    ASSERT_EQ(mapped.size(), q.size());
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const auto j = static_cast<std::size_t>(std::lower_bound(a.begin(), a.end(), q[i]) - a.begin());
+      ASSERT_EQ(got[i], j) << "bulk, v = " << q[i] << " among " << a.size();
+      ASSERT_EQ(mapped[i], j < a.size() ? 3 * j + 1 : SortedSearch::npos) << "mapped, v = " << q[i];
+    }
   }
 }
 
