@@ -56,15 +56,6 @@ LogBins LogBins::per_decade(double lo, double hi, std::size_t per_decade) {
 
 double LogBins::center(std::size_t k) const { return std::sqrt(edges_[k] * edges_[k + 1]); }
 
-std::size_t LogBins::index_upward(double v, std::size_t& c) const {
-  if (!(v >= edges_.front()) || !(v <= edges_.back())) return npos;  // also NaN
-  const std::size_t n = size();
-  if (v == edges_.back()) return n - 1;
-  if (c > 0 && !(edges_[c - 1] <= v)) c = 0;
-  while (c <= n && edges_[c] <= v) ++c;
-  return c - 1;  // the last edge ≤ v (front ≤ v < back: 0 ≤ c − 1 < n)
-}
-
 std::size_t LogBins::index(double v) const {
   if (!(v >= edges_.front()) || !(v <= edges_.back())) return npos;  // also NaN
   const std::size_t n = size();

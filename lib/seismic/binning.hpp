@@ -46,7 +46,14 @@ class LogBins {
   // aftershocks): `cursor` (0 before the first value) counts edges known to be ≤ v and only
   // moves up, so a run costs O(values + bins) comparisons; a smaller value than the last
   // starts again from 0. The same result as index(v) for any order.
-  std::size_t index_upward(double v, std::size_t& cursor) const;
+  std::size_t index_upward(double v, std::size_t& cursor) const {
+    if (!(v >= edges_.front()) || !(v <= edges_.back())) return npos;  // also NaN
+    const std::size_t n = size();
+    if (v == edges_.back()) return n - 1;
+    if (cursor > 0 && !(edges_[cursor - 1] <= v)) cursor = 0;
+    while (cursor <= n && edges_[cursor] <= v) ++cursor;
+    return cursor - 1;  // the last edge ≤ v (front ≤ v < back: 0 ≤ cursor − 1 < n)
+  }
 
  private:
   static constexpr std::uint64_t kBucketsPerBin = 8;

@@ -207,6 +207,31 @@ MemberSelection select_member(const Catalog& c, double s_c) {
   return m;
 }
 
+// select_member at each threshold, validating the member once: the selections and errors
+// select_member gives (validation comes first in select_events, so its error is every
+// threshold's).
+std::vector<MemberSelection> select_member(const Catalog& c, const std::vector<double>& s_c) {
+  std::vector<MemberSelection> out(s_c.size());
+  std::string invalid;
+  try {
+    c.validate();
+  } catch (const InputError& e) {
+    invalid = e.what();
+  }
+  for (std::size_t i = 0; i < s_c.size(); ++i) {
+    MemberSelection& m = out[i];
+    try {
+      if (!invalid.empty()) throw InputError(invalid);
+      m.sel = select_validated_events(c, s_c[i]);
+      m.ok = true;
+    } catch (const InputError& e) {
+      m.error = e.what();
+      m.none = std::none_of(c.size.begin(), c.size.end(), [t = s_c[i]](double s) { return s > t; });
+    }
+  }
+  return out;
+}
+
 // interevent_statistics over the pooled ensemble: per threshold, two RescaledAccumulators.
 class PooledInterevent {
  public:
@@ -499,8 +524,7 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
     // pass 1 and 2 select at every threshold, pass 3 at the primary one only.
     auto prepare = [&](const Catalog& c, Member& m, int pass) {
       m.events = c.count();
-      m.sel.resize(pass == 3 ? 1 : n_thr);
-      for (std::size_t i = 0; i < m.sel.size(); ++i) m.sel[i] = select_member(c, o.s_c[i]);
+      m.sel = select_member(c, pass == 3 ? std::vector<double>{o.s_c.front()} : o.s_c);
       if (!m.sel[0].ok) return;
       m.seq = find_sequences(std::move(m.sel[0].sel));
       if (pass != 1) return;

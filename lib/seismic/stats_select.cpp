@@ -12,6 +12,10 @@ namespace gs::seismic {
 
 Selection select_events(const Catalog& c, double s_c) {
   c.validate();
+  return select_validated_events(c, s_c);
+}
+
+Selection select_validated_events(const Catalog& c, double s_c) {
   if (c.count() == 0) throw InputError("select_events: the catalog is empty");
   if (std::isnan(s_c)) throw InputError("select_events: the size threshold S_c is NaN");
   Selection s;

@@ -37,5 +37,8 @@ struct Selection {
 };
 
 Selection select_events(const Catalog& c, double s_c);
+// The same for a catalog the caller has validated (c.validate() did not throw), which
+// select_events would validate again: gs-stats selects each member at several thresholds.
+Selection select_validated_events(const Catalog& c, double s_c);
 
 }  // namespace gs::seismic
