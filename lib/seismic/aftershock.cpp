@@ -316,12 +316,15 @@ void OmoriAccumulator::add2(const AftershockSequences& m) {
     const std::size_t nb = dbins_->size();
     cl.zero_delays += first_where(lo, hi, [&](std::size_t j) { return delay(j) > 0; }) - lo;
     std::size_t p = first_where(lo, hi, [&](std::size_t j) { return e[0] <= delay(j); });
-    for (std::size_t b = 0; b < nb; ++b) {
+    // From the bin of the first delay in range (the bins below it are empty) up to the bin
+    // of the last aftershock.
+    std::size_t b = p < hi ? std::min(dbins_->index(std::min(delay(p), e[nb])), nb - 1) : nb;
+    for (; b < nb && p < hi; ++b) {
       const std::size_t q = first_where(p, hi, [&](std::size_t j) { return e[b + 1] <= delay(j); });
       cl.count[b] += q - p;
       p = q;
     }
-    cl.count[nb - 1] += first_where(p, hi, [&](std::size_t j) { return delay(j) > e[nb]; }) - p;
+    if (p < hi) cl.count[nb - 1] += first_where(p, hi, [&](std::size_t j) { return delay(j) > e[nb]; }) - p;
   }
 }
 
