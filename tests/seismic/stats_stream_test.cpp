@@ -402,6 +402,18 @@ TEST(StreamedStats, PeakHeapDoesNotGrowWithTheNumberOfShuffles) {
   auto in_memory = [&](std::size_t K) {
     return peak_bytes([&] { compute_stats_pooled(c, shuffle_ensemble(c, 5, K), o); });
   };
+  // With T threads up to T members are prepared at once, and whether their largest
+  // temporaries coincide depends on the scheduling (seen: up to one catalog more at K = 40
+  // than at K = 4 on 2 threads): one thread gives the exact bound, several a bound per thread.
+#ifdef _OPENMP
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const long long one4 = streamed(4), one40 = streamed(40);
+  omp_set_num_threads(threads);
+  EXPECT_LT(one40 - one4, catalog_bytes) << "streamed, 1 thread: " << one4 << " -> " << one40 << " bytes";
+#else
+  const int threads = 1;
+#endif
   const long long s4 = streamed(4), s40 = streamed(40);
   const long long m4 = in_memory(4), m40 = in_memory(40);
   RecordProperty("catalog_bytes", std::to_string(catalog_bytes));
@@ -410,7 +422,7 @@ TEST(StreamedStats, PeakHeapDoesNotGrowWithTheNumberOfShuffles) {
   // In memory, 36 more members (and their pooled copy) cost at least 36 catalogs; the
   // streamed computation keeps only per-member curves and a few candidate values.
   EXPECT_GT(m40 - m4, 36 * catalog_bytes) << "the instrument sees K catalogs";
-  EXPECT_LT(s40 - s4, catalog_bytes) << "streamed: " << s4 << " -> " << s40 << " bytes";
+  EXPECT_LT(s40 - s4, 2 * threads * catalog_bytes) << "streamed, " << threads << " threads: " << s4 << " -> " << s40 << " bytes";
   EXPECT_LT(s40, m40 / 4);
 }
 
