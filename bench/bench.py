@@ -58,6 +58,13 @@ def sh(cmd, env=None, cwd=None, check=True):
     return p.stdout, p.stderr, wall, rss, p.returncode
 
 
+def cpu_seconds(time_v_stderr):
+    """User + system seconds from /usr/bin/time -v's report (None if absent)."""
+    u = re.search(r"User time \(seconds\): ([0-9.]+)", time_v_stderr)
+    s = re.search(r"System time \(seconds\): ([0-9.]+)", time_v_stderr)
+    return float(u.group(1)) + float(s.group(1)) if u and s else None
+
+
 def loadavg():
     with open("/proc/loadavg") as f:
         return [float(v) for v in f.read().split()[:3]]
@@ -511,14 +518,28 @@ def section_analysis(res, a):
                            "--tables", os.path.join(d, "tables"), "-q"])]
     st = {}
     for name, cmd in steps:
-        _, _, wall, rss, _ = sh(cmd, env={"OMP_NUM_THREADS": "2"})
-        st[name] = {"wall_s": wall, "peak_rss_kb": rss}
+        load = loadavg()
+        _, err, wall, rss, _ = sh(cmd, env={"OMP_NUM_THREADS": "2"})
+        st[name] = {"wall_s": wall, "peak_rss_kb": rss, "cpu_s": cpu_seconds(err), "load_start": load}
+    # gs-stats once more on one thread, in the same invocation: its threads' speed-up (issue 14;
+    # the report must be the same bits, checked by tests/seismic/stats_stream_test.cpp).
+    load = loadavg()
+    _, err, wall, rss, _ = sh([os.path.join(BIN, "gs-stats"), "-i", syn, "--shuffles", shuf, "-o", stats + ".1thread",
+                               "--tables", os.path.join(d, "tables_1thread"), "-q"], env={"OMP_NUM_THREADS": "1"})
+    st["gs-stats-1thread"] = {"wall_s": wall, "peak_rss_kb": rss, "cpu_s": cpu_seconds(err), "load_start": load}
+    os.remove(stats + ".1thread")
+    t1, t2 = os.path.join(d, "tables_1thread"), os.path.join(d, "tables")
+    st["gs_stats_1_and_2_threads_same_tables"] = all(
+        open(os.path.join(t1, f), "rb").read() == open(os.path.join(t2, f), "rb").read() for f in sorted(os.listdir(t2)))
     st["shuffles_bytes"] = os.path.getsize(shuf)
     st["total_wall_s"] = sum(st[n]["wall_s"] for n, _ in steps)
     st["events"] = ne
     # Issue 14's goal for gs-stats on 1e6 events x 100 shuffles: <= 60 s on this machine
     # (312 s when it was filed); a ratio, never a gate. Quick runs use fewer events.
     st["gs_stats_vs_goal_60s"] = st["gs-stats"]["wall_s"] / 60.0 * (1e6 / ne)
+    # Ratios within this invocation (the rule for speed claims on a shared machine).
+    st["gs_stats_vs_gs_shuffle"] = st["gs-stats"]["wall_s"] / st["gs-shuffle"]["wall_s"]
+    st["gs_stats_speedup_2_threads"] = st["gs-stats-1thread"]["wall_s"] / st["gs-stats"]["wall_s"]
     out["stats_pipeline"] = st
     for f in (shuf,):
         os.remove(f)  # gigabytes; regenerated on each run
@@ -738,8 +759,9 @@ def report(res):
     A = res.get("analysis")
     if A:
         e = A["gs_events"]
-        L.append("== Analysis" + (" (measured by the run of %s, load at its start %s)" % (
-            A["reused_from"]["date_utc"], A["reused_from"]["load_start"]) if "reused_from" in A else ""))
+        R = A.get("reused_from", {})
+        L.append("== Analysis" + (" (measured by the run of %s%s, load at its start %s)" % (
+            R["date_utc"], (" on " + R["cpu_model"]) if R.get("cpu_model") else "", R["load_start"]) if R else ""))
         L.append("   gs-events, %.0e samples (%.1f GB series, 11 columns, deflate 4): %s samples/s, wall %s s, peak RSS %.0f MB" % (
             e["samples"], A["series_bytes"] / 1e9, fmt_rate(e["samples_per_s"]), fmt_rate(e["wall_s"]),
             max(r["peak_rss_kb"] for r in e["runs"]) / 1024))
@@ -751,6 +773,14 @@ def report(res):
         if "gs_stats_vs_goal_60s" in s:
             L.append("   gs-stats / issue 14's goal (60 s for 1e6 events x 100 shuffles, scaled linearly in events): "
                      "%.2f (1.0 meets it; 312 s = 5.2 when the issue was filed)" % s["gs_stats_vs_goal_60s"])
+        if "gs-stats-1thread" in s:
+            one, two = s["gs-stats-1thread"], s["gs-stats"]
+            L.append("   gs-stats on 2 threads: %.1f s wall, %.1f s CPU (load at start %s); on 1 thread: %.1f s wall, "
+                     "%.1f s CPU, peak RSS %.0f MB (load %s); speed-up %.2f; gs-stats / gs-shuffle %.2f; tables of 1 and 2 threads %s" % (
+                         two["wall_s"], two["cpu_s"] or float("nan"), two["load_start"], one["wall_s"],
+                         one["cpu_s"] or float("nan"), one["peak_rss_kb"] / 1024, one["load_start"],
+                         s["gs_stats_speedup_2_threads"], s["gs_stats_vs_gs_shuffle"],
+                         "identical" if s.get("gs_stats_1_and_2_threads_same_tables") else "DIFFER"))
         L.append("")
     E = res.get("estimate")
     if E:
@@ -852,7 +882,8 @@ def main():
         old = json.load(open(a.analysis_from))
         res["analysis"] = old["analysis"]
         res["analysis"]["reused_from"] = {"file": a.analysis_from, "date_utc": old["date_utc"],
-                                          "load_start": old["load_start"]}
+                                          "load_start": old["load_start"],
+                                          "cpu_model": old.get("machine", {}).get("cpu_model")}
     elif "analysis" not in skip:
         section_analysis(res, a)
     if "paper" not in skip or "shear" not in skip:
