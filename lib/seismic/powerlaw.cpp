@@ -201,12 +201,17 @@ PowerLawFit fit_power_law_mle(const std::vector<double>& sizes, const PowerLawOp
 #pragma omp parallel
   {
     std::vector<double> w(u.value.size()), pre, suf;
+    std::vector<std::uint32_t> hits(n);
 #pragma omp for schedule(dynamic)
     for (long b = 0; b < n_boot; ++b) {
       if (interrupt_requested()) continue;  // a signal: finish the loop at once (no throwing in OpenMP)
       Rng rng(derive_seed(o.seed, static_cast<std::uint64_t>(b)));
+      // The draws counted per sorted rank (one random access each, not two), then summed per
+      // distinct value in rank order: the same whole numbers w as counting per value directly.
+      std::fill(hits.begin(), hits.end(), 0u);
+      for (std::uint64_t i = 0; i < n; ++i) ++hits[rng.below(n)];
       std::fill(w.begin(), w.end(), 0.0);
-      for (std::uint64_t i = 0; i < n; ++i) w[u.of_sorted[rng.below(n)]] += 1;
+      for (std::uint64_t r = 0; r < n; ++r) w[u.of_sorted[r]] += hits[r];
       const ScanResult r = scan(u, w, candidates, o, pre, suf);
       if (!r.ok) continue;
       beta_b[static_cast<std::size_t>(b)] = r.beta;
