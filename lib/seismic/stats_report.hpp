@@ -94,8 +94,10 @@ struct StatsReport {
 };
 
 // Throws InputError for an empty catalog or one too small for a statistic, naming it.
-// The ensemble is streamed (ensemble.hpp): two or three passes over it, one member in memory
-// at a time, so memory is O(one catalog + the binned results) whatever K is: pooled
+// The ensemble is streamed (ensemble.hpp): two or three passes over it, one member per thread
+// in memory at a time (a batch: each member's own work in parallel, then every pooled
+// accumulator fed the batch in member order, so the report is the same bits for any number
+// of threads), so memory is O(one catalog per thread + the binned results) whatever K is: pooled
 // histograms, bin means and sums accumulate member by member in the pooled order, the
 // pooled order statistics (Båth's medians, KS distances) are found exactly from histograms
 // and a second look at the few values that matter, and the member-by-member comparisons keep
