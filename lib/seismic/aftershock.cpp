@@ -65,7 +65,7 @@ std::vector<double> aftershock_delays(const AftershockSequences& seq, std::size_
 
 std::vector<double> empirical_cdf_below(const std::vector<double>& sizes) {
   std::vector<double> sorted = sizes;
-  std::sort(sorted.begin(), sorted.end());
+  sort_ascending(sorted);
   std::vector<double> f(sizes.size());
   const double n = static_cast<double>(sizes.size());
   for (std::size_t i = 0; i < sizes.size(); ++i)
@@ -79,9 +79,15 @@ std::vector<double> empirical_cdf_below(const std::vector<double>& sizes) {
 
 ProductivityAccumulator::ProductivityAccumulator(const ProductivityOptions& o) : o_(o) {}
 
-void ProductivityAccumulator::add(const AftershockSequences& m) {
+std::vector<double> sorted_sizes(const AftershockSequences& m) {
   std::vector<double> v = m.events.size;
-  std::sort(v.begin(), v.end());
+  sort_ascending(v);
+  return v;
+}
+
+void ProductivityAccumulator::add(const AftershockSequences& m) { add(m, sorted_sizes(m)); }
+
+void ProductivityAccumulator::add(const AftershockSequences& m, const std::vector<double>& v) {
   // Merge the member's sorted sizes into the distinct sizes with their multiplicities.
   std::vector<double> sizes;
   std::vector<std::size_t> mult;
@@ -135,12 +141,15 @@ void ProductivityAccumulator::start() {
 void ProductivityAccumulator::add2(const AftershockSequences& m) {
   const std::vector<double>& size = m.events.size;
   const double n = static_cast<double>(n_);
+  const std::vector<std::size_t> below = search_.lower_bounds(sizes_, size, below_);  // every size is in sizes_
   for (std::size_t k = 0; k < m.count(); ++k) {
     if (m.censored(k)) continue;
     // F = #{pooled sizes < S} / n, as empirical_cdf_below over the pooled sizes.
-    const double F = static_cast<double>(below_[search_.lower_bound(sizes_, size[k])]) / n;
-    y_->add(size[k], static_cast<double>(m.n_aftershocks[k]));
-    pred_->add(size[k], F / (1.0 - F));
+    const std::size_t b = bins_->index(size[k]);  // the same bins for both
+    if (b == LogBins::npos) continue;
+    const double F = static_cast<double>(below[k]) / n;
+    y_->add_in(b, size[k], static_cast<double>(m.n_aftershocks[k]));
+    pred_->add_in(b, size[k], F / (1.0 - F));
   }
 }
 
@@ -163,14 +172,49 @@ Productivity ProductivityAccumulator::finish() const {
 }
 
 Productivity productivity(const AftershockSequences& seq, const ProductivityOptions& o) {
+  return productivity(seq, sorted_sizes(seq), o);
+}
+
+Productivity productivity(const AftershockSequences& seq, const std::vector<double>& sorted,
+                          const ProductivityOptions& o) {
   ProductivityAccumulator acc(o);
-  acc.add(seq);
+  acc.add(seq, sorted);
   acc.start();
   acc.add2(seq);
   return acc.finish();
 }
 
 // --- Omori-Utsu rates ---------------------------------------------------------------------
+
+namespace {
+
+// The first j in [lo, hi) where pred(j) holds (hi: none), for pred false and then true along
+// j: a gallop from lo, then bisection (most answers lie near lo).
+template <class Pred>
+std::size_t first_where(std::size_t lo, std::size_t hi, Pred pred) {
+  if (lo >= hi || pred(lo)) return lo;
+  std::size_t bad = lo, good = hi;  // pred(bad) false; pred(good) true or good == hi
+  for (std::size_t step = 1;; step *= 2) {
+    const std::size_t probe = bad + step;
+    if (probe >= hi) break;
+    if (pred(probe)) {
+      good = probe;
+      break;
+    }
+    bad = probe;
+  }
+  while (good - bad > 1) {
+    const std::size_t mid = bad + (good - bad) / 2;
+    (pred(mid) ? good : bad) = mid;
+  }
+  return good;
+}
+
+// Sequences at least this long have their delays binned by searching for each bin's end
+// instead of visiting every aftershock (~50 bins, a few steps each).
+constexpr std::size_t kSearchFrom = 64;
+
+}  // namespace
 
 OmoriAccumulator::OmoriAccumulator(const OmoriOptions& o) : o_(o) {
   if (o.class_edges.empty()) {
@@ -202,17 +246,20 @@ void OmoriAccumulator::add(const AftershockSequences& m) {
     s_lo_ = std::min(s_lo_, s);
     s_hi_ = std::max(s_hi_, s);
   }
+  // The delay range from the data is only needed when the options do not fix it (they do for
+  // every member of an actual-vs-shuffled comparison: one pass over all pairs saved).
+  if (o_.delay_lo > 0 || o_.delay_hi > 0) return;
   // Default classes cover every selected size (covering_bins of their range).
   const bool every = o_.class_edges.empty();
   for (std::size_t k = 0; k < m.count(); ++k) {
     if (m.censored(k) || (!every && class_of(size[k]) == AftershockSequences::npos)) continue;
-    for (std::size_t j = k + 1; j < m.closer[k]; ++j) {
-      const double d = t[j] - t[k];
-      if (d > 0) {
-        d_lo_ = std::min(d_lo_, d);
-        d_hi_ = std::max(d_hi_, d);
-      }
-    }
+    // The delays t_j − t_k do not decrease with j (nor do onsets within a replica), so the
+    // smallest positive one is the first positive one and the largest is the last.
+    const std::size_t lo = k + 1, hi = m.closer[k];
+    const std::size_t first = first_where(lo, hi, [&](std::size_t j) { return t[j] - t[k] > 0; });
+    if (first == hi) continue;
+    d_lo_ = std::min(d_lo_, t[first] - t[k]);
+    d_hi_ = std::max(d_hi_, t[hi - 1] - t[k]);
   }
 }
 
@@ -250,12 +297,34 @@ void OmoriAccumulator::add2(const AftershockSequences& m) {
     OmoriClass& cl = out_.classes[c];
     ++cl.mainshocks;
     cl.aftershocks += m.n_aftershocks[k];
-    for (std::size_t j = k + 1; j < m.closer[k]; ++j) {
-      const double d = t[j] - t[k];
-      if (!(d > 0)) ++cl.zero_delays;
-      const std::size_t b = dbins_->index(d);
-      if (b != LogBins::npos) ++cl.count[b];
+    // Onsets do not decrease within a replica, so neither do the delays t_j − t_k: bin b
+    // (index()) holds the j from the first with delay ≥ e_b to the first with delay ≥ e_{b+1},
+    // the last bin also the delays equal to its upper edge.
+    const std::size_t lo = k + 1, hi = m.closer[k];
+    auto delay = [&t, k](std::size_t j) { return t[j] - t[k]; };
+    if (hi - lo < kSearchFrom) {
+      std::size_t cursor = 0;
+      for (std::size_t j = lo; j < hi; ++j) {
+        const double d = delay(j);
+        if (!(d > 0)) ++cl.zero_delays;
+        const std::size_t b = dbins_->index_upward(d, cursor);
+        if (b != LogBins::npos) ++cl.count[b];
+      }
+      continue;
     }
+    const std::vector<double>& e = dbins_->edges();
+    const std::size_t nb = dbins_->size();
+    cl.zero_delays += first_where(lo, hi, [&](std::size_t j) { return delay(j) > 0; }) - lo;
+    std::size_t p = first_where(lo, hi, [&](std::size_t j) { return e[0] <= delay(j); });
+    // From the bin of the first delay in range (the bins below it are empty) up to the bin
+    // of the last aftershock.
+    std::size_t b = p < hi ? std::min(dbins_->index(std::min(delay(p), e[nb])), nb - 1) : nb;
+    for (; b < nb && p < hi; ++b) {
+      const std::size_t q = first_where(p, hi, [&](std::size_t j) { return e[b + 1] <= delay(j); });
+      cl.count[b] += q - p;
+      p = q;
+    }
+    if (p < hi) cl.count[nb - 1] += first_where(p, hi, [&](std::size_t j) { return delay(j) > e[nb]; }) - p;
   }
 }
 

@@ -106,8 +106,9 @@ BinMeansAccumulator::BinMeansAccumulator(const LogBins& bins) : bins_(bins) {
   m2_.assign(n, 0.0);
 }
 
-void BinMeansAccumulator::add(double x, double y) {
-  const std::size_t k = bins_.index(x);
+void BinMeansAccumulator::add(double x, double y) { add_in(bins_.index(x), x, y); }
+
+void BinMeansAccumulator::add_in(std::size_t k, double x, double y) {
   if (k == LogBins::npos || !std::isfinite(y)) return;
   const double c = static_cast<double>(++b_.count[k]);
   b_.x_mean[k] += (x - b_.x_mean[k]) / c;

@@ -1,6 +1,7 @@
 // Event selection by size threshold; definitions in stats_select.hpp.
 #include "seismic/stats_select.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -11,10 +12,20 @@ namespace gs::seismic {
 
 Selection select_events(const Catalog& c, double s_c) {
   c.validate();
+  return select_validated_events(c, s_c);
+}
+
+Selection select_validated_events(const Catalog& c, double s_c) {
   if (c.count() == 0) throw InputError("select_events: the catalog is empty");
   if (std::isnan(s_c)) throw InputError("select_events: the size threshold S_c is NaN");
   Selection s;
   s.s_c = s_c;
+  // Sized once (gs-stats selects every member at every threshold in every pass).
+  const auto n_sel = static_cast<std::size_t>(
+      std::count_if(c.size.begin(), c.size.end(), [s_c](double v) { return v > s_c; }));
+  for (auto* v : {&s.onset, &s.duration, &s.size, &s.tau, &s.tau_w}) v->reserve(n_sel);
+  s.row.reserve(n_sel);
+  s.replica.reserve(n_sel);
   for (std::size_t i = 0; i < c.count(); ++i) {
     if (!(c.size[i] > s_c)) continue;
     if (!(c.size[i] > 0))

@@ -31,6 +31,10 @@
 #include "seismic/stats_significance.hpp"
 #include "seismic/synth.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 // --- heap accounting ----------------------------------------------------------------------
 namespace {
 std::atomic<long long> g_in_use{0}, g_peak{0};
@@ -173,6 +177,34 @@ TEST(StreamedStats, EqualPooledOnIndependentReplicas) {
   ASSERT_TRUE(r.aftershocks_shuffled && r.ratio && r.correlation && r.productivity_significance);
   EXPECT_EQ(r.interevent_shuffled.size(), 3u);
   EXPECT_EQ(r.ratio->r.members, 12u);
+}
+
+// compute_stats works on batches of members in parallel (one member per thread) and feeds
+// every pooled accumulator the members in order: the same report, bit for bit, with 1, 2 or
+// 3 threads (K = 5 fills no batch of 2 or 3 exactly), for either null model of the shuffles
+// and the whole-event members generated beside the paper's; and, with 3 threads, still the
+// in-memory computation's. Members of 6000 events take the radix sort (sort_ascending).
+TEST(StreamedStats, SameBitsWithAnyNumberOfThreads) {
+#ifndef _OPENMP
+  GTEST_SKIP() << "built without OpenMP";
+#else
+  const Catalog c = independent(6000, 2, 17);
+  const StatsOptions o = options({1e-6, 1e-5});
+  const int threads = omp_get_max_threads();
+  for (NullModel model : {NullModel::paper, NullModel::whole_event}) {
+    const std::string name = null_model_name(model);
+    std::vector<std::string> prints;
+    for (int t : {1, 2, 3}) {
+      omp_set_num_threads(t);
+      prints.push_back(fingerprint(compute_stats(c, ShuffledEnsemble(c, 7, 5, model), o), name + std::to_string(t)));
+    }
+    expect_streamed_equals_pooled(c, 5, o, "threads3_" + name, model);
+    omp_set_num_threads(threads);
+    EXPECT_GT(prints[0].size(), 1000u);
+    EXPECT_EQ(prints[0], prints[1]) << name;
+    EXPECT_EQ(prints[0], prints[2]) << name;
+  }
+#endif
 }
 
 // Paper shuffles get whole-event tests generated beside them; whole-event shuffles are their
@@ -370,6 +402,18 @@ TEST(StreamedStats, PeakHeapDoesNotGrowWithTheNumberOfShuffles) {
   auto in_memory = [&](std::size_t K) {
     return peak_bytes([&] { compute_stats_pooled(c, shuffle_ensemble(c, 5, K), o); });
   };
+  // With T threads up to T members are prepared at once, and whether their largest
+  // temporaries coincide depends on the scheduling (seen: up to one catalog more at K = 40
+  // than at K = 4 on 2 threads): one thread gives the exact bound, several a bound per thread.
+#ifdef _OPENMP
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const long long one4 = streamed(4), one40 = streamed(40);
+  omp_set_num_threads(threads);
+  EXPECT_LT(one40 - one4, catalog_bytes) << "streamed, 1 thread: " << one4 << " -> " << one40 << " bytes";
+#else
+  const int threads = 1;
+#endif
   const long long s4 = streamed(4), s40 = streamed(40);
   const long long m4 = in_memory(4), m40 = in_memory(40);
   RecordProperty("catalog_bytes", std::to_string(catalog_bytes));
@@ -378,7 +422,7 @@ TEST(StreamedStats, PeakHeapDoesNotGrowWithTheNumberOfShuffles) {
   // In memory, 36 more members (and their pooled copy) cost at least 36 catalogs; the
   // streamed computation keeps only per-member curves and a few candidate values.
   EXPECT_GT(m40 - m4, 36 * catalog_bytes) << "the instrument sees K catalogs";
-  EXPECT_LT(s40 - s4, catalog_bytes) << "streamed: " << s4 << " -> " << s40 << " bytes";
+  EXPECT_LT(s40 - s4, 2 * threads * catalog_bytes) << "streamed, " << threads << " threads: " << s4 << " -> " << s40 << " bytes";
   EXPECT_LT(s40, m40 / 4);
 }
 
