@@ -123,15 +123,16 @@ SeriesCatalog catalog_from_series(const std::vector<SeriesRun>& runs, const Thre
   options.threshold = choice.fixed;
   out.rule = "fixed";
   if (choice.from_floor) {
-    PowerDistribution pooled;
+    // The largest of the replicas' values, so that Udot_c lies above every replica's floor.
+    // Pooling their samples instead would measure a mixture: two floors a factor apart give
+    // a narrow pooled upper quartile and a Udot_c below the higher floor.
     for (const auto& run : runs) {
-      const auto d = read_power_distribution(run, chunk);
-      out.per_replica.push_back(floor_threshold(d, choice.sigmas, run.front()));
-      pooled.merge(d);
+      out.per_replica.push_back(floor_threshold(read_power_distribution(run, chunk), choice.sigmas, run.front()));
+      if (out.per_replica.back().threshold > out.floor.threshold) out.floor = out.per_replica.back();
     }
-    out.floor = floor_threshold(pooled, choice.sigmas, runs.front().front());
     options.threshold = out.floor.threshold;
     out.rule = describe(out.floor);
+    if (runs.size() > 1) out.rule += ", the largest of the replicas'";
   }
   out.threshold = options.threshold;
   out.catalog = extract_catalog(runs, options, chunk, &out.summary);

@@ -48,8 +48,8 @@ Catalog extract_catalog(const std::vector<SeriesRun>& runs, const EventOptions& 
 // The distribution of the power samples of one run (the first pass of the floor rule).
 PowerDistribution read_power_distribution(const SeriesRun& run, std::size_t chunk);
 
-// How Udot_c is chosen: given (the paper's 1e-6 W by default), or by the floor rule from
-// the pooled samples of every replica (threshold_rule.hpp).
+// How Udot_c is chosen: given (the paper's 1e-6 W by default), or by the floor rule
+// (threshold_rule.hpp) applied to each replica, the largest value taken.
 struct ThresholdChoice {
   bool from_floor = false;
   double fixed = kPaperThreshold;  // W
@@ -61,7 +61,7 @@ struct SeriesCatalog {
   SeriesEventsSummary summary;
   double threshold = 0;                  // the Udot_c used [W]
   std::string rule;                      // "fixed" or describe(floor)
-  FloorThreshold floor;                  // pooled over replicas (from_floor only)
+  FloorThreshold floor;                  // the replica's whose value was taken (from_floor only)
   std::vector<FloorThreshold> per_replica;  // each replica's own (from_floor only)
   double paper_active_fraction = 0;      // fraction of samples above the paper's 1e-6 W
 };

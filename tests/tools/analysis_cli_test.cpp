@@ -115,20 +115,19 @@ TEST_F(AnalysisCli, SegmentsThatDoNotContinueEachOtherAreRefused) {
   EXPECT_FALSE(std::filesystem::exists(path("j.h5")));
 }
 
-// A creep floor log-normal in Udot (median 1e-7 W, 0.2 decades) with 1e-4 W slips: the floor
-// rule puts Udot_c at 10^(-7 + 3 x 0.2) W, and finds every slip.
-TEST_F(AnalysisCli, TheFloorRuleSitsThreeUpperWidthsAboveTheFloor) {
+// A creep floor log-normal in Udot (median 10^m W, 0.2 decades) with `slips` slips of 1e-4 W,
+// 10 samples each, over n samples 1 ms apart.
+void write_floor_series(const std::string& path, double m, std::uint64_t seed, int n = 200000, int slips = 40) {
   gs::io::Provenance prov = gs::io::Provenance::begin("test", 0, nullptr);
-  const int n = 200000, slips = 40;
-  gs::io::write_output(path("s.h5"), gs::io::kSeriesSchema, prov, [&](gs::io::File& f) {
+  gs::io::write_output(path, gs::io::kSeriesSchema, prov, [&](gs::io::File& f) {
     std::vector<gs::io::AppendableTable::Column> cols;
     for (const auto& c : gs::io::kSeriesColumns) cols.push_back({c.name, c.unit});
     gs::io::AppendableTable table(f, "/series", cols, 4096);
-    std::uint64_t x = 12345;
+    std::uint64_t x = seed;
     auto uniform = [&] { x = x * 6364136223846793005ull + 1442695040888963407ull; return ((x >> 11) + 0.5) / 9007199254740992.0; };
     for (int k = 0; k < n; ++k) {
       const double g = std::sqrt(-2 * std::log(uniform())) * std::cos(2 * M_PI * uniform());
-      double p = std::pow(10.0, -7 + 0.2 * g);
+      double p = std::pow(10.0, m + 0.2 * g);
       if (k % (n / slips) >= 100 && k % (n / slips) < 110) p = 1e-4;
       std::vector<double> row(cols.size(), 0.0);
       row[0] = k * 1e-3;
@@ -137,6 +136,12 @@ TEST_F(AnalysisCli, TheFloorRuleSitsThreeUpperWidthsAboveTheFloor) {
     }
     table.flush();
   });
+}
+
+// The floor rule puts Udot_c at 10^(-7 + 3 x 0.2) W on a 1e-7 W floor, and finds every slip.
+TEST_F(AnalysisCli, TheFloorRuleSitsThreeUpperWidthsAboveTheFloor) {
+  const int slips = 40;
+  write_floor_series(path("s.h5"), -7, 12345);
   const auto r = run_tool("gs-events", "-q -i " + path("s.h5") + " -o " + path("c.h5") + " --threshold-rule floor", path(""));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto f = gs::io::File::open(path("c.h5"), gs::io::Mode::read);
@@ -156,6 +161,22 @@ TEST_F(AnalysisCli, TheFloorRuleSitsThreeUpperWidthsAboveTheFloor) {
   for (double s : c.size) big += s > 1e-4 * 5e-3;
   EXPECT_EQ(big, static_cast<std::size_t>(slips));
   EXPECT_EQ(run_tool("gs-events", "-q -i " + path("s.h5") + " -o " + path("d.h5") + " --threshold-rule floor --threshold 1e-6", path("")).exit_code, 1);
+}
+
+// Replicas whose floors differ by a decade: Udot_c is the higher floor's rule value (pooling
+// would put it below that floor), and each replica's own value is recorded.
+TEST_F(AnalysisCli, TheFloorRuleTakesTheHighestReplicaFloor) {
+  write_floor_series(path("low.h5"), -7, 1);
+  write_floor_series(path("high.h5"), -6, 2);
+  const auto r = run_tool("gs-events", "-q -i " + path("low.h5") + " " + path("high.h5") + " -o " + path("c.h5") +
+                                           " --threshold-rule floor", path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto f = gs::io::File::open(path("c.h5"), gs::io::Mode::read);
+  const auto per = f.read_doubles("/threshold/per_replica", 2);
+  EXPECT_NEAR(std::log10(per[0]), -7 + 0.6, 0.05);
+  EXPECT_NEAR(std::log10(per[1]), -6 + 0.6, 0.05);
+  EXPECT_EQ(f.attr_double("/events", "threshold"), per[1]);
+  EXPECT_EQ(f.unit("/threshold/per_replica"), "W");
 }
 
 TEST_F(AnalysisCli, InfoListsEveryInputOnItsOwnIndentedLine) {
