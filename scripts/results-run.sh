@@ -68,12 +68,19 @@ for ((k = 1; k <= segments; k++)); do
     [[ -f $work/$seg.state.h5 ]] && start=$work/$seg.state.h5 || start=$keep/latest.state.h5
     continue
   fi
+  # A segment stopped at a session's end (SIGTERM: exit 5 with a checkpoint) left its
+  # checkpoint and partial series in $keep/resume/; they resume it where the work folder is gone
+  # (gs-shear accepts them only from the same binary, else it starts the segment afresh).
+  if [[ -f $keep/resume/$seg.series.h5.checkpoint.h5 && ! -f $work/$seg.series.h5.checkpoint.h5 ]]; then
+    cp "$keep/resume/$seg.series.h5.checkpoint.h5" "$keep/resume/$seg.series.h5.partial" "$work/"
+  fi
   say "r$replica $seg: $SEGMENT_M m at c from $start"
   $BIN/gs-shear --config configs/paper/shear.toml --distance "$SEGMENT_M" --threads 1 --resume-or-start \
     -i "$start" -o "$work/$seg.series.h5" --state-out "$work/$seg.state.h5" 2>>"$log"
   cp "$work/$seg.state.h5" "$keep/latest.state.h5.partial"
   mv "$keep/latest.state.h5.partial" "$keep/latest.state.h5"
   $BIN/gs-events -i "$work/$seg.series.h5" -o "$keep/$seg.catalog.h5" -q   # marks the segment done
+  rm -rf "$keep/resume"
   say "r$replica $seg done"
   start=$work/$seg.state.h5
 done
