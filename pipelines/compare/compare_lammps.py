@@ -169,6 +169,16 @@ def fmt(vals):
     return "%.3g ± %.2g" % (m, s) if len(vals) > 1 else "%.3g" % m
 
 
+def write_report(out, lines, args, runs):
+    """OUT.md (the table) and OUT.json (the arguments and every run's observables)."""
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    with open(out + ".md", "w") as f:
+        f.write("\n".join(lines) + "\n")
+    with open(out + ".json", "w") as f:
+        json.dump({"args": args, "runs": runs}, f, indent=1)
+    print("\n".join(lines))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", default=os.path.join(ROOT, "docs", "compare-lammps"))
@@ -245,12 +255,7 @@ def main():
                         cells.append("%.4g" % parting_time(ex, o) if os.path.exists(ex) and os.path.exists(o) else "-")
                     L.append("| %s, %s, %d | %s |" % (k, p, s_, " | ".join(cells)))
         L.append("")
-    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
-    with open(a.out + ".md", "w") as f:
-        f.write("\n".join(L) + "\n")
-    with open(a.out + ".json", "w") as f:
-        json.dump({"args": vars(a), "runs": res}, f, indent=1)
-    print("\n".join(L))
+    write_report(a.out, L, vars(a), res)
 
 
 if __name__ == "__main__":

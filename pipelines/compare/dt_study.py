@@ -20,7 +20,6 @@ Standard library only; needs bin/gs-*.
 """
 import argparse
 import concurrent.futures as cf
-import json
 import os
 import statistics
 import sys
@@ -89,12 +88,7 @@ def main():
     for key, name in rows:
         L.append("| %s | %s |" % (name, " | ".join(cl.fmt([res.get("%s/%d" % (m, s), {}).get(key) for s in seeds])
                                                     for m in scales)))
-    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
-    with open(a.out + ".md", "w") as f:
-        f.write("\n".join(L) + "\n")
-    with open(a.out + ".json", "w") as f:
-        json.dump({"args": vars(a), "runs": res}, f, indent=1)
-    print("\n".join(L))
+    cl.write_report(a.out, L, vars(a), res)
 
 
 if __name__ == "__main__":
