@@ -62,7 +62,7 @@ void for_each_chunk(const SeriesRun& run, std::size_t chunk, Visit&& visit) {
         }
       }
       try {
-        visit(tb, pb, off == 0);
+        visit(tb, pb);
       } catch (const InputError& e) {
         throw InputError(file.path() + ": /series: " + e.what());
       }
@@ -84,7 +84,7 @@ Catalog extract_catalog(const std::vector<SeriesRun>& runs, const EventOptions& 
     EventDetector detector(options, [&](const Event& e) { events.push_back(e); });
     bool first = true;
     double first_t = 0, last_t = 0;
-    for_each_chunk(runs[r], chunk, [&](const std::vector<double>& tb, const std::vector<double>& pb, bool) {
+    for_each_chunk(runs[r], chunk, [&](const std::vector<double>& tb, const std::vector<double>& pb) {
       detector.feed(tb, pb);
       sum.power.add(pb.data(), pb.size());
       if (first && !tb.empty()) first_t = tb.front(), first = false;
@@ -107,7 +107,7 @@ Catalog extract_catalog(const std::vector<SeriesRun>& runs, const EventOptions& 
 
 PowerDistribution read_power_distribution(const SeriesRun& run, std::size_t chunk) {
   PowerDistribution d;
-  for_each_chunk(run, chunk, [&](const std::vector<double>&, const std::vector<double>& pb, bool) {
+  for_each_chunk(run, chunk, [&](const std::vector<double>&, const std::vector<double>& pb) {
     for (double p : pb) {
       if (!std::isfinite(p)) throw InputError("a power sample is not finite");
     }
