@@ -14,6 +14,10 @@
 # Loading protocols (docs/results.md, "Cheaper loading"):
 #   standard  the paper's: pull at c from rest (~150 s of elastic loading before slips)
 #   fast      pull FAST_SPEED for FAST_DISTANCE first, then at c
+#
+# SLIDER_KIND=disk-row|walls runs the same bed (same pack seed) under another slider than the
+# paper configs' lined-grooves (issue 13, item 5: the default slider chosen from the full bed);
+# its files go to runs/results/KIND/rN and results/KIND/rN.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -26,8 +30,13 @@ FAST_DISTANCE=${FAST_DISTANCE:-0.01}
 BIN=${BIN:-bin}
 export OMP_NUM_THREADS=1
 
-work=runs/results/r$replica
-keep=results/base/r$replica
+SLIDER_KIND=${SLIDER_KIND:-}
+if [[ -z $SLIDER_KIND ]]; then
+  work=runs/results/r$replica keep=results/base/r$replica slider_flag=()
+else
+  work=runs/results/$SLIDER_KIND/r$replica keep=results/$SLIDER_KIND/r$replica
+  slider_flag=(--slider-kind "$SLIDER_KIND")
+fi
 mkdir -p "$work" "$keep"
 log=$keep/run.log
 say() { echo "$(date -u +%FT%TZ) $*" | tee -a "$log" >&2; }
@@ -45,7 +54,8 @@ if [[ ! -f $work/packed.h5 ]]; then
 fi
 if [[ ! -f $work/relaxed.h5 ]]; then
   say "relax r$replica"
-  $BIN/gs-relax --config configs/paper/relax.toml --threads 1 -i "$work/packed.h5" -o "$work/relaxed.h5" -q
+  $BIN/gs-relax --config configs/paper/relax.toml --threads 1 "${slider_flag[@]}" \
+    -i "$work/packed.h5" -o "$work/relaxed.h5" -q
 fi
 
 start=$work/relaxed.h5
