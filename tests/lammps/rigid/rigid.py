@@ -10,7 +10,11 @@ Standard library only; no randomness (every position is written out below).
 
 import argparse
 import math
+import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from fixture_tools import g17, read_dump  # noqa: E402  (tests/lammps/, the pair fixtures' tools)
 
 FORMAT = "granseis-lammps-rigid-fixture"
 FORMAT_VERSION = 1
@@ -65,10 +69,6 @@ def case_pile():
 CASES = {"rigid_hit": case_hit, "rigid_pile": case_pile}
 
 
-def g17(v):
-    return "%.17g" % v
-
-
 def write_case(case, out):
     _, _, _, params = CASES[case]()
     with open(out, "w") as f:
@@ -97,21 +97,6 @@ def write_data(case, out, perturb):
     lines += [f"{n} {g17(vx)} {g17(vy)} 0 0 0 {g17(w)}" for (n, vx, vy, w) in vels]
     with open(out, "w") as f:
         f.write("\n".join(lines) + "\n")
-
-
-def read_dump(path):
-    with open(path) as f:
-        while True:
-            line = f.readline()
-            if not line:
-                return
-            step = int(f.readline())
-            f.readline()
-            n = int(f.readline())
-            for _ in range(4):
-                f.readline()
-            cols = f.readline().split()[2:]
-            yield step, [dict(zip(cols, f.readline().split())) for _ in range(n)]
 
 
 def write_fixture(case, ref, twin, out, version):
