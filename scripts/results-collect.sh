@@ -6,8 +6,10 @@
 #   results/base/catalog-paper.h5  the same at the paper's Udot_c = 1e-6 W
 #   results/base/series.txt        replica 1: t, force, vx, power, drive_x of one segment
 #   results/base/zoom.txt          replica 1: t, power, vx around that segment's largest event
+#                                  (at the catalog's Udot_c)
 #   results/base/spectrum.txt      replica 1: force PSD of that segment
 #   results/fast/series.txt, spectrum.txt   the same for the fast case (runs/results/fast/)
+#   results/base/replicas.md       the replicas side by side after loading (compare_replicas.py)
 # analysed-from (a segment number; default 2) leaves out the loading transient: the first
 # segments, in which the spring is still being loaded (docs/results-runs.md).
 #   scripts/results-collect.sh [REPLICA...]     (default: every results/base/rN)
@@ -42,13 +44,15 @@ $BIN/gs-events -i "${inputs[@]}" --segments "$segments" --threshold 1e-6 -q -o r
 one=${inputs[0]}
 $BIN/gs-export series -i "$one" -o results/base/series.txt --columns t,force,vx,power,drive_x --max-rows 20000 -q
 $BIN/gs-spectrum -i "$one" -o runs/results/spectrum-slow.h5 --table results/base/spectrum.txt -q
-# The zoom: 40 ms before to 60 ms after the onset of the segment's largest event.
-seg_cat=results/base/r${replicas[0]}/$(basename "$one" .series.h5).catalog.h5
-$BIN/gs-export catalog -i "$seg_cat" -o runs/results/zoom-events.txt --s-c 0 -q
-# The window reaches back to the previous event's onset, so that the figure can mark T, tau
-# and tau_w (figures/events.gp); the previous event is the one before the largest.
-window=$(awk '!/^#/ && $3 > best { best = $3; t = $1; tau = $6 }
-              END { if (best > 0) { lo = (tau == "nan" || tau > 5) ? t - 0.04 : t - tau - 0.02; print lo, t + 0.06 } }' \
+# The zoom: the segment's largest event at the catalog's Udot_c (its own floor-rule threshold,
+# not the paper's 1e-6 W, above which the creep between slips lies), from the previous event's
+# onset (so that figures/events.gp can mark T, tau and tau_w) to a fifth of its duration after
+# its end; 40 ms before it when there is no previous event near.
+threshold=$($BIN/gs-info results/base/catalog.h5 | awk '$2 == "@threshold" { print $4 }')
+$BIN/gs-events -i "$one" --threshold "$threshold" -o runs/results/zoom.catalog.h5 -q
+$BIN/gs-export catalog -i runs/results/zoom.catalog.h5 -o runs/results/zoom-events.txt --s-c 0 -q
+window=$(awk '!/^#/ && $3 > best { best = $3; t = $1; T = $2; tau = $6 }
+              END { if (best > 0) { lo = (tau == "nan" || tau > 5) ? t - 0.04 : t - tau - 0.02; print lo, t + 1.2 * T + 0.06 } }' \
          runs/results/zoom-events.txt)
 if [[ -n $window ]]; then
   read -r lo hi <<< "$window"
@@ -61,3 +65,7 @@ if [[ -f runs/results/fast/series.h5 ]]; then
   $BIN/gs-export series -i runs/results/fast/series.h5 -o results/fast/series.txt --columns t,force,vx,power,drive_x --max-rows 20000 -q
   $BIN/gs-spectrum -i runs/results/fast/series.h5 -o runs/results/fast/spectrum.h5 --table results/fast/spectrum.txt -q
 fi
+
+# The replicas side by side after loading, at the pooled catalog's Udot_c (the loading
+# protocols compared: docs/results-runs.md).
+python3 pipelines/compare_replicas.py --bin "$BIN" > /dev/null
