@@ -9,6 +9,7 @@
 #include "io/output.hpp"
 #include "io/schemas.hpp"
 #include "run_tool.hpp"
+#include "synthetic_series.hpp"
 #include "seismic/catalog_file.hpp"
 
 namespace {
@@ -19,26 +20,19 @@ namespace {
 // Samples [from, to) of it (to < 0: to the end) make one segment of the series.
 void write_pulse_series(const std::string& path, int events, double dt, double nan_at = -1,
                         double floor = 0, int from = 0, int to = -1) {
-  gs::io::Provenance prov = gs::io::Provenance::begin("test", 0, nullptr);
-  gs::io::write_output(path, gs::io::kSeriesSchema, prov, [&](gs::io::File& f) {
-    std::vector<gs::io::AppendableTable::Column> cols;
-    for (const auto& c : gs::io::kSeriesColumns) cols.push_back({c.name, c.unit});
-    gs::io::AppendableTable table(f, "/series", cols, 64);
-    f.set_attr("/series", "sample_interval", dt, "s");
-    const int n = to < 0 ? 50 * events + 20 : to;
-    for (int k = from; k < n; ++k) {
-      const int phase = k % 50;
-      // Pulse: 0 at phase 10, rising 0.4 per sample to 2 at phase 15, back to 0 at phase 20.
-      double p = floor;
-      if (phase > 10 && phase < 20 && k < 50 * events) p = 2.0 - 0.4 * std::abs(phase - 15);
-      if (k == nan_at) p = std::nan("");
-      std::vector<double> row(cols.size(), 0.0);
-      row[0] = k * dt;
-      row[8] = p;
-      table.append(row.data());
-    }
-    table.flush();
-  });
+  const int n = to < 0 ? 50 * events + 20 : to;
+  synthetic::SeriesAttrs attrs;
+  attrs.sample_interval = dt;
+  attrs.chunk_rows = 64;
+  synthetic::write_series(path, n, [&](int k, std::vector<double>& row) {
+    const int phase = k % 50;
+    // Pulse: 0 at phase 10, rising 0.4 per sample to 2 at phase 15, back to 0 at phase 20.
+    double p = floor;
+    if (phase > 10 && phase < 20 && k < 50 * events) p = 2.0 - 0.4 * std::abs(phase - 15);
+    if (k == nan_at) p = std::nan("");
+    row[synthetic::kT] = k * dt;
+    row[synthetic::kPower] = p;
+  }, attrs, from);
 }
 
 class AnalysisCli : public ScratchDir {};
@@ -118,24 +112,17 @@ TEST_F(AnalysisCli, SegmentsThatDoNotContinueEachOtherAreRefused) {
 // A creep floor log-normal in Udot (median 10^m W, 0.2 decades) with `slips` slips of 1e-4 W,
 // 10 samples each, over n samples 1 ms apart.
 void write_floor_series(const std::string& path, double m, std::uint64_t seed, int n = 200000, int slips = 40) {
-  gs::io::Provenance prov = gs::io::Provenance::begin("test", 0, nullptr);
-  gs::io::write_output(path, gs::io::kSeriesSchema, prov, [&](gs::io::File& f) {
-    std::vector<gs::io::AppendableTable::Column> cols;
-    for (const auto& c : gs::io::kSeriesColumns) cols.push_back({c.name, c.unit});
-    gs::io::AppendableTable table(f, "/series", cols, 4096);
-    std::uint64_t x = seed;
-    auto uniform = [&] { x = x * 6364136223846793005ull + 1442695040888963407ull; return ((x >> 11) + 0.5) / 9007199254740992.0; };
-    for (int k = 0; k < n; ++k) {
-      const double g = std::sqrt(-2 * std::log(uniform())) * std::cos(2 * M_PI * uniform());
-      double p = std::pow(10.0, m + 0.2 * g);
-      if (k % (n / slips) >= 100 && k % (n / slips) < 110) p = 1e-4;
-      std::vector<double> row(cols.size(), 0.0);
-      row[0] = k * 1e-3;
-      row[8] = p;
-      table.append(row.data());
-    }
-    table.flush();
-  });
+  std::uint64_t x = seed;
+  auto uniform = [&] { x = x * 6364136223846793005ull + 1442695040888963407ull; return ((x >> 11) + 0.5) / 9007199254740992.0; };
+  synthetic::SeriesAttrs attrs;
+  attrs.chunk_rows = 4096;
+  synthetic::write_series(path, n, [&](int k, std::vector<double>& row) {
+    const double g = std::sqrt(-2 * std::log(uniform())) * std::cos(2 * M_PI * uniform());
+    double p = std::pow(10.0, m + 0.2 * g);
+    if (k % (n / slips) >= 100 && k % (n / slips) < 110) p = 1e-4;
+    row[synthetic::kT] = k * 1e-3;
+    row[synthetic::kPower] = p;
+  }, attrs);
 }
 
 // The floor rule puts Udot_c at 10^(-7 + 3 x 0.2) W on a 1e-7 W floor, and finds every slip.
@@ -227,18 +214,9 @@ TEST_F(AnalysisCli, ShuffleKeepsTheSizesAndIsSeeded) {
 
 TEST_F(AnalysisCli, SpectrumOfASineForcePeaksAtItsFrequency) {
   const double dt = 1e-3, f0 = 5.0;  // the paper's fast-driving peak is near 5 Hz
-  gs::io::Provenance prov = gs::io::Provenance::begin("test", 0, nullptr);
-  gs::io::write_output(path("s.h5"), gs::io::kSeriesSchema, prov, [&](gs::io::File& f) {
-    std::vector<gs::io::AppendableTable::Column> cols;
-    for (const auto& c : gs::io::kSeriesColumns) cols.push_back({c.name, c.unit});
-    gs::io::AppendableTable table(f, "/series", cols, 1024);
-    for (int k = 0; k < 40000; ++k) {
-      std::vector<double> row(cols.size(), 0.0);
-      row[0] = k * dt;
-      row[1] = 0.3 + 0.1 * std::sin(2 * M_PI * f0 * k * dt);
-      table.append(row.data());
-    }
-    table.flush();
+  synthetic::write_series(path("s.h5"), 40000, [&](int k, std::vector<double>& row) {
+    row[synthetic::kT] = k * dt;
+    row[synthetic::kForce] = 0.3 + 0.1 * std::sin(2 * M_PI * f0 * k * dt);
   });
   const auto r = run_tool("gs-spectrum", "-q -i " + path("s.h5") + " -o " + path("p.h5") +
                                              " --segment 8192 --table " + path("p.txt"), path(""));

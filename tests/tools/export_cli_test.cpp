@@ -13,6 +13,7 @@
 #include "io/output.hpp"
 #include "io/schemas.hpp"
 #include "run_tool.hpp"
+#include "synthetic_series.hpp"
 #include "scene/state_file.hpp"
 
 namespace {
@@ -40,22 +41,14 @@ std::vector<std::vector<double>> read_block(const std::string& path, int block =
 // A series of n samples: force a slow ramp with one spike up (at i_hi) and one down (at i_lo),
 // vx = sin, power zero but for one isolated spike at i_p.
 void write_series(const std::string& path, int n, int i_hi, int i_lo, int i_p) {
-  gs::io::Provenance prov = gs::io::Provenance::begin("test", 0, nullptr);
-  gs::io::write_output(path, gs::io::kSeriesSchema, prov, [&](gs::io::File& f) {
-    std::vector<gs::io::AppendableTable::Column> cols;
-    for (const auto& c : gs::io::kSeriesColumns) cols.push_back({c.name, c.unit});
-    gs::io::AppendableTable table(f, "/series", cols, 1000);
-    std::vector<double> row(cols.size(), 0.0);
-    for (int k = 0; k < n; ++k) {
-      row[0] = 1e-3 * k;
-      row[1] = 1e-6 * k + (k == i_hi ? 5.0 : 0.0) - (k == i_lo ? 7.0 : 0.0);
-      row[4] = std::sin(1e-3 * k);
-      row[8] = k == i_p ? 3.0 : 0.0;
-      table.append(row.data());
-    }
-    table.flush();
-    f.set_attr("/series", "speed", 1e-4, "m/s");
-  });
+  synthetic::SeriesAttrs attrs;
+  attrs.speed = 1e-4;
+  synthetic::write_series(path, n, [&](int k, std::vector<double>& row) {
+    row[synthetic::kT] = 1e-3 * k;
+    row[synthetic::kForce] = 1e-6 * k + (k == i_hi ? 5.0 : 0.0) - (k == i_lo ? 7.0 : 0.0);
+    row[synthetic::kVx] = std::sin(1e-3 * k);
+    row[synthetic::kPower] = k == i_p ? 3.0 : 0.0;
+  }, attrs);
 }
 
 class ExportCli : public ScratchDir {};

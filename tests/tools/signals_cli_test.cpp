@@ -15,29 +15,22 @@
 #include "io/output.hpp"
 #include "io/schemas.hpp"
 #include "run_tool.hpp"
+#include "synthetic_series.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
 // A series of n uniform samples (dt = 1 ms) with a few power pulses; `edit` may spoil row k.
-void write_test_series(const std::string& path, int n, const std::function<void(int, std::vector<double>&)>& edit = {}) {
-  gs::io::Provenance prov = gs::io::Provenance::begin("test", 0, nullptr);
-  gs::io::write_output(path, gs::io::kSeriesSchema, prov, [&](gs::io::File& f) {
-    std::vector<gs::io::AppendableTable::Column> cols;
-    for (const auto& c : gs::io::kSeriesColumns) cols.push_back({c.name, c.unit});
-    gs::io::AppendableTable table(f, "/series", cols, 1000);
-    for (int k = 0; k < n; ++k) {
-      std::vector<double> row(cols.size(), 0.0);
-      row[0] = 1e-3 * k;
-      row[1] = std::sin(0.01 * k);
-      row[8] = k % 100 > 40 && k % 100 < 50 ? 2.0 : 0.0;
-      if (edit) edit(k, row);
-      table.append(row.data());
-    }
-    table.flush();
-    f.set_attr("/series", "speed", 1e-4, "m/s");
-  });
+void write_test_series(const std::string& path, int n, const synthetic::Row& edit = {}) {
+  synthetic::SeriesAttrs attrs;
+  attrs.speed = 1e-4;
+  synthetic::write_series(path, n, [&](int k, std::vector<double>& row) {
+    row[synthetic::kT] = 1e-3 * k;
+    row[synthetic::kForce] = std::sin(0.01 * k);
+    row[synthetic::kPower] = k % 100 > 40 && k % 100 < 50 ? 2.0 : 0.0;
+    if (edit) edit(k, row);
+  }, attrs);
 }
 
 struct SignalCase {

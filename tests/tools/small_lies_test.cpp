@@ -10,26 +10,19 @@
 #include "io/output.hpp"
 #include "io/schemas.hpp"
 #include "run_tool.hpp"
+#include "synthetic_series.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
 void write_series(const std::string& path, int n, int bad_row, double bad_t, double bad_force) {
-  gs::io::Provenance prov = gs::io::Provenance::begin("test", 0, nullptr);
-  gs::io::write_output(path, gs::io::kSeriesSchema, prov, [&](gs::io::File& f) {
-    std::vector<gs::io::AppendableTable::Column> cols;
-    for (const auto& c : gs::io::kSeriesColumns) cols.push_back({c.name, c.unit});
-    gs::io::AppendableTable table(f, "/series", cols, 1000);
-    for (int k = 0; k < n; ++k) {
-      std::vector<double> row(cols.size(), 0.0);
-      row[0] = k == bad_row ? bad_t : 1e-3 * k;
-      row[1] = k == bad_row ? bad_force : std::sin(0.01 * k);
-      table.append(row.data());
-    }
-    table.flush();
-    f.set_attr("/series", "speed", 1e-4, "m/s");
-  });
+  synthetic::SeriesAttrs attrs;
+  attrs.speed = 1e-4;
+  synthetic::write_series(path, n, [&](int k, std::vector<double>& row) {
+    row[synthetic::kT] = k == bad_row ? bad_t : 1e-3 * k;
+    row[synthetic::kForce] = k == bad_row ? bad_force : std::sin(0.01 * k);
+  }, attrs);
 }
 
 struct Lie {
