@@ -119,11 +119,28 @@ void ProductivityAccumulator::add(const AftershockSequences& m, const std::vecto
   censored_ += m.n_censored;
 }
 
+void ProductivityAccumulator::add_range(const AftershockSequences& m) {
+  range_only_ = true;
+  for (double s : m.events.size) {
+    s_lo_ = std::min(s_lo_, s);
+    s_hi_ = std::max(s_hi_, s);
+  }
+  n_ += m.count();
+  for (std::size_t k = 0; k < m.count(); ++k)
+    if (!m.censored(k)) ++closed_;
+  censored_ += m.n_censored;
+}
+
 void ProductivityAccumulator::start() {
   if (closed_ < 2)
     throw InputError("productivity: " + std::to_string(closed_) +
                      " closed (non-censored) sequences, need at least 2");
   if (o_.bins_per_decade == 0) throw InputError("productivity: bins per decade must be >= 1");
+  if (range_only_) {
+    bins_ = covering_bins(s_lo_, s_hi_, o_.bins_per_decade);
+    y_.emplace(*bins_);
+    return;
+  }
   bins_ = covering_bins(sizes_.front(), sizes_.back(), o_.bins_per_decade);
   below_.resize(sizes_.size());
   std::size_t c = 0;
@@ -133,15 +150,27 @@ void ProductivityAccumulator::start() {
   }
   multiplicity_.clear();
   multiplicity_.shrink_to_fit();
-  search_ = SortedSearch(sizes_);
   y_.emplace(*bins_);
   pred_.emplace(*bins_);
 }
 
 void ProductivityAccumulator::add2(const AftershockSequences& m) {
+  if (range_only_) {
+    const std::vector<double>& size = m.events.size;
+    for (std::size_t k = 0; k < m.count(); ++k) {
+      if (m.censored(k)) continue;
+      const std::size_t b = bins_->index(size[k]);
+      if (b != LogBins::npos) y_->add_in(b, size[k], static_cast<double>(m.n_aftershocks[k]));
+    }
+    return;
+  }
+  if (!search_) search_.emplace(sizes_);
+  add2(m, search_->lower_bounds(sizes_, m.events.size, below_));  // every size is in sizes_
+}
+
+void ProductivityAccumulator::add2(const AftershockSequences& m, const std::vector<std::size_t>& below) {
   const std::vector<double>& size = m.events.size;
   const double n = static_cast<double>(n_);
-  const std::vector<std::size_t> below = search_.lower_bounds(sizes_, size, below_);  // every size is in sizes_
   for (std::size_t k = 0; k < m.count(); ++k) {
     if (m.censored(k)) continue;
     // F = #{pooled sizes < S} / n, as empirical_cdf_below over the pooled sizes.
@@ -158,7 +187,7 @@ Productivity ProductivityAccumulator::finish() const {
   p.mainshocks = closed_;
   p.censored = censored_;
   p.bins = y_->finish();
-  p.predicted = pred_->finish().y_mean;
+  if (pred_) p.predicted = pred_->finish().y_mean;
   std::vector<double> fx, fy, fe;
   for (std::size_t k : p.bins.nonempty(std::max<std::size_t>(2, o_.min_count))) {
     fx.push_back(p.bins.center[k]);
@@ -172,13 +201,19 @@ Productivity ProductivityAccumulator::finish() const {
 }
 
 Productivity productivity(const AftershockSequences& seq, const ProductivityOptions& o) {
-  return productivity(seq, sorted_sizes(seq), o);
-}
-
-Productivity productivity(const AftershockSequences& seq, const std::vector<double>& sorted,
-                          const ProductivityOptions& o) {
+  // Alone, a member's own ranks are its CDF: one argsort, no search.
+  std::vector<double> sorted;
+  const std::vector<std::size_t> below = ranks_below(seq.events.size, sorted);
   ProductivityAccumulator acc(o);
   acc.add(seq, sorted);
+  acc.start();
+  acc.add2(seq, below);
+  return acc.finish();
+}
+
+Productivity productivity_bins(const AftershockSequences& seq, const ProductivityOptions& o) {
+  ProductivityAccumulator acc(o);
+  acc.add_range(seq);
   acc.start();
   acc.add2(seq);
   return acc.finish();

@@ -122,10 +122,10 @@ struct Productivity {
 };
 
 Productivity productivity(const AftershockSequences& seq, const ProductivityOptions& options = {});
-// The same with seq.events.size sorted ascending already (sorted_sizes(seq)): a caller that
-// needs them twice (gs-stats: a member's own curve and the pooled one) sorts once.
-Productivity productivity(const AftershockSequences& seq, const std::vector<double>& sorted,
-                          const ProductivityOptions& options = {});
+// productivity() without `predicted` (left empty), the only part that needs each size's CDF:
+// the bin means and alpha, bit for bit, without sorting the sizes. What a member's curve in
+// an actual-vs-shuffled comparison uses.
+Productivity productivity_bins(const AftershockSequences& seq, const ProductivityOptions& options = {});
 std::vector<double> sorted_sizes(const AftershockSequences& seq);
 
 // F(S) = #{selected events with size < S} / n, for each selected event.
@@ -201,7 +201,12 @@ class ProductivityAccumulator {
   // The same with sorted = sorted_sizes(member).
   void add(const AftershockSequences& member, const std::vector<double>& sorted);
   void start();                                  // throws as productivity() does
+  // Pass 1 for the bin means alone (productivity_bins): the size range, not the sizes; then
+  // add2 skips `predicted`. Not to be mixed with add().
+  void add_range(const AftershockSequences& member);
   void add2(const AftershockSequences& member);  // pass 2: the bin means
+  // The same with below[k] = #{pooled sizes < size k} known already.
+  void add2(const AftershockSequences& member, const std::vector<std::size_t>& below);
   Productivity finish() const;
 
  private:
@@ -209,7 +214,9 @@ class ProductivityAccumulator {
   std::vector<double> sizes_;                // distinct selected sizes, ascending
   std::vector<std::size_t> below_;           // below_[i] = pooled sizes < sizes_[i]
   std::vector<std::size_t> multiplicity_;    // during pass 1
-  SortedSearch search_;                      // lower_bound in sizes_, from start()
+  double s_lo_ = kInf, s_hi_ = 0;            // the size range, from add_range()
+  bool range_only_ = false;
+  std::optional<SortedSearch> search_;       // lower_bound in sizes_, from the first add2()
   std::size_t n_ = 0, closed_ = 0, censored_ = 0;
   std::optional<LogBins> bins_;
   std::optional<BinMeansAccumulator> y_, pred_;

@@ -44,13 +44,19 @@ class LogBins {
   std::size_t index(double v) const;   // bin of v, or npos
   // index(v) for values met in non-decreasing order (the delays of one mainshock's
   // aftershocks): `cursor` (0 before the first value) counts edges known to be ≤ v and only
-  // moves up, so a run costs O(values + bins) comparisons; a smaller value than the last
-  // starts again from 0. The same result as index(v) for any order.
+  // moves up, so a run costs O(values + bins) comparisons; its first value (and a smaller
+  // value than the last) is placed by index(). The same result as index(v) for any order.
   std::size_t index_upward(double v, std::size_t& cursor) const {
     if (!(v >= edges_.front()) || !(v <= edges_.back())) return npos;  // also NaN
     const std::size_t n = size();
     if (v == edges_.back()) return n - 1;
-    if (cursor > 0 && !(edges_[cursor - 1] <= v)) cursor = 0;
+    if (cursor == 0 || !(edges_[cursor - 1] <= v)) {
+      // A run's first value (or a smaller one): index()'s bucket look-up, not a walk up
+      // from the lowest edge, which cost ~half the bins per mainshock.
+      const std::size_t k = index(v);
+      cursor = k + 1;
+      return k;
+    }
     while (cursor <= n && edges_[cursor] <= v) ++cursor;
     return cursor - 1;  // the last edge ≤ v (front ≤ v < back: 0 ≤ cursor − 1 < n)
   }

@@ -67,20 +67,19 @@ SortedSearch::SortedSearch(const std::vector<double>& sorted) {
 std::size_t SortedSearch::key(double v) const { return static_cast<std::size_t>((bits_of(v) - base_) >> shift_); }
 
 namespace {
-// lower_bounds with each position j mapped through map(j).
-template <class Map>
-std::vector<std::size_t> bulk_lower_bounds(const SortedSearch& s, const std::vector<double>& a,
-                                           const std::vector<double>& v, Map map) {
+bool radix_sortable(const std::vector<double>& v) {
+  return v.size() >= kRadixMin && v.size() <= UINT32_MAX &&
+         std::all_of(v.begin(), v.end(), [](double x) { return !std::signbit(x) && !std::isnan(x); });
+}
+
+// LSD radix sort of (bit pattern, index) pairs, as sort_ascending: key = the sorted bit
+// patterns, idx = where each came from (stable: equal values keep their order).
+void radix_argsort(const std::vector<double>& v, std::vector<std::uint64_t>& key, std::vector<std::uint32_t>& idx) {
   const std::size_t n = v.size();
-  std::vector<std::size_t> out(n);
-  const bool plain = std::all_of(v.begin(), v.end(), [](double x) { return !std::signbit(x) && !std::isnan(x); });
-  if (n < kRadixMin || n > UINT32_MAX || !plain) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = map(s.lower_bound(a, v[i]));
-    return out;
-  }
-  // LSD radix sort of (bit pattern, index) pairs, as sort_ascending.
-  std::vector<std::uint64_t> key(n), key2(n);
-  std::vector<std::uint32_t> idx(n), idx2(n);
+  key.resize(n);
+  idx.resize(n);
+  std::vector<std::uint64_t> key2(n);
+  std::vector<std::uint32_t> idx2(n);
   std::memcpy(key.data(), v.data(), n * sizeof(double));
   for (std::size_t i = 0; i < n; ++i) idx[i] = static_cast<std::uint32_t>(i);
   std::vector<std::size_t> count(kRadixPasses * kRadix, 0);
@@ -104,6 +103,21 @@ std::vector<std::size_t> bulk_lower_bounds(const SortedSearch& s, const std::vec
     key.swap(key2);
     idx.swap(idx2);
   }
+}
+
+// lower_bounds with each position j mapped through map(j).
+template <class Map>
+std::vector<std::size_t> bulk_lower_bounds(const SortedSearch& s, const std::vector<double>& a,
+                                           const std::vector<double>& v, Map map) {
+  const std::size_t n = v.size();
+  std::vector<std::size_t> out(n);
+  if (!radix_sortable(v)) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = map(s.lower_bound(a, v[i]));
+    return out;
+  }
+  std::vector<std::uint64_t> key;
+  std::vector<std::uint32_t> idx;
+  radix_argsort(v, key, idx);
   // Ascending values: std::lower_bound's position only moves up.
   std::size_t j = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -123,6 +137,30 @@ std::vector<std::size_t> SortedSearch::lower_bounds(const std::vector<double>& a
 std::vector<std::size_t> SortedSearch::lower_bounds(const std::vector<double>& a, const std::vector<double>& v,
                                                     const std::vector<std::size_t>& of) const {
   return bulk_lower_bounds(*this, a, v, [&of](std::size_t j) { return j < of.size() ? of[j] : npos; });
+}
+
+std::vector<std::size_t> ranks_below(const std::vector<double>& v, std::vector<double>& sorted) {
+  const std::size_t n = v.size();
+  std::vector<std::size_t> below(n);
+  if (!radix_sortable(v)) {
+    sorted = v;
+    std::sort(sorted.begin(), sorted.end());
+    for (std::size_t i = 0; i < n; ++i)
+      below[i] = static_cast<std::size_t>(std::lower_bound(sorted.begin(), sorted.end(), v[i]) - sorted.begin());
+    return below;
+  }
+  std::vector<std::uint64_t> key;
+  std::vector<std::uint32_t> idx;
+  radix_argsort(v, key, idx);
+  // Equal values ≥ +0 have equal bit patterns: a run of equal keys shares its first position.
+  sorted.resize(n);
+  std::memcpy(sorted.data(), key.data(), n * sizeof(double));
+  std::size_t first = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (key[i] != key[first]) first = i;
+    below[idx[i]] = first;
+  }
+  return below;
 }
 
 std::size_t SortedSearch::lower_bound(const std::vector<double>& a, double v) const {

@@ -25,6 +25,11 @@ namespace gs::seismic {
 // std::sort itself otherwise (negative values, −0.0, NaN) or for short vectors.
 void sort_ascending(std::vector<double>& v);
 
+// For every i, #{j : v[j] < v[i]} (== lower_bound of v[i] in v sorted), and v sorted (as
+// sort_ascending) in `sorted`: one radix argsort where a sort and then a search of every value
+// would sort twice.
+std::vector<std::size_t> ranks_below(const std::vector<double>& v, std::vector<double>& sorted);
+
 class SortedSearch {
  public:
   SortedSearch() = default;

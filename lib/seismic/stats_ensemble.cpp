@@ -231,12 +231,6 @@ void ProductivitySignificanceStream::add(const AftershockSequences& seq) {
 }
 
 ProductivityMemberCurve ProductivitySignificanceStream::curve(const AftershockSequences& seq) const {
-  if (seq.count() < 2) return curve(seq, {});
-  return curve(seq, sorted_sizes(seq));
-}
-
-ProductivityMemberCurve ProductivitySignificanceStream::curve(const AftershockSequences& seq,
-                                                              const std::vector<double>& sorted) const {
   ProductivityMemberCurve c;
   if (seq.count() < 2) {
     c.error = too_few_events(seq);
@@ -244,7 +238,7 @@ ProductivityMemberCurve ProductivitySignificanceStream::curve(const AftershockSe
   }
   try {
     try {
-      const Productivity p = productivity(seq, sorted, o_);
+      const Productivity p = productivity_bins(seq, o_);
       c.y_mean = p.bins.y_mean;
       c.alpha = p.alpha.value;
       c.has_alpha = true;
@@ -252,7 +246,7 @@ ProductivityMemberCurve ProductivitySignificanceStream::curve(const AftershockSe
       ProductivityOptions no_fit = o_;
       no_fit.fit_lo = 0;
       no_fit.fit_hi = kInf;
-      c.y_mean = productivity(seq, sorted, no_fit).bins.y_mean;
+      c.y_mean = productivity_bins(seq, no_fit).bins.y_mean;
     }
   } catch (const InputError& e) {
     c.error = e.what();

@@ -108,8 +108,6 @@ class ProductivitySignificanceStream {
                                  const ProductivityOptions& options = {});
   void add(const AftershockSequences& member);
   ProductivityMemberCurve curve(const AftershockSequences& member) const;
-  // The same with sorted = sorted_sizes(member) (aftershock.hpp), sorted once by the caller.
-  ProductivityMemberCurve curve(const AftershockSequences& member, const std::vector<double>& sorted) const;
   void add_curve(const ProductivityMemberCurve& curve);
   void member_error(const std::string& what);
   ProductivityComparison finish() const;

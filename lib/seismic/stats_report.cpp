@@ -530,7 +530,7 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
       if (pass != 1) return;
       m.sorted = sorted_sizes(m.seq);
       if (prod_sig) {
-        m.prod = prod_sig->curve(m.seq, m.sorted);
+        m.prod = prod_sig->curve(m.seq);
         m.omori = omori_sig->curve(m.seq);
       }
     };

@@ -1,4 +1,4 @@
-// SortedSearch gives exactly std::lower_bound's position, for values in and between and
+// SortedSearch (and ranks_below) give exactly std::lower_bound's position, for values in and between and
 // outside the sorted ones, NaN, ties, zeros, and vectors it cannot index (negative values).
 #include "seismic/sorted_search.hpp"
 
@@ -90,6 +90,33 @@ TEST(SortAscending, EqualsStdSort) {
   expect_sorted_like_std(v);
   expect_sorted_like_std({3.0, 1.0, 2.0});
   expect_sorted_like_std({});
+}
+
+// ranks_below(v)[i] is std::lower_bound's position of v[i] in sorted v, and its sorted copy is
+// std::sort's, on both paths: radix (ties, zeros, several decades, in random order) and the
+// fallback (short vectors, a negative value).
+TEST(RanksBelow, EqualsLowerBoundInSortedCopy) {
+  Rng rng(8);
+  auto expect_ranks = [](const std::vector<double>& v) {
+    std::vector<double> want = v;
+    std::sort(want.begin(), want.end());
+    std::vector<double> sorted;
+    const std::vector<std::size_t> below = ranks_below(v, sorted);
+    ASSERT_EQ(below.size(), v.size());
+    ASSERT_EQ(sorted, want);
+    for (std::size_t i = 0; i < v.size(); ++i)
+      ASSERT_EQ(below[i], static_cast<std::size_t>(std::lower_bound(want.begin(), want.end(), v[i]) - want.begin()))
+          << "v = " << v[i];
+  };
+  std::vector<double> v;
+  for (int i = 0; i < 30000; ++i) v.push_back(std::floor(1e2 * std::pow(rng.uniform_pos(), -1.5)) * 1e-6);
+  v.insert(v.begin() + 7, {0.0, 0.0, std::numeric_limits<double>::infinity()});
+  expect_ranks(v);
+  expect_ranks(std::vector<double>(5000, 2.5));
+  v.push_back(-1.0);
+  expect_ranks(v);
+  expect_ranks({3.0, 1.0, 3.0, 2.0});
+  expect_ranks({});
 }
 
 }  // namespace

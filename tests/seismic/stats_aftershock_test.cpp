@@ -95,6 +95,30 @@ TEST(Productivity, MatchesIndependencePrediction) {
   EXPECT_EQ(p.mainshocks + p.censored, c.count());
 }
 
+// productivity_bins (the ensemble members' curves) is productivity without `predicted`: the
+// same bins, counts, means and alpha, bit for bit, from the size range alone.
+TEST(Productivity, BinsAloneAreProductivitysBins) {
+  const Catalog c = testing::poisson_catalog(47, 50000, 1.0, 1.5, 1.0, 2);
+  ProductivityOptions o;
+  o.fit_lo = 1e2;
+  o.fit_hi = 1e5;
+  const AftershockSequences seq = find_aftershocks(c, 0.0);
+  const Productivity full = productivity(seq, o), bins = productivity_bins(seq, o);
+  EXPECT_EQ(bins.bins.center, full.bins.center);
+  EXPECT_EQ(bins.bins.count, full.bins.count);
+  for (std::size_t k = 0; k < full.bins.count.size(); ++k) {
+    if (full.bins.count[k] == 0) continue;
+    EXPECT_EQ(bins.bins.x_mean[k], full.bins.x_mean[k]) << k;
+    EXPECT_EQ(bins.bins.y_mean[k], full.bins.y_mean[k]) << k;
+  }
+  EXPECT_EQ(bins.alpha.value, full.alpha.value);
+  EXPECT_EQ(bins.alpha.error, full.alpha.error);
+  EXPECT_EQ(bins.mainshocks, full.mainshocks);
+  EXPECT_EQ(bins.censored, full.censored);
+  EXPECT_TRUE(bins.predicted.empty());
+  EXPECT_FALSE(full.predicted.empty());
+}
+
 TEST(Productivity, EmpiricalCdfIsStrictlyBelow) {
   EXPECT_EQ(empirical_cdf_below({2, 1, 2, 3}), (std::vector<double>{0.25, 0, 0.25, 0.75}));
 }
