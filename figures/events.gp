@@ -12,11 +12,13 @@ stats zf using 1 nooutput; tz0 = STATS_min; tz1 = STATS_max
 # The largest first-replica event inside the window whose predecessor is there too: its
 # T, tau and tau_w are marked (onset, duration, size, replica, tau, tau_w = columns 1-7).
 inwin(t, tau) = (t - tau >= tz0 && t <= tz1)
-undefine STATS_*
-stats ev using (($5 == 0 && $6 == $6 && inwin($1, $6) && $1 + $2 <= tz1) ? $3 : NaN) nooutput
-mark = exists("STATS_max")
+markable(t, T, r, tau) = (r == 0 && tau == tau && inwin(t, tau) && t + T <= tz1)
+# Counted first (0/1 are always valid points): stats over no valid point would warn.
+stats ev using (markable($1, $2, $5, $6) ? 1 : 0) nooutput
+mark = (STATS_sum > 0)
 t1 = NaN; T1 = NaN  # no event to mark: the shading below selects nothing
-if (mark) { smark = STATS_max
+if (mark) {
+  stats ev using (markable($1, $2, $5, $6) ? $3 : NaN) nooutput; smark = STATS_max
   stats ev using (($5 == 0 && $3 == smark) ? $1 : NaN) nooutput; t1 = STATS_min
   stats ev using (($5 == 0 && $3 == smark) ? $2 : NaN) nooutput; T1 = STATS_min
   stats ev using (($5 == 0 && $3 == smark) ? $6 : NaN) nooutput; tau1 = STATS_min

@@ -80,7 +80,7 @@ check_page() {  # PAGE: one line per number compared: "= what" when equal, "! wh
   same "$got" none "skipped: page '$got', expected none (configs/analysis-ci runs every statistic)"
   want=$(attr replicas); got=$(cell $p 'replicas (independent beds, pack seeds 1..R)' 2)
   same "$got" "$want" "replicas: page $got, catalog $want"
-  want="$(attr threshold) W"; got=$(cell $p 'threshold Udot_c' 2)
+  want=$(awk -v u="$(attr threshold)" 'BEGIN { printf "%.4g W", u }'); got=$(cell $p 'threshold Udot_c' 2)
   same "$got" "$want" "threshold: page $got, catalog $want"
   want=$(awk -v s="$(attr span)" 'BEGIN { printf "%.6g s", s }'); got=$(cell $p 'simulated time the catalog covers (sum over replicas)' 2)
   same "$got" "$want" "span: page $got, catalog $want"

@@ -2,10 +2,10 @@
 """The base case's replicas side by side after their loading transients (issue 15, "Cheaper
 loading": do the statistics after loading depend on the protocol?).
 
-  pipelines/compare_replicas.py [--results results] [--work runs/results] [--out FILE]
+  pipelines/compare_replicas.py [--results results] [--out FILE]
 
-For every results/base/rN (its protocol and analysed-from), the segments from analysed-from
-on are joined (gs-events --segments) at ONE threshold for all: results/base/catalog.h5's
+For every results/base/rN (its protocol, and the series results-collect.sh joined for it,
+listed in rN/analysed-segments) the segments are joined (gs-events --segments) at ONE threshold for all: results/base/catalog.h5's
 Udot_c, so that an event means the same in every column. Per replica: span, events and
 their rate, time above Udot_c, the power's percentiles, the force's mean and spread, the
 sizes' median and largest; between each replica and the first, two-sample Kolmogorov-Smirnov
@@ -79,19 +79,18 @@ def median(v):
     return s[n // 2] if n % 2 else 0.5 * (s[n // 2 - 1] + s[n // 2])
 
 
-def replica(results, work, r, threshold, tmp):
+def replica(results, r, threshold, tmp):
     keep = os.path.join(results, "base", f"r{r}")
-    start = int(open(os.path.join(keep, "analysed-from")).read().strip()) if os.path.exists(
-        os.path.join(keep, "analysed-from")) else 2
     protocol = open(os.path.join(keep, "protocol")).read().strip()
-    segs = []
-    for cat in sorted(glob.glob(os.path.join(keep, "seg-*.catalog.h5"))):
-        k = int(os.path.basename(cat)[4:7])
-        if k >= start:
-            series = os.path.join(work, f"r{r}", f"seg-{k:03d}.series.h5")
-            if not os.path.exists(series):
-                raise SystemExit(f"compare_replicas: {series} is gone (only its catalog is kept)")
-            segs.append(series)
+    # The segments results-collect.sh joined into the pooled catalog (it writes the list).
+    listed = os.path.join(keep, "analysed-segments")
+    if not os.path.exists(listed):
+        raise SystemExit(f"compare_replicas: {listed} is missing (scripts/results-collect.sh writes it)")
+    segs = [line.strip() for line in open(listed) if line.strip()]
+    for series in segs:
+        if not os.path.exists(series):
+            raise SystemExit(f"compare_replicas: {series} is gone (only its catalog is kept)")
+    numbers = [int(os.path.basename(s)[4:7]) for s in segs]
     if not segs:
         return None
     cat = os.path.join(tmp, f"r{r}.catalog.h5")
@@ -109,7 +108,7 @@ def replica(results, work, r, threshold, tmp):
     mean_f = sum(force) / len(force)
     sd_f = math.sqrt(sum((f - mean_f) ** 2 for f in force) / len(force))
     span = float(a["span"])
-    return dict(r=r, protocol=protocol, segments=f"{start}-{start + len(segs) - 1}", span=span,
+    return dict(r=r, protocol=protocol, segments=f"{numbers[0]}-{numbers[-1]}", span=span,
                 events=int(a["count"]), rate=int(a["count"]) / span * 100, active=100 * float(a["active_fraction"]),
                 p10=float(a["power_p10"]), p50=float(a["power_median"]), p90=float(a["power_p90"]),
                 force=mean_f, force_sd=sd_f, sizes=[row[2] for row in rows], durations=[row[1] for row in rows],
@@ -120,7 +119,6 @@ def main():
     global BIN
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", default="results")
-    ap.add_argument("--work", default="runs/results")
     ap.add_argument("--bin", default="bin")
     ap.add_argument("--out", help="markdown table (default RESULTS/base/replicas.md)")
     a = ap.parse_args()
@@ -132,7 +130,7 @@ def main():
     reps = sorted(int(os.path.basename(d)[1:]) for d in glob.glob(os.path.join(a.results, "base", "r*"))
                   if os.path.isdir(d))
     with tempfile.TemporaryDirectory() as tmp:
-        cols = [c for c in (replica(a.results, a.work, r, threshold, tmp) for r in reps) if c]
+        cols = [c for c in (replica(a.results, r, threshold, tmp) for r in reps) if c]
     if not cols:
         raise SystemExit("compare_replicas: no replica has an analysed segment")
     g = lambda v: f"{v:.3g}"

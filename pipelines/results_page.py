@@ -238,7 +238,7 @@ def fill(a):
     facts = {
         "events": cat["count"],
         "replicas": cat["replicas"],
-        "threshold": cat["threshold"],
+        "threshold": g("%.4g", float(cat["threshold"])),
         "active_percent": g("%.3g", 100 * float(cat["active_fraction"])) if "active_fraction" in cat else "not recorded",
         "span": (g("%.6g", float(span)) + " s") if span else "not recorded in this catalog (written before gs-events recorded @span)",
         "censored": cat.get("censored_dropped", "not recorded"),

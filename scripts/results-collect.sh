@@ -10,6 +10,7 @@
 #   results/base/spectrum.txt      replica 1: force PSD of that segment
 #   results/fast/series.txt, spectrum.txt   the same for the fast case (runs/results/fast/)
 #   results/base/replicas.md       the replicas side by side after loading (compare_replicas.py)
+#   results/base/rN/analysed-segments   the series joined for replica N, one per line
 # analysed-from (a segment number; default 2) leaves out the loading transient: the first
 # segments, in which the spring is still being loaded (docs/results-runs.md).
 #   scripts/results-collect.sh [REPLICA...]     (default: every results/base/rN)
@@ -35,6 +36,8 @@ for r in "${replicas[@]}"; do
   done
   (( n > 0 )) || { echo "results-collect: replica $r has no finished segment from $from on" >&2; exit 2; }
   counts+=("$n")
+  # The segments joined, one series per line: compare_replicas.py reads them, never re-selects.
+  printf '%s\n' "${inputs[@]: -$n}" > "results/base/r$r/analysed-segments"
 done
 segments=$(IFS=,; echo "${counts[*]}")
 $BIN/gs-events -i "${inputs[@]}" --segments "$segments" --threshold-rule floor -o results/base/catalog.h5

@@ -187,6 +187,7 @@ PowerLawFit fit_power_law_mle(const std::vector<double>& sizes, const PowerLawOp
   f.beta.value = best.beta;
   f.x_min = std::exp(best.log_x_min);
   if (o.x_min) f.x_min = *o.x_min;
+  f.x_max = sorted.back();
   f.ks_distance = best.d;
   f.n_tail = static_cast<std::size_t>(best.n_tail);
   f.n_total = sizes.size();

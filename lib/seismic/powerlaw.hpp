@@ -56,6 +56,7 @@ struct PowerLawFit {
   Estimate beta;                        // value ± bootstrap standard deviation
   double beta_error_asymptotic = kNaN;  // (beta − 1)/sqrt(n_tail)
   double x_min = kNaN;
+  double x_max = kNaN;              // the largest size: the fitted tail is [x_min, x_max]
   double log10_x_min_error = kNaN;  // bootstrap sd of log10 x_min
   double ks_distance = kNaN;        // D at the chosen x_min
   std::size_t n_tail = 0, n_total = 0;

@@ -1101,7 +1101,7 @@ std::vector<SummaryRow> summary_rows(const StatsReport& r) {
     rows.push_back({name, v, e, lo, hi, range_unit});
   };
   line("events", static_cast<double>(r.events), nan, nan, nan);
-  line("beta", r.sizes.fit.beta.value, r.sizes.fit.beta.error, r.sizes.fit.x_min, nan, "J");
+  line("beta", r.sizes.fit.beta.value, r.sizes.fit.beta.error, r.sizes.fit.x_min, r.sizes.fit.x_max, "J");
   line("b_value", r.sizes.gutenberg_richter.b.value, r.sizes.gutenberg_richter.b.error, nan, nan);
   if (r.duration) {
     line("gamma", r.duration->gamma.value, r.duration->gamma.error, r.duration->fit.used_lo, r.duration->fit.used_hi, "J");

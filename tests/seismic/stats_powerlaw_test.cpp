@@ -39,6 +39,7 @@ TEST_P(MleBeta, RecoversExponentWithinBootstrapError) {
   EXPECT_LT(f.beta.error, 4 * f.beta_error_asymptotic);
   EXPECT_EQ(f.bootstrap_beta.size(), 50u);
   EXPECT_GE(f.x_min, 1e-6);
+  EXPECT_EQ(f.x_max, *std::max_element(s.begin(), s.end()));  // the tail fitted ends at the largest
   EXPECT_GE(f.n_tail, o.min_tail);
   EXPECT_LE(f.n_tail, s.size());
 }
