@@ -61,6 +61,8 @@ TEST(LogBins, IndexUpwardEqualsIndex) {
   std::vector<double> v = {0.0, 1e-4, 1e-3, 1e-3, 2e-3, b.upper(3), b.upper(3), 0.5, 1e2, b.lower(b.size() - 1), 1e2,
                            1e3, 5.0, 5.0, 7.0, NAN, 8.0};
   for (int i = 0; i < 2000; ++i) v.push_back(1e-3 * std::pow(10.0, 5.0 * i / 2000.0));
+  for (double x = 1e-3; x <= 1e2; x *= 3.1) v.push_back(x);  // ~2.5 bins a step: the jumps
+  for (std::size_t i = 0; i < b.size(); ++i) v.push_back(b.lower(i));  // every edge exactly
   std::size_t cursor = 0;
   for (double x : v) EXPECT_EQ(b.index_upward(x, cursor), b.index(x)) << x;
 }
