@@ -4,7 +4,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -132,16 +131,14 @@ TEST(MleBeta, ThreadCountDoesNotChangeTheBootstrap) {
   EXPECT_EQ(one.beta.error, two.beta.error);
 }
 
-// 10^6 events with the default candidate cap: the scan is O(n log n) + O(candidates · KS
-// points), and each bootstrap resample O(n).
-TEST(MleBeta, MillionEventsInSeconds) {
+// 10^6 events with the default candidate cap (the scan is O(n log n) + O(candidates · KS
+// points), each bootstrap resample O(n); its speed is make bench's, not a test's): the
+// estimate is within 0.02 of the truth and the scan keeps to its cap.
+TEST(MleBeta, MillionEventsWithinCandidateCap) {
   const auto s = power_law_sample(8, 1000000, 1.5, 1.0);
   PowerLawOptions o;
   o.bootstrap = 5;
-  const auto t0 = std::chrono::steady_clock::now();
   const PowerLawFit f = fit_power_law_mle(s, o);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(secs, 5.0);
   EXPECT_NEAR(f.beta.value, 1.5, 0.02);
   EXPECT_LE(f.candidates, o.max_candidates);
 }
