@@ -155,29 +155,28 @@ void ProductivityAccumulator::start() {
 }
 
 void ProductivityAccumulator::add2(const AftershockSequences& m) {
-  if (range_only_) {
-    const std::vector<double>& size = m.events.size;
-    for (std::size_t k = 0; k < m.count(); ++k) {
-      if (m.censored(k)) continue;
-      const std::size_t b = bins_->index(size[k]);
-      if (b != LogBins::npos) y_->add_in(b, size[k], static_cast<double>(m.n_aftershocks[k]));
-    }
-    return;
-  }
+  if (range_only_) return accumulate(m, nullptr);
   if (!search_) search_.emplace(sizes_);
-  add2(m, search_->lower_bounds(sizes_, m.events.size, below_));  // every size is in sizes_
+  // Every member size is in sizes_, so its lower bound there is its rank in the pooled sizes.
+  const std::vector<std::size_t> below = search_->lower_bounds(sizes_, m.events.size, below_);
+  accumulate(m, &below);
 }
 
 void ProductivityAccumulator::add2(const AftershockSequences& m, const std::vector<std::size_t>& below) {
+  accumulate(m, &below);
+}
+
+void ProductivityAccumulator::accumulate(const AftershockSequences& m, const std::vector<std::size_t>* below) {
   const std::vector<double>& size = m.events.size;
   const double n = static_cast<double>(n_);
   for (std::size_t k = 0; k < m.count(); ++k) {
     if (m.censored(k)) continue;
-    // F = #{pooled sizes < S} / n, as empirical_cdf_below over the pooled sizes.
     const std::size_t b = bins_->index(size[k]);  // the same bins for both
     if (b == LogBins::npos) continue;
-    const double F = static_cast<double>(below[k]) / n;
     y_->add_in(b, size[k], static_cast<double>(m.n_aftershocks[k]));
+    if (!below) continue;
+    // F = #{pooled sizes < S} / n, as empirical_cdf_below over the pooled sizes.
+    const double F = static_cast<double>((*below)[k]) / n;
     pred_->add_in(b, size[k], F / (1.0 - F));
   }
 }

@@ -210,6 +210,8 @@ class ProductivityAccumulator {
   Productivity finish() const;
 
  private:
+  // Pass 2's bin loop; `predicted` too where below is given (not after add_range).
+  void accumulate(const AftershockSequences& member, const std::vector<std::size_t>* below);
   ProductivityOptions o_;
   std::vector<double> sizes_;                // distinct selected sizes, ascending
   std::vector<std::size_t> below_;           // below_[i] = pooled sizes < sizes_[i]
