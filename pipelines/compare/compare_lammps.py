@@ -9,6 +9,8 @@ The scaled scene of issue 13 (N = 800, L = 0.15444 m: the paper's bed depth; sli
   exact     gs-shear --damping exact --drop-history  (like for like with lammps)
   twin      exact with dt x (1 + 1e-12): when it parts from exact and how far it strays is our
             own sensitivity to round-off (--modes lammps,exact,twin)
+  lammps-twin  lammps with the deck's timestep x (1 + 1e-12): LAMMPS's own sensitivity, so
+            that its seeds' spread is measured as ours is (--modes lammps,lammps-twin,...)
   stable    our recipe: a bed packed with the paper's table (gamma_r = 1e4), relaxed and sheared
             in its `stable` mode
 each pulled slow (0.1 mm/s) and fast (1 m/s), from the relaxed state. Observables per run
@@ -17,7 +19,7 @@ events above Udot_c (gs-events), events with S > S_c, largest S, largest v/c; fa
 CV of v/c, how deep the slider ploughs (initial minus lowest centre height). Written as a
 Markdown table (mean ± standard deviation over seeds) to OUT.md and as JSON to OUT.json.
 
-  compare_lammps.py --out docs/compare-lammps [--seeds 1,2,3] [--slow 100] [--fast 3]
+  compare_lammps.py --out docs/compare-lammps-tables [--seeds 1,2,3] [--slow 100] [--fast 3]
                     [--kinds lined-grooves,disk-row] [--work build/compare] [-j 2]
 Standard library only; needs bin/gs-* and /usr/bin/lmp.
 """
@@ -112,6 +114,20 @@ def observables(series, speed, mass, fast, skip_s=0.0):
 TWIN_DT_SCALE = "1.000000000001"
 
 
+def scale_timestep(deck, factor):
+    """The lammps-twin: LAMMPS's own deck with its timestep x factor (the step count stays), so
+    LAMMPS's sensitivity to round-off is measured as ours is by the twin."""
+    with open(deck) as f:
+        lines = f.read().split("\n")
+    hits = [i for i, ln in enumerate(lines) if ln.split()[:1] == ["timestep"]]
+    if len(hits) != 1:
+        raise RuntimeError("%s: expected one timestep line, found %d" % (deck, len(hits)))
+    dt = float(lines[hits[0]].split()[1])
+    lines[hits[0]] = "timestep        %r" % (dt * factor)
+    with open(deck, "w") as f:
+        f.write("\n".join(lines))
+
+
 def parting_time(a, b, rel=1e-6):
     """First t at which the spring forces of two series differ by more than rel x max |F|."""
     ra, rb = series_table(a), series_table(b)
@@ -137,10 +153,12 @@ def one(work, seed, kind, mode, pull, dur, skip_s, report_only=False):
         raise RuntimeError("not run (--report-only)")
     if not os.path.exists(out):
         d, relaxed = bed(work, seed, kind, "1e4" if mode == "stable" else "1")
-        if mode == "lammps":
-            deck = os.path.join(d, "deck-" + pull)
+        if mode in ("lammps", "lammps-twin"):
+            deck = os.path.join(d, "deck-" + pull + ("-twin" if mode == "lammps-twin" else ""))
             run([os.path.join(BIN, "gs-to-lammps"), "-i", relaxed, "-o", deck, "--speed", repr(speed),
                  "--duration", repr(dur), "--sample-every", "10", "-q"], log=log)
+            if mode == "lammps-twin":
+                scale_timestep(os.path.join(deck, "in.scene.lmp"), float(TWIN_DT_SCALE))
             run(["lmp", "-nocite", "-screen", "none", "-log", "log.lammps", "-in", "in.scene.lmp"], cwd=deck, log=log)
             run([os.path.join(BIN, "gs-from-lammps"), "-i", os.path.join(deck, "series.txt"), "-o", out, "-q"], log=log)
         else:
@@ -181,7 +199,7 @@ def write_report(out, lines, args, runs):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--out", default=os.path.join(ROOT, "docs", "compare-lammps"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "docs", "compare-lammps-tables"))
     ap.add_argument("--work", default=os.path.join(ROOT, "build", "compare"))
     ap.add_argument("--seeds", default="1,2,3")
     ap.add_argument("--kinds", default="lined-grooves,disk-row")
@@ -222,7 +240,7 @@ def main():
          "N = 800 scaled scene, seeds %s; %s; mean ± sd over seeds." % (a.seeds, "; ".join(
              ("slow %g s at 0.1 mm/s (first %g s left out)" % (a.slow, a.skip)) if p == "slow" else
              ("fast %g s at 1 m/s" % a.fast) for p in pulls)), "lammps: LAMMPS 29 Sep 2021 on gs-to-lammps's deck; exact: gs-shear --damping exact "
-         "--drop-history (like for like); stable: our recipe (paper's table, gamma_r = 1e4, stable mode); twin: exact with dt x (1 + 1e-12), our own sensitivity to round-off.", ""]
+         "--drop-history (like for like); stable: our recipe (paper's table, gamma_r = 1e4, stable mode); twin: exact with dt x (1 + 1e-12), our own sensitivity to round-off; lammps-twin: the same for LAMMPS (its deck's timestep x (1 + 1e-12)).", ""]
     for k in kinds:
         for p in [q for q in ("slow", "fast") if q in pulls]:
             L.append("## %s, %s%s" % (k, p, ", rotation locked" if a.lock_rotation else ""))
@@ -238,9 +256,11 @@ def main():
                     L.append("| runs (seeds) | %s |" % " | ".join(str(x) for x in n))
                 L.append("| %s | %s |" % (name, " | ".join(cells)))
             L.append("")
-    others = [m for m in ("lammps", "twin") if m in modes]
+    others = [m for m in ("lammps", "twin", "lammps-twin") if m in modes]
+    reference = {"lammps-twin": "lammps"}  # each twin parts from its own engine's run
     if "exact" in modes and others:
-        L.append("## When the series part from `exact` (|dF| > 1e-6 max |F|), seconds after the start")
+        L.append("## When the series part from `exact` (lammps-twin: from `lammps`; |dF| > 1e-6 max |F|), "
+                 "seconds after the start")
         L.append("")
         L.append("| kind, pull, seed | " + " | ".join(others) + " |")
         L.append("|---|" + "---|" * len(others))
@@ -248,9 +268,9 @@ def main():
             for p in pulls:
                 for s_ in seeds:
                     d = os.path.join(a.work, "%s-seed%d-gr1" % (k, s_))
-                    ex = series_path(d, "exact", p, a.slow if p == "slow" else a.fast)
                     cells = []
                     for m in others:
+                        ex = series_path(d, reference.get(m, "exact"), p, a.slow if p == "slow" else a.fast)
                         o = series_path(d, m, p, a.slow if p == "slow" else a.fast)
                         cells.append("%.4g" % parting_time(ex, o) if os.path.exists(ex) and os.path.exists(o) else "-")
                     L.append("| %s, %s, %d | %s |" % (k, p, s_, " | ".join(cells)))
