@@ -5,8 +5,9 @@ loading": do the statistics after loading depend on the protocol?).
   pipelines/compare_replicas.py [--results results] [--out FILE]
 
 For every results/base/rN (its protocol, and the series results-collect.sh joined for it,
-listed in rN/analysed-segments) the segments are joined (gs-events --segments) at ONE threshold for all: results/base/catalog.h5's
-Udot_c, so that an event means the same in every column. Per replica: span, events and
+listed in rN/analysed-segments) the segments are joined (gs-events --segments) at ONE
+threshold for all, results/base/catalog.h5's Udot_c, so that an event means the same in
+every column. Per replica: span, events and
 their rate, time above Udot_c, the power's percentiles, the force's mean and spread, the
 sizes' median and largest; between each replica and the first, two-sample Kolmogorov-Smirnov
 tests of the sizes, durations and inter-event times (asymptotic p). Writes a markdown table
