@@ -69,6 +69,15 @@ def bed(work, seed, kind, gamma_r):
     return d, relaxed
 
 
+def dataset(h5, name):
+    """One numeric dataset of an HDF5 file, as a list (h5dump: the tools' files need no h5py)."""
+    tab = h5 + "." + name.strip("/").replace("/", "_") + ".txt"
+    run(["h5dump", "-d", name, "-y", "-w", "0", "-o", tab, h5])
+    vals = [float(w) for w in open(tab).read().replace(",", " ").split()]
+    os.remove(tab)
+    return vals
+
+
 def series_table(series):
     txt = series + ".txt"
     run([os.path.join(BIN, "gs-export"), "series", "-i", series, "-o", txt, "--columns", "t,force,y,vx,power",
@@ -91,10 +100,7 @@ def observables(series, speed, mass, fast, skip_s=0.0):
          "largest_v_over_c": max(v) / speed}
     cat = series + ".catalog.h5"
     run([os.path.join(BIN, "gs-events"), "-i", series, "-o", cat, "--threshold", repr(UDOT_C), "-q"])
-    tab = cat + ".txt"
-    run(["h5dump", "-d", "/events/size", "-y", "-w", "0", "-o", tab, cat])
-    sizes = [float(w) for w in open(tab).read().replace(",", " ").split()]
-    os.remove(tab)
+    sizes = dataset(cat, "/events/size")
     o["events"] = len(sizes)
     o["events_S_gt_Sc"] = sum(s > S_C for s in sizes)
     o["largest_S_J"] = max(sizes) if sizes else 0.0

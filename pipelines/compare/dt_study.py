@@ -12,8 +12,10 @@ paper's table), for each seed the same relaxed bed is pulled slow at
   dt x omega_stiffest/omega_median   (the median basis)
 
 and the rows of compare-lammps (creep, forces, events, sizes) are tabulated mean +- sd over
-seeds, with the events' rate and median size. Converged means: every row of a basis within
-the seed-to-seed spread of the dt/2 reference.
+seeds, with the events' rate; then each dt's catalogs pooled over seeds (events with S >
+1e-6 J after the skipped start): median S and T, and two-sample KS p against dt/2's.
+Converged means: every row of a basis within the seed-to-seed spread of the dt/2 reference,
+and its pooled S and T not distinguishable from dt/2's.
 
   dt_study.py --out build/dt-study/table [--seeds 1,2,3] [--slow 300] [--skip 30] [-j 2]
 Standard library only; needs bin/gs-*.
@@ -25,7 +27,9 @@ import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 import compare_lammps as cl  # noqa: E402  (the scaled scene, its beds and observables)
+from compare_replicas import ks_two_sample  # noqa: E402
 
 KIND = "lined-grooves"
 
@@ -51,7 +55,20 @@ def one(work, seed, scale_name, dur, skip):
     o = cl.observables(out, 1e-4, 0.008752, False, skip)
     o["dt_scale"] = scale
     o["events_per_s"] = o["events_S_gt_Sc"] / (dur - skip)
+    # The catalog's events after the skipped start, with S > S_c: pooled over seeds per dt.
+    cat = out + ".catalog.h5"
+    t0 = first_time(out)
+    onset, size, duration = (cl.dataset(cat, "/events/" + n) for n in ("onset", "size", "duration"))
+    keep = [k for k in range(len(size)) if onset[k] - t0 >= skip and size[k] > cl.S_C]
+    o["sizes"] = [size[k] for k in keep]
+    o["durations"] = [duration[k] for k in keep]
     return o
+
+
+def first_time(series):
+    """The series' first t [s]: its events' onsets are on the same clock."""
+    txt = cl.run(["h5dump", "-d", "/series/t", "-s", "0", "-c", "1", "-y", "-w", "0", series])
+    return float(txt.split("DATA {")[1].split("}")[0].split()[-1].rstrip(","))
 
 
 def main():
@@ -88,6 +105,17 @@ def main():
     for key, name in rows:
         L.append("| %s | %s |" % (name, " | ".join(cl.fmt([res.get("%s/%d" % (m, s), {}).get(key) for s in seeds])
                                                     for m in scales)))
+    # The catalogs pooled over seeds, each dt against the first scale's (the reference, dt/2).
+    pooled = {m: {k: [x for s in seeds for x in res.get("%s/%d" % (m, s), {}).get(k, [])]
+                  for k in ("sizes", "durations")} for m in scales}
+    ref = scales[0]
+    for key, name in (("sizes", "S"), ("durations", "T")):
+        L.append("| pooled events with S > 1e-6 J: median %s | %s |" % (name, " | ".join(
+            "%.3g" % statistics.median(pooled[m][key]) if pooled[m][key] else "-" for m in scales)))
+        L.append("| KS p of the pooled %s against dt x %s | %s |" % (name, ref, " | ".join(
+            "%.2g" % ks_two_sample(pooled[m][key], pooled[ref][key])[1] if m != ref else "(reference)"
+            for m in scales)))
+    L.append("| pooled events with S > 1e-6 J | %s |" % " | ".join(str(len(pooled[m]["sizes"])) for m in scales))
     cl.write_report(a.out, L, vars(a), res)
 
 
