@@ -12,8 +12,9 @@ paper's table), for each seed the same relaxed bed is pulled slow at
   dt x omega_stiffest/omega_median   (the median basis)
 
 and the rows of compare-lammps (creep, forces, events, sizes) are tabulated mean +- sd over
-seeds, with the events' rate; then each dt's catalogs pooled over seeds (events with S >
-1e-6 J after the skipped start): median S and T, and two-sample KS p against dt/2's.
+seeds, with the events' rate; then each run cut as results/ cuts the full bed (gs-events
+--threshold-rule floor), its events after the skipped start pooled over seeds per dt: rate,
+median S and T, and two-sample KS p against dt/2's.
 Converged means: every row of a basis within the seed-to-seed spread of the dt/2 reference,
 and its pooled S and T not distinguishable from dt/2's.
 
@@ -22,6 +23,7 @@ Standard library only; needs bin/gs-*.
 """
 import argparse
 import concurrent.futures as cf
+import json
 import os
 import statistics
 import sys
@@ -52,14 +54,28 @@ def one(work, seed, scale_name, dur, skip):
                 "--speed", "1e-4", "--duration", repr(dur), "--sample-every", "10", "--dt-scale", repr(scale),
                 "--checkpoint-every", "600", "--resume-or-start", "--threads", "1", "-q"],
                log=os.path.join(d, "log.txt"))
-    o = cl.observables(out, 1e-4, 0.008752, False, skip)
+    cached = out + ".observables-skip%g.json" % skip  # the rows cost a full export of the series
+    if os.path.exists(cached) and os.path.getmtime(cached) > os.path.getmtime(out):
+        with open(cached) as f:
+            o = json.load(f)
+    else:
+        o = cl.observables(out, 1e-4, 0.008752, False, skip)
+        with open(cached, "w") as f:
+            json.dump(o, f)
     o["dt_scale"] = scale
     o["events_per_s"] = o["events_S_gt_Sc"] / (dur - skip)
-    # The catalog's events after the skipped start, with S > S_c: pooled over seeds per dt.
-    cat = out + ".catalog.h5"
+    # The catalog as results/ cuts it: Udot_c by the floor rule of this series (the fixed 1e-6
+    # W lies on the scaled scene's creep floor, where an "event" is a fluctuation of the creep
+    # and its duration measures the floor, not a slip); its events after the skipped start.
+    cat = out + ".floor-catalog.h5"
+    if not os.path.exists(cat):
+        cl.run([os.path.join(cl.BIN, "gs-events"), "-i", out, "-o", cat, "--threshold-rule", "floor", "-q"])
     t0 = first_time(out)
     onset, size, duration = (cl.dataset(cat, "/events/" + n) for n in ("onset", "size", "duration"))
-    keep = [k for k in range(len(size)) if onset[k] - t0 >= skip and size[k] > cl.S_C]
+    keep = [k for k in range(len(size)) if onset[k] - t0 >= skip]
+    o["floor_udot_c"] = next(float(ln.split("=")[1].split()[0]) for ln in cl.run([os.path.join(cl.BIN, "gs-info"), cat])
+                             .splitlines() if "/events @threshold =" in ln)
+    o["floor_events_per_s"] = len(keep) / (dur - skip)
     o["sizes"] = [size[k] for k in keep]
     o["durations"] = [duration[k] for k in keep]
     return o
@@ -105,17 +121,20 @@ def main():
     for key, name in rows:
         L.append("| %s | %s |" % (name, " | ".join(cl.fmt([res.get("%s/%d" % (m, s), {}).get(key) for s in seeds])
                                                     for m in scales)))
-    # The catalogs pooled over seeds, each dt against the first scale's (the reference, dt/2).
+    # The floor-rule catalogs pooled over seeds, each dt against the first scale's (dt/2).
+    for key, name in (("floor_udot_c", "floor rule: Udot_c [W]"), ("floor_events_per_s", "floor rule: events per second")):
+        L.append("| %s | %s |" % (name, " | ".join(cl.fmt([res.get("%s/%d" % (m, s), {}).get(key) for s in seeds])
+                                                    for m in scales)))
     pooled = {m: {k: [x for s in seeds for x in res.get("%s/%d" % (m, s), {}).get(k, [])]
                   for k in ("sizes", "durations")} for m in scales}
     ref = scales[0]
-    for key, name in (("sizes", "S"), ("durations", "T")):
-        L.append("| pooled events with S > 1e-6 J: median %s | %s |" % (name, " | ".join(
+    L.append("| floor rule, pooled over seeds: events | %s |" % " | ".join(str(len(pooled[m]["sizes"])) for m in scales))
+    for key, name in (("sizes", "S [J]"), ("durations", "T [s]")):
+        L.append("| floor rule, pooled: median %s | %s |" % (name, " | ".join(
             "%.3g" % statistics.median(pooled[m][key]) if pooled[m][key] else "-" for m in scales)))
-        L.append("| KS p of the pooled %s against dt x %s | %s |" % (name, ref, " | ".join(
+        L.append("| floor rule, pooled: KS p of %s against dt x %s | %s |" % (name.split()[0], ref, " | ".join(
             "%.2g" % ks_two_sample(pooled[m][key], pooled[ref][key])[1] if m != ref else "(reference)"
             for m in scales)))
-    L.append("| pooled events with S > 1e-6 J | %s |" % " | ".join(str(len(pooled[m]["sizes"])) for m in scales))
     cl.write_report(a.out, L, vars(a), res)
 
 
