@@ -24,10 +24,15 @@ cd "$(dirname "$0")/.."
 replica=${1:?replica number (the pack seed)}
 segments=${2:?number of segments to have when done}
 protocol=${3:-standard}
+[[ $protocol == standard || $protocol == fast ]] || {
+  echo "results-run: protocol must be standard or fast, not $protocol" >&2; exit 1; }
 SEGMENT_M=${SEGMENT_M:-0.01}        # 100 s at c = 0.1 mm/s
 FAST_SPEED=${FAST_SPEED:-1e-3}      # 10 c
 FAST_DISTANCE=${FAST_DISTANCE:-0.01}
 BIN=${BIN:-bin}
+# Extra gs-shear flags for the segments (e.g. --checkpoint-every-steps N to check a new build
+# against an old checkpoint at its step; cadence flags do not change the run's identity).
+read -r -a shear_flags <<< "${SHEAR_FLAGS:-}"
 export OMP_NUM_THREADS=1
 
 SLIDER_KIND=${SLIDER_KIND:-}
@@ -48,27 +53,29 @@ else
   echo "$protocol" > "$keep/protocol"
 fi
 
-if [[ ! -f $work/packed.h5 ]]; then
-  say "pack r$replica (seed $replica)"
-  $BIN/gs-pack --config configs/paper/pack.toml --seed "$replica" -o "$work/packed.h5" -q
-fi
-if [[ ! -f $work/relaxed.h5 ]]; then
-  say "relax r$replica"
-  $BIN/gs-relax --config configs/paper/relax.toml --threads 1 "${slider_flag[@]}" \
-    -i "$work/packed.h5" -o "$work/relaxed.h5" -q
-fi
-
+# Pack, relax and load only for a replica with no finished segment: after that every segment
+# starts from the last one's state (a new machine need not redo them).
 start=$work/relaxed.h5
-if [[ $protocol == fast ]]; then
-  if [[ ! -f $work/load.state.h5 ]]; then
-    say "fast loading: $FAST_DISTANCE m at $FAST_SPEED m/s"
-    $BIN/gs-shear --config configs/paper/shear.toml --speed "$FAST_SPEED" --distance "$FAST_DISTANCE" \
-      --threads 1 --resume-or-start -i "$start" -o "$work/load.series.h5" --state-out "$work/load.state.h5" 2>>"$log"
-    $BIN/gs-events -i "$work/load.series.h5" -o "$keep/load.catalog.h5" -q
+if [[ ! -f $keep/seg-001.catalog.h5 ]]; then
+  if [[ ! -f $work/packed.h5 ]]; then
+    say "pack r$replica (seed $replica)"
+    $BIN/gs-pack --config configs/paper/pack.toml --seed "$replica" -o "$work/packed.h5" -q
   fi
-  start=$work/load.state.h5
-elif [[ $protocol != standard ]]; then
-  echo "results-run: protocol must be standard or fast, not $protocol" >&2; exit 1
+  if [[ ! -f $work/relaxed.h5 ]]; then
+    say "relax r$replica"
+    $BIN/gs-relax --config configs/paper/relax.toml --threads 1 "${slider_flag[@]}" \
+      -i "$work/packed.h5" -o "$work/relaxed.h5" -q
+  fi
+
+  if [[ $protocol == fast ]]; then
+    if [[ ! -f $work/load.state.h5 ]]; then
+      say "fast loading: $FAST_DISTANCE m at $FAST_SPEED m/s"
+      $BIN/gs-shear --config configs/paper/shear.toml --speed "$FAST_SPEED" --distance "$FAST_DISTANCE" \
+        --threads 1 --resume-or-start -i "$start" -o "$work/load.series.h5" --state-out "$work/load.state.h5" 2>>"$log"
+      $BIN/gs-events -i "$work/load.series.h5" -o "$keep/load.catalog.h5" -q
+    fi
+    start=$work/load.state.h5
+  fi
 fi
 
 # A state committed by an earlier session stands in for a work folder that is gone.
@@ -86,7 +93,7 @@ for ((k = 1; k <= segments; k++)); do
   fi
   say "r$replica $seg: $SEGMENT_M m at c from $start"
   $BIN/gs-shear --config configs/paper/shear.toml --distance "$SEGMENT_M" --threads 1 --resume-or-start \
-    -i "$start" -o "$work/$seg.series.h5" --state-out "$work/$seg.state.h5" 2>>"$log"
+    "${shear_flags[@]}" -i "$start" -o "$work/$seg.series.h5" --state-out "$work/$seg.state.h5" 2>>"$log"
   cp "$work/$seg.state.h5" "$keep/latest.state.h5.partial"
   mv "$keep/latest.state.h5.partial" "$keep/latest.state.h5"
   $BIN/gs-events -i "$work/$seg.series.h5" -o "$keep/$seg.catalog.h5" -q   # marks the segment done
