@@ -31,18 +31,17 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 import compare_lammps as cl  # noqa: E402  (the scaled scene, its beds and observables)
-from compare_replicas import ks_two_sample  # noqa: E402
+import compare_replicas  # noqa: E402
+from compare_replicas import attrs, ks_two_sample  # noqa: E402
+
+compare_replicas.BIN = cl.BIN  # attrs() calls gs-info from wherever the script is run
 
 KIND = "lined-grooves"
 
 
 def omega_ratio(relaxed):
-    vals = {}
-    for line in cl.run([os.path.join(cl.BIN, "gs-info"), relaxed]).splitlines():
-        for key in ("omega_median", "omega_stiffest"):
-            if "/timescales @%s =" % key in line:
-                vals[key] = float(line.split("=")[1].split()[0])
-    return vals["omega_stiffest"] / vals["omega_median"]
+    a = attrs(relaxed)
+    return float(a["omega_stiffest"]) / float(a["omega_median"])
 
 
 def one(work, seed, scale_name, dur, skip):
@@ -73,8 +72,7 @@ def one(work, seed, scale_name, dur, skip):
     t0 = first_time(out)
     onset, size, duration = (cl.dataset(cat, "/events/" + n) for n in ("onset", "size", "duration"))
     keep = [k for k in range(len(size)) if onset[k] - t0 >= skip]
-    o["floor_udot_c"] = next(float(ln.split("=")[1].split()[0]) for ln in cl.run([os.path.join(cl.BIN, "gs-info"), cat])
-                             .splitlines() if "/events @threshold =" in ln)
+    o["floor_udot_c"] = float(attrs(cat)["threshold"])
     o["floor_events_per_s"] = len(keep) / (dur - skip)
     o["sizes"] = [size[k] for k in keep]
     o["durations"] = [duration[k] for k in keep]
