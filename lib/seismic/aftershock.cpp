@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -163,6 +164,8 @@ void ProductivityAccumulator::add2(const AftershockSequences& m) {
 }
 
 void ProductivityAccumulator::add2(const AftershockSequences& m, const std::vector<std::size_t>& below) {
+  // After add_range there are no pooled sizes, so no predicted curve to add ranks to.
+  if (range_only_) throw std::logic_error("ProductivityAccumulator::add2 with ranks after add_range");
   accumulate(m, &below);
 }
 

@@ -119,6 +119,15 @@ TEST(Productivity, BinsAloneAreProductivitysBins) {
   EXPECT_FALSE(full.predicted.empty());
 }
 
+// Ranks belong to pooled sizes, which add_range does not keep: mixing them is refused.
+TEST(Productivity, RanksAfterRangeOnlyAreRefused) {
+  const AftershockSequences seq = find_aftershocks(testing::poisson_catalog(47, 2000, 1.0, 1.5, 1.0, 2), 0.0);
+  ProductivityAccumulator acc(ProductivityOptions{});
+  acc.add_range(seq);
+  acc.start();
+  EXPECT_THROW(acc.add2(seq, std::vector<std::size_t>(seq.count(), 0)), std::logic_error);
+}
+
 TEST(Productivity, EmpiricalCdfIsStrictlyBelow) {
   EXPECT_EQ(empirical_cdf_below({2, 1, 2, 3}), (std::vector<double>{0.25, 0, 0.25, 0.75}));
 }
