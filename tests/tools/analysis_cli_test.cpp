@@ -109,6 +109,50 @@ TEST_F(AnalysisCli, SegmentsThatDoNotContinueEachOtherAreRefused) {
   EXPECT_FALSE(std::filesystem::exists(path("j.h5")));
 }
 
+// Joining catalogs is gs-events over all their series at once: the same events, replicas
+// numbered on in input order, and the same sums. Different Udot_c are refused.
+TEST_F(AnalysisCli, JoinedCatalogsAreTheCatalogOfAllTheirSeries) {
+  const double dt = 0.01;
+  write_pulse_series(path("a.h5"), 7, dt);
+  write_pulse_series(path("b.h5"), 5, dt, -1, 0.1);
+  write_pulse_series(path("c.h5"), 3, dt);
+  auto events = [&](const std::string& in, const std::string& out, const std::string& threshold) {
+    return run_tool("gs-events", "-q -i " + in + " -o " + path(out) + " --threshold " + threshold, path("")).exit_code;
+  };
+  ASSERT_EQ(events(path("a.h5") + " " + path("b.h5") + " " + path("c.h5"), "all.h5", "1"), 0);
+  ASSERT_EQ(events(path("a.h5"), "ca.h5", "1"), 0);
+  ASSERT_EQ(events(path("b.h5") + " " + path("c.h5"), "cbc.h5", "1"), 0);
+  const auto r = run_tool("gs-join", "-q -i " + path("ca.h5") + " " + path("cbc.h5") + " -o " + path("j.h5"), path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto want = gs::seismic::load_catalog(path("all.h5")), got = gs::seismic::load_catalog(path("j.h5"));
+  ASSERT_EQ(got.count(), 15u);
+  EXPECT_EQ(got.onset, want.onset);
+  EXPECT_EQ(got.duration, want.duration);
+  EXPECT_EQ(got.size, want.size);
+  EXPECT_EQ(got.peak, want.peak);
+  EXPECT_EQ(got.replica, want.replica);
+  const auto w = gs::io::File::open(path("all.h5"), gs::io::Mode::read);
+  const auto j = gs::io::File::open(path("j.h5"), gs::io::Mode::read);
+  for (const char* a : {"replicas", "samples", "censored_dropped", "count"})
+    EXPECT_EQ(j.attr_int("/events", a), w.attr_int("/events", a)) << a;
+  for (const char* a : {"threshold", "span", "active_time", "active_fraction"})
+    EXPECT_NEAR(j.attr_double("/events", a), w.attr_double("/events", a), 1e-12) << a;
+  EXPECT_EQ(j.attr_unit("/events", "span"), "s");
+  // Sample-weighted: each input's fraction is in whole 1 % bins of its own samples.
+  EXPECT_NEAR(j.attr_double("/events", "paper_active_fraction"), w.attr_double("/events", "paper_active_fraction"), 0.02);
+  EXPECT_FALSE(j.has_attr("/events", "power_median")) << "percentiles cannot be pooled from catalogs";
+  EXPECT_EQ(j.attr_int("/events", "joined"), 2);
+
+  ASSERT_EQ(events(path("c.h5"), "c2.h5", "1.5"), 0);
+  const auto bad = run_tool("gs-join", "-q -i " + path("ca.h5") + " " + path("c2.h5") + " -o " + path("k.h5"), path(""));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(is_one_line_error(bad, "gs-join")) << bad.err;
+  EXPECT_NE(bad.err.find("c2.h5: Udot_c = 1.5 W"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(path("k.h5")));
+  const auto series = run_tool("gs-join", "-q -i " + path("a.h5") + " -o " + path("k.h5"), path(""));
+  EXPECT_EQ(series.exit_code, 2) << "a series is not a catalog";
+}
+
 // A creep floor log-normal in Udot (median 10^m W, 0.2 decades) with `slips` slips of 1e-4 W,
 // 10 samples each, over n samples 1 ms apart.
 void write_floor_series(const std::string& path, double m, std::uint64_t seed, int n = 200000, int slips = 40) {

@@ -235,7 +235,9 @@ TEST_F(StatsCli, WholeEventNullModelBesideThePapers) {
       smallest_whole = std::min(smallest_whole, f.attr_double("/significance_whole_event" + c, "p"));
     }
     EXPECT_GE(tested, 3);
-    if (paper) EXPECT_LT(smallest_paper, 1e-10);
+    if (paper) {
+      EXPECT_LT(smallest_paper, 1e-10);
+    }
     EXPECT_GT(smallest_whole, 1e-4);  // several classes: a Bonferroni-safe bound
   }
 }

@@ -1,0 +1,51 @@
+// gs-join: catalogs cut at one Udot_c joined into one (lib/seismic/catalog_join.hpp).
+#include <cstdio>
+
+#include "cli/tool.hpp"
+#include "io/output.hpp"
+#include "io/schemas.hpp"
+#include "seismic/catalog_file.hpp"
+#include "seismic/catalog_join.hpp"
+#include "seismic/threshold_rule.hpp"
+
+int main(int argc, char** argv) {
+  gs::cli::Tool tool("gs-join",
+                     "Joins granseis.catalog files cut at the same Udot_c into one, e.g. the catalog of "
+                     "runs whose series are gone beside gs-events of newer segments: each input's "
+                     "replicas stay separate runs, numbered on after the previous inputs'. Spans, times "
+                     "above Udot_c, samples and censored events add up; the power percentiles and the "
+                     "floor rule's numbers cannot be pooled from catalogs and are left out.");
+  std::vector<std::string> inputs;
+  std::string out;
+  tool.app().add_option("-i,--in", inputs, "granseis.catalog files, in replica order")->required();
+  tool.declare("-i", gs::cli::PathRole::input, inputs);
+  tool.add_output(out, "granseis.catalog file to write");
+  return tool.run(argc, argv, [&] {
+    auto& prov = tool.provenance();
+    std::vector<gs::seismic::CatalogPart> parts;
+    for (const auto& in : inputs) {
+      prov.add_input(in);
+      parts.push_back(gs::seismic::read_catalog_part(in));
+    }
+    const auto j = gs::seismic::join_catalogs(parts);
+    gs::io::write_output(out, gs::io::kCatalogSchema, prov, [&](gs::io::File& f) {
+      gs::seismic::write_catalog(f, "/events", j.catalog);
+      f.set_attr("/events", "threshold", j.threshold, "W");
+      f.set_attr("/events", "threshold_rule", j.rule);
+      f.set_attr("/events", "threshold_paper", gs::seismic::kPaperThreshold, "W");
+      f.set_attr("/events", "paper_active_fraction", j.paper_active_fraction, "1");
+      if (!j.per_replica.empty()) f.write("/threshold/per_replica", j.per_replica, "W");
+      f.set_attr("/events", "censored_dropped", j.censored_dropped, "1");
+      f.set_attr("/events", "samples", j.samples, "1");
+      f.set_attr("/events", "replicas", j.replicas, "1");
+      f.set_attr("/events", "span", j.span, "s");
+      f.set_attr("/events", "active_time", j.active_time, "s");
+      f.set_attr("/events", "active_fraction", j.active_fraction(), "1");
+      f.set_attr("/events", "joined", static_cast<std::int64_t>(parts.size()), "1");
+    });
+    char line[200];
+    std::snprintf(line, sizeof line, "%zu events, %lld replicas, %.6g s from %zu catalogs at Udot_c = %.4g W -> ",
+                  j.catalog.count(), static_cast<long long>(j.replicas), j.span, parts.size(), j.threshold);
+    tool.note(line + out);
+  });
+}
