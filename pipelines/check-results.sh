@@ -78,7 +78,7 @@ check_page() {  # PAGE: one line per number compared: "= what" when equal, "! wh
   same "$got" "$want" "stats events: page $got, summary $want"
   got=$(cell $p 'statistics gs-stats skipped' 2)
   same "$got" none "skipped: page '$got', expected none (configs/analysis-ci runs every statistic)"
-  want=$(attr replicas); got=$(cell $p 'replicas (independent beds, pack seeds 1..R)' 2)
+  want=$(attr replicas); got=$(cell $p 'runs in the catalog (independent beds, pack seeds 1..R, or pieces of one: results/base/parts/)' 2)
   same "$got" "$want" "replicas: page $got, catalog $want"
   want=$(awk -v u="$(attr threshold)" 'BEGIN { printf "%.4g W", u }'); got=$(cell $p 'threshold Udot_c' 2)
   same "$got" "$want" "threshold: page $got, catalog $want"

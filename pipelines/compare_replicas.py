@@ -4,18 +4,19 @@ loading": do the statistics after loading depend on the protocol?).
 
   pipelines/compare_replicas.py [--results results] [--out FILE]
 
-For every results/base/rN (its protocol, and the series results-collect.sh joined for it,
-listed in rN/analysed-segments) the segments are joined (gs-events --segments) at ONE
-threshold for all, results/base/catalog.h5's Udot_c, so that an event means the same in
-every column. Per replica: span, events and
-their rate, time above Udot_c, the power's percentiles, the force's mean and spread, the
-sizes' median and largest; between each replica and the first, two-sample Kolmogorov-Smirnov
-tests of the sizes, durations and inter-event times (asymptotic p). Writes a markdown table
-(default results/base/replicas.md). Standard library only; the tools do the reading.
+Reads results/base/catalog.h5 (one Udot_c for every event, so that an event means the same in
+every column) and which bed and segments each of its runs is: results/base/parts/ (part-K and
+live .segments, "rN FIRST LAST" per run, in the catalog's run order; scripts/results-collect.sh).
+Per bed (rN, its loading protocol; its pieces pooled, tau never crossing a seam): segments,
+span (the segments' own @span), events and their rate, the fraction of time inside events,
+the sizes' median and largest, the median duration and inter-event time; between each bed and
+the first, two-sample Kolmogorov-Smirnov tests of the sizes, durations and inter-event times
+(asymptotic p). Writes a markdown table (default results/base/replicas.md). Standard library
+only; the tools do the reading. (Before the catalog was joined from parts this table also had
+the power percentiles and the force per replica, from the series: 6974f54's replicas.md.)
 """
 
 import argparse
-import glob
 import math
 import os
 import subprocess
@@ -80,40 +81,27 @@ def median(v):
     return s[n // 2] if n % 2 else 0.5 * (s[n // 2 - 1] + s[n // 2])
 
 
-def replica(results, r, threshold, tmp):
-    keep = os.path.join(results, "base", f"r{r}")
-    protocol = open(os.path.join(keep, "protocol")).read().strip()
-    # The segments results-collect.sh joined into the pooled catalog (it writes the list).
-    listed = os.path.join(keep, "analysed-segments")
-    if not os.path.exists(listed):
-        raise SystemExit(f"compare_replicas: {listed} is missing (scripts/results-collect.sh writes it)")
-    segs = [line.strip() for line in open(listed) if line.strip()]
-    for series in segs:
-        if not os.path.exists(series):
-            raise SystemExit(f"compare_replicas: {series} is gone (only its catalog is kept)")
-    numbers = [int(os.path.basename(s)[4:7]) for s in segs]
-    if not segs:
-        return None
-    cat = os.path.join(tmp, f"r{r}.catalog.h5")
-    run(f"{BIN}/gs-events", "-i", *segs, "--segments", str(len(segs)), "--threshold", threshold, "-o", cat, "-q")
-    a = attrs(cat)
-    ev = os.path.join(tmp, f"r{r}.events.txt")
-    run(f"{BIN}/gs-export", "catalog", "-i", cat, "-o", ev, "--s-c", "0", "-q")
-    rows = table(ev)  # onset duration size peak replica tau tau_w ...
-    force = []
-    for s in segs:
-        txt = os.path.join(tmp, "force.txt")
-        run(f"{BIN}/gs-export", "series", "-i", s, "-o", txt, "--columns", "t,force", "--max-rows", "100000",
-            "--decimation", "stride", "-q")
-        force += [row[1] for row in table(txt)]
-    mean_f = sum(force) / len(force)
-    sd_f = math.sqrt(sum((f - mean_f) ** 2 for f in force) / len(force))
-    span = float(a["span"])
-    return dict(r=r, protocol=protocol, segments=f"{numbers[0]}-{numbers[-1]}", span=span,
-                events=int(a["count"]), rate=int(a["count"]) / span * 100, active=100 * float(a["active_fraction"]),
-                p10=float(a["power_p10"]), p50=float(a["power_median"]), p90=float(a["power_p90"]),
-                force=mean_f, force_sd=sd_f, sizes=[row[2] for row in rows], durations=[row[1] for row in rows],
-                taus=[row[5] for row in rows if not math.isnan(row[5])])
+def part_files(results):
+    """The parts' .segments files in the order results-collect.sh joins them."""
+    parts = os.path.join(results, "base", "parts")
+    files, k = [], 1
+    while os.path.exists(os.path.join(parts, f"part-{k}.segments")):
+        files.append(os.path.join(parts, f"part-{k}.segments"))
+        k += 1
+    if os.path.exists(os.path.join(parts, "live.segments")):
+        files.append(os.path.join(parts, "live.segments"))
+    return files
+
+
+def pieces(results):
+    """(bed number, first segment, last segment) of each run of the catalog, in run order."""
+    out = []
+    for f in part_files(results):
+        for line in open(f):
+            if line.strip():
+                name, first, last = line.split()
+                out.append((int(name[1:]), int(first), int(last)))
+    return out
 
 
 def main():
@@ -127,22 +115,34 @@ def main():
     pooled = os.path.join(a.results, "base", "catalog.h5")
     if not os.path.exists(pooled):
         raise SystemExit(f"compare_replicas: {pooled} is missing (scripts/results-collect.sh makes it)")
-    threshold = attrs(pooled)["threshold"]
-    reps = sorted(int(os.path.basename(d)[1:]) for d in glob.glob(os.path.join(a.results, "base", "r*"))
-                  if os.path.isdir(d))
+    info = attrs(pooled)
+    runs = pieces(a.results)
+    if len(runs) != int(info["replicas"]):
+        raise SystemExit(f"compare_replicas: {pooled} has {info['replicas']} runs, results/base/parts lists {len(runs)}")
     with tempfile.TemporaryDirectory() as tmp:
-        cols = [c for c in (replica(a.results, r, threshold, tmp) for r in reps) if c]
-    if not cols:
-        raise SystemExit("compare_replicas: no replica has an analysed segment")
+        ev = os.path.join(tmp, "events.txt")
+        run(f"{BIN}/gs-export", "catalog", "-i", pooled, "-o", ev, "--s-c", "0", "-q")
+        rows = table(ev)  # onset duration size peak replica tau tau_w ...
+    beds = {}
+    for k, (r, first, last) in enumerate(runs):
+        keep = os.path.join(a.results, "base", f"r{r}")
+        c = beds.setdefault(r, dict(r=r, protocol=open(os.path.join(keep, "protocol")).read().strip(), segments=[],
+                                    span=0.0, sizes=[], durations=[], taus=[]))
+        c["segments"].append(f"{first}-{last}")
+        for n in range(first, last + 1):
+            c["span"] += float(attrs(os.path.join(keep, f"seg-{n:03d}.catalog.h5"))["span"])
+        mine = [row for row in rows if int(row[4]) == k]
+        c["sizes"] += [row[2] for row in mine]
+        c["durations"] += [row[1] for row in mine]
+        c["taus"] += [row[5] for row in mine if not math.isnan(row[5])]
+    cols = [beds[r] for r in sorted(beds)]
     g = lambda v: f"{v:.3g}"
     rows = [("loading protocol", [c["protocol"] for c in cols]),
-            ("segments analysed", [c["segments"] for c in cols]),
+            ("segments analysed", [", ".join(c["segments"]) for c in cols]),
             ("span [s]", [f"{c['span']:.0f}" for c in cols]),
-            ("events above Udot_c", [str(c["events"]) for c in cols]),
-            ("events per 100 s", [f"{c['rate']:.1f}" for c in cols]),
-            ("time above Udot_c [%]", [f"{c['active']:.1f}" for c in cols]),
-            ("Udot 10 / 50 / 90 % [W]", [f"{g(c['p10'])} / {g(c['p50'])} / {g(c['p90'])}" for c in cols]),
-            ("force mean ± sd [N]", [f"{c['force']:.3f} ± {c['force_sd']:.3f}" for c in cols]),
+            ("events above Udot_c", [str(len(c["sizes"])) for c in cols]),
+            ("events per 100 s", [f"{100 * len(c['sizes']) / c['span']:.1f}" for c in cols]),
+            ("time inside events [%]", [f"{100 * sum(c['durations']) / c['span']:.1f}" for c in cols]),
             ("median / largest S [J]", [f"{g(median(c['sizes']))} / {g(max(c['sizes'], default=math.nan))}"
                                         for c in cols]),
             ("median T [s]", [g(median(c["durations"])) for c in cols]),
@@ -154,8 +154,8 @@ def main():
             cells.append(f"D = {d:.2f}, p = {p:.2g}")
         rows.append((f"KS vs replica {cols[0]['r']}: {name}", cells))
     out = a.out or os.path.join(a.results, "base", "replicas.md")
-    lines = [f"Replicas after loading, at one Udot_c = {float(threshold):.3g} W (results/base/catalog.h5's); "
-             f"`pipelines/compare_replicas.py`.", "",
+    lines = [f"Replicas after loading, at one Udot_c = {float(info['threshold']):.3g} W (results/base/catalog.h5's, "
+             f"{info['replicas']} runs: each bed's pieces pooled); `pipelines/compare_replicas.py`.", "",
              "| | " + " | ".join(f"replica {c['r']}" for c in cols) + " |",
              "|---|" + "---|" * len(cols)]
     lines += [f"| {name} | " + " | ".join(cells) + " |" for name, cells in rows]

@@ -242,8 +242,10 @@ def fill(a):
         "active_percent": g("%.3g", 100 * float(cat["active_fraction"])) if "active_fraction" in cat else "not recorded",
         "span": (g("%.6g", float(span)) + " s") if span else "not recorded in this catalog (written before gs-events recorded @span)",
         "censored": cat.get("censored_dropped", "not recorded"),
-        "power_p10": num3(cat.get("power_p10")), "power_median": num3(cat.get("power_median")),
-        "power_p90": num3(cat.get("power_p90")),
+        "power_percentiles": (" / ".join(num3(cat.get(k)) for k in ("power_p10", "power_median", "power_p90")) + " W"
+                              if "power_median" in cat else
+                              "not pooled: the catalog is joined from parts (gs-join), each part's own are in "
+                              "`gs-info results/base/parts/*.catalog.h5`"),
         "stats_seed": stats_seed["paper"],
         "catalog_tool": prov.get("tool", "?"), "catalog_version": prov.get("granseis_version", "?"),
         "catalog_command": prov.get("command_line", "?"), "catalog_written": prov.get("finished_utc", "?"),

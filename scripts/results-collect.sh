@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Gathers what results/ keeps from the base case's work series (scripts/results-run.sh), so
 # that `make results` can redraw docs/results.md without them:
-#   results/base/catalog.h5        every replica, its segments from rN/analysed-from on joined
-#                                  into one run (gs-events --segments), Udot_c by the floor rule
+#   results/base/catalog.h5        every replica's segments from rN/analysed-from on: the
+#                                  parts below joined (gs-join), each a gs-events --segments
+#                                  of the series that were on one machine, at one Udot_c
 #   results/base/catalog-paper.h5  the same at the paper's Udot_c = 1e-6 W
 #   results/base/series.txt        replica 1: t, force, vx, power, drive_x of one segment
 #   results/base/zoom.txt          replica 1: t, power, vx around that segment's largest event
@@ -10,7 +11,7 @@
 #   results/base/spectrum.txt      replica 1: force PSD of that segment
 #   results/fast/series.txt, spectrum.txt   the same for the fast case (runs/results/fast/)
 #   results/base/replicas.md       the replicas side by side after loading (compare_replicas.py)
-#   results/base/rN/analysed-segments   the series joined for replica N, one per line
+#   results/base/rN/analysed-segments   the series of replica N's live piece, one per line
 # analysed-from (a segment number; default 2) leaves out the loading transient: the first
 # segments, in which the spring is still being loaded (docs/results-runs.md).
 #   scripts/results-collect.sh [REPLICA...]     (default: every results/base/rN)
@@ -23,28 +24,91 @@ if [[ ${#replicas[@]} -eq 0 ]]; then
   for d in results/base/r*/; do replicas+=("$(basename "$d" | sed 's/^r//')"); done
 fi
 
-inputs=() counts=()
+# The catalog is joined (gs-join) from parts, results/base/parts/:
+#   part-K.catalog.h5, part-K.catalog-paper.h5, part-K.segments   frozen parts: runs whose
+#       series were on an earlier machine; .segments lists their pieces, one line per
+#       replica of the part, "rN FIRST LAST" (segment numbers)
+#   live.*   the same for the series on this machine, remade by every collect; when its series
+#       are gone (a new machine) an existing live part is frozen as the next part-K first
+# Each replica's live piece is its last contiguous block of finished segments whose series are
+# here, after what the parts cover; finished segments with neither (their series gone before
+# they were joined) are listed in parts/not-joined. Every part is cut at one Udot_c: the
+# floor rule's on the first part (part-1, the 1 400 s published first), kept so that an event
+# means the same in all; the live part's own floor-rule value is printed beside it.
+parts=results/base/parts
+mkdir -p "$parts"
+if [[ -f $parts/live.catalog.h5 ]]; then
+  gone=0
+  while read -r s; do [[ -f $s ]] || gone=1; done < "$parts/live.series"
+  if (( gone )); then
+    k=1; while [[ -f $parts/part-$k.catalog.h5 ]]; do k=$((k + 1)); done
+    for x in catalog.h5 catalog-paper.h5 segments; do mv "$parts/live.$x" "$parts/part-$k.$x"; done
+    rm -f "$parts/live.series"
+    echo "results-collect: the live part's series are gone: frozen as $parts/part-$k" >&2
+  fi
+fi
+[[ -f $parts/part-1.catalog.h5 ]] || {
+  echo "results-collect: $parts/part-1.catalog.h5 is missing (the first part sets Udot_c)" >&2; exit 2; }
+threshold=$($BIN/gs-info "$parts/part-1.catalog.h5" | awk '$2 == "@threshold" { print $4 }')
+
+inputs=() counts=() live_lines=()
+: > "$parts/not-joined.partial"
 for r in "${replicas[@]}"; do
   from=$(cat "results/base/r$r/analysed-from" 2>/dev/null || echo 2)
-  n=0
+  covered=$((from - 1))
+  for f in "$parts"/part-*.segments; do
+    [[ -f $f ]] || continue
+    while read -r name first last; do
+      [[ $name == "r$r" ]] && (( last > covered )) && covered=$last
+    done < "$f"
+  done
+  block=()
   for cat in results/base/r$r/seg-*.catalog.h5; do
     k=$(basename "$cat" .catalog.h5 | sed 's/^seg-0*//')
-    (( k >= from )) || continue
+    (( k > covered )) || continue
     series=runs/results/r$r/$(basename "$cat" .catalog.h5).series.h5
-    [[ -f $series ]] || { echo "results-collect: $series is gone (only its catalog is kept); cannot rejoin replica $r" >&2; exit 2; }
-    inputs+=("$series"); n=$((n + 1))
+    if [[ -f $series ]]; then
+      block+=("$k:$series")
+    else
+      for b in "${block[@]}"; do echo "r$r ${b%%:*} (series gone before it was joined)"; done >> "$parts/not-joined.partial"
+      echo "r$r $k (series gone before it was joined)" >> "$parts/not-joined.partial"
+      block=()
+    fi
   done
-  (( n > 0 )) || { echo "results-collect: replica $r has no finished segment from $from on" >&2; exit 2; }
-  counts+=("$n")
-  # The segments joined, one series per line: compare_replicas.py reads them, never re-selects.
-  printf '%s\n' "${inputs[@]: -$n}" > "results/base/r$r/analysed-segments"
+  (( ${#block[@]} > 0 )) || continue
+  for b in "${block[@]}"; do inputs+=("${b#*:}"); done
+  counts+=("${#block[@]}")
+  live_lines+=("r$r ${block[0]%%:*} ${block[-1]%%:*}")
+  # The segments joined, one series per line (compare_replicas.py reads the pieces).
+  printf '%s\n' "${inputs[@]: -${#block[@]}}" > "results/base/r$r/analysed-segments"
 done
-segments=$(IFS=,; echo "${counts[*]}")
-$BIN/gs-events -i "${inputs[@]}" --segments "$segments" --threshold-rule floor -o results/base/catalog.h5
-$BIN/gs-events -i "${inputs[@]}" --segments "$segments" --threshold 1e-6 -q -o results/base/catalog-paper.h5
+mv "$parts/not-joined.partial" "$parts/not-joined"
+if (( ${#inputs[@]} > 0 )); then
+  segments=$(IFS=,; echo "${counts[*]}")
+  $BIN/gs-events -i "${inputs[@]}" --segments "$segments" --threshold "$threshold" -q -o "$parts/live.catalog.h5"
+  $BIN/gs-events -i "${inputs[@]}" --segments "$segments" --threshold 1e-6 -q -o "$parts/live.catalog-paper.h5"
+  $BIN/gs-events -i "${inputs[@]}" --segments "$segments" --threshold-rule floor -q -o runs/results/live-floor.catalog.h5
+  echo "results-collect: live part at Udot_c = $threshold W (part-1's); its own floor rule gives" \
+    "$($BIN/gs-info runs/results/live-floor.catalog.h5 | awk '$2 == "@threshold" { print $4 }') W" >&2
+  printf '%s\n' "${live_lines[@]}" > "$parts/live.segments"
+  printf '%s\n' "${inputs[@]}" > "$parts/live.series"
+fi
+# In part order (part-1, part-2, ..., live): compare_replicas.py maps the runs back to beds so.
+joined=() joined_paper=()
+for ((k = 1; ; k++)); do
+  [[ -f $parts/part-$k.catalog.h5 ]] || break
+  joined+=("$parts/part-$k.catalog.h5"); joined_paper+=("$parts/part-$k.catalog-paper.h5")
+done
+if [[ -f $parts/live.catalog.h5 ]]; then joined+=("$parts/live.catalog.h5"); joined_paper+=("$parts/live.catalog-paper.h5"); fi
+$BIN/gs-join -i "${joined[@]}" -o results/base/catalog.h5
+$BIN/gs-join -i "${joined_paper[@]}" -q -o results/base/catalog-paper.h5
 
-# Replica 1's first analysed segment stands for the series figures.
-one=${inputs[0]}
+# Replica 1's first analysed segment stands for the series figures; where its series is gone
+# the committed excerpts stay as they are.
+one=runs/results/r1/seg-$(printf %03d "$(cat results/base/r1/analysed-from 2>/dev/null || echo 2)").series.h5
+if [[ ! -f $one ]]; then
+  echo "results-collect: $one is gone: results/base/{series,zoom,spectrum}.txt kept as committed" >&2
+else
 $BIN/gs-export series -i "$one" -o results/base/series.txt --columns t,force,vx,power,drive_x --max-rows 20000 -q
 $BIN/gs-spectrum -i "$one" -o runs/results/spectrum-slow.h5 --table results/base/spectrum.txt -q
 # The zoom: the segment's largest event at the catalog's Udot_c (its own floor-rule threshold,
@@ -61,6 +125,7 @@ if [[ -n $window ]]; then
   read -r lo hi <<< "$window"
   $BIN/gs-export series -i "$one" -o results/base/zoom.txt --columns t,power,vx --max-rows 100000 --decimation stride \
     --t-min "$lo" --t-max "$hi" -q
+fi
 fi
 
 if [[ -f runs/results/fast/series.h5 ]]; then
