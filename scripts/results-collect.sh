@@ -87,9 +87,13 @@ if (( ${#inputs[@]} > 0 )); then
   segments=$(IFS=,; echo "${counts[*]}")
   $BIN/gs-events -i "${inputs[@]}" --segments "$segments" --threshold "$threshold" -q -o "$parts/live.catalog.h5"
   $BIN/gs-events -i "${inputs[@]}" --segments "$segments" --threshold 1e-6 -q -o "$parts/live.catalog-paper.h5"
-  $BIN/gs-events -i "${inputs[@]}" --segments "$segments" --threshold-rule floor -q -o runs/results/live-floor.catalog.h5
-  echo "results-collect: live part at Udot_c = $threshold W (part-1's); its own floor rule gives" \
-    "$($BIN/gs-info runs/results/live-floor.catalog.h5 | awk '$2 == "@threshold" { print $4 }') W" >&2
+  # For comparison only (never used): what the floor rule alone would give on the live series.
+  own="n/a (the floor rule failed on these series)"
+  if $BIN/gs-events -i "${inputs[@]}" --segments "$segments" --threshold-rule floor -q \
+       -o runs/results/live-floor.catalog.h5 2>/dev/null; then
+    own="$($BIN/gs-info runs/results/live-floor.catalog.h5 | awk '$2 == "@threshold" { print $4 }') W"
+  fi
+  echo "results-collect: live part at Udot_c = $threshold W (part-1's); its own floor rule gives $own" >&2
   printf '%s\n' "${live_lines[@]}" > "$parts/live.segments"
   printf '%s\n' "${inputs[@]}" > "$parts/live.series"
 fi

@@ -1,0 +1,130 @@
+// scripts/results-collect.sh on a made-up results tree: the base case's catalog kept in parts
+// (docs/results-runs.md). Two beds of five 500-sample segments, ten pulses each (no pulse
+// crosses a seam); part-1 is frozen from segments 1-2 of both, whose series are then gone.
+// The joined catalog must be gs-events of the same series grouped the same way, computed
+// here before the series are removed; a segment whose series vanished before it was joined is
+// listed, not silently skipped; a live part whose series are gone is frozen as part-2.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "io/hdf5.hpp"
+#include "run_tool.hpp"
+#include "seismic/catalog_file.hpp"
+#include "synthetic_series.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kSegment = 500;  // samples per segment: ten pulses
+
+// Replica r's segment k (1-based): samples [(k-1) S, k S) of one pulse train (a pulse of
+// height 2 W every 50 samples, phase 10-20), so consecutive segments continue each other.
+void write_segment(const std::string& path, int k) {
+  synthetic::SeriesAttrs attrs;
+  attrs.sample_interval = 0.01;
+  attrs.chunk_rows = 64;
+  synthetic::write_series(path, k * kSegment, [](int i, std::vector<double>& row) {
+    const int phase = i % 50;
+    row[synthetic::kT] = 0.01 * i;
+    row[synthetic::kPower] = phase > 10 && phase < 20 ? 2.0 - 0.4 * std::abs(phase - 15) : 0.0;
+  }, attrs, (k - 1) * kSegment);
+}
+
+std::string slurp(const std::string& path) {
+  std::stringstream s;
+  s << std::ifstream(path).rdbuf();
+  return s.str();
+}
+
+class ResultsCollect : public ScratchDir {
+ protected:
+  std::string series(int r, int k) const { return path("runs/results/r" + std::to_string(r) + "/seg-00" + std::to_string(k) + ".series.h5"); }
+  std::string keep(int r) const { return path("results/base/r" + std::to_string(r)); }
+  std::string bin() const { return fs::absolute(fs::path(tool_path("gs-events")).parent_path()).string(); }
+  int events(const std::string& args) const { return run_tool("gs-events", "-q " + args, path("")).exit_code; }
+  ToolResult run_collect() const {
+    const std::string cmd = "cd " + path("") + " && BIN=" + bin() + " scripts/results-collect.sh >" + path(".out") +
+                            " 2>" + path(".err");
+    ToolResult r;
+    const int status = std::system(cmd.c_str());
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    r.err = slurp(path(".err"));
+    return r;
+  }
+
+  void SetUp() override {
+    ScratchDir::SetUp();
+    for (const char* d : {"scripts", "pipelines", "results/base/parts", "runs/results/r1", "runs/results/r2"})
+      fs::create_directories(path(d));
+    fs::copy_file("scripts/results-collect.sh", path("scripts/results-collect.sh"));
+    fs::copy_file("pipelines/compare_replicas.py", path("pipelines/compare_replicas.py"));
+    for (int r = 1; r <= 2; ++r) {
+      fs::create_directories(keep(r));
+      std::ofstream(keep(r) + "/protocol") << (r == 1 ? "standard\n" : "fast\n");
+      std::ofstream(keep(r) + "/analysed-from") << "1\n";
+      for (int k = 1; k <= 5; ++k) {
+        write_segment(series(r, k), k);
+        ASSERT_EQ(events("-i " + series(r, k) + " -o " + keep(r) + "/seg-00" + std::to_string(k) + ".catalog.h5"), 0);
+      }
+    }
+  }
+};
+
+TEST_F(ResultsCollect, JoinsFrozenAndLivePartsAsGsEventsWouldTheirSeries) {
+  // The reference: the same series, grouped as the parts will be, at the same Udot_c.
+  ASSERT_EQ(events("-i " + series(1, 1) + " " + series(1, 2) + " " + series(2, 1) + " " + series(2, 2) + " " +
+                   series(1, 3) + " " + series(1, 4) + " " + series(2, 4) + " --segments 2,2,2,1 --threshold 1 -o " +
+                   path("want.h5")),
+            0);
+  // part-1: segments 1-2 of both beds, then their series are gone (an earlier machine).
+  const std::string p1 = series(1, 1) + " " + series(1, 2) + " " + series(2, 1) + " " + series(2, 2);
+  ASSERT_EQ(events("-i " + p1 + " --segments 2,2 --threshold 1 -o " + path("results/base/parts/part-1.catalog.h5")), 0);
+  ASSERT_EQ(events("-i " + p1 + " --segments 2,2 --threshold 1e-6 -o " + path("results/base/parts/part-1.catalog-paper.h5")), 0);
+  std::ofstream(path("results/base/parts/part-1.segments")) << "r1 1 2\nr2 1 2\n";
+  for (int r = 1; r <= 2; ++r)
+    for (int k = 1; k <= 2; ++k) fs::remove(series(r, k));
+  fs::remove(series(2, 3));  // vanished before it was joined
+  fs::remove(series(1, 5));  // segment 5 is not finished yet: no series, no catalog
+  fs::remove(keep(1) + "/seg-005.catalog.h5");
+  fs::remove(series(2, 5));
+  fs::remove(keep(2) + "/seg-005.catalog.h5");
+
+  auto r = run_collect();
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto want = gs::seismic::load_catalog(path("want.h5"));
+  const auto got = gs::seismic::load_catalog(path("results/base/catalog.h5"));
+  ASSERT_EQ(want.count(), 70u);
+  EXPECT_EQ(got.onset, want.onset);
+  EXPECT_EQ(got.size, want.size);
+  EXPECT_EQ(got.replica, want.replica);
+  EXPECT_EQ(slurp(path("results/base/parts/live.segments")), "r1 3 4\nr2 4 4\n");
+  EXPECT_NE(slurp(path("results/base/parts/not-joined")).find("r2 3 "), std::string::npos);
+  const std::string table = slurp(path("results/base/replicas.md"));
+  EXPECT_NE(table.find("| segments analysed | 1-2, 3-4 | 1-2, 4-4 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| events above Udot_c | 40 | 30 |"), std::string::npos) << table;
+
+  // A new machine: the live part's series are gone; segment 5 of bed 1 is new.
+  for (int k : {3, 4}) fs::remove(series(1, k));
+  fs::remove(series(2, 4));
+  write_segment(series(1, 5), 5);
+  ASSERT_EQ(events("-i " + series(1, 5) + " -o " + keep(1) + "/seg-005.catalog.h5"), 0);
+  r = run_collect();
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(path("results/base/parts/part-2.catalog.h5")));
+  EXPECT_EQ(slurp(path("results/base/parts/part-2.segments")), "r1 3 4\nr2 4 4\n");
+  EXPECT_EQ(slurp(path("results/base/parts/live.segments")), "r1 5 5\n");
+  const auto f = gs::io::File::open(path("results/base/catalog.h5"), gs::io::Mode::read);
+  EXPECT_EQ(f.attr_int("/events", "replicas"), 5);
+  EXPECT_EQ(f.attr_int("/events", "count"), 80);
+  // Runs of 1000, 1000, 1000, 500 and 500 samples 0.01 s apart.
+  EXPECT_NEAR(f.attr_double("/events", "span"), 3 * 9.99 + 2 * 4.99, 1e-9);
+}
+
+}  // namespace
