@@ -24,3 +24,12 @@ $BIN/gs-shear --config configs/paper/shear.toml --distance 0.01 --threads 1 --dt
 threshold=$($BIN/gs-info results/base/catalog.h5 | awk '$2 == "@threshold" { print $4 }')
 $BIN/gs-events -i "$work/$name.series.h5" --threshold "$threshold" -o "$keep/$name.catalog.h5" -q
 $BIN/gs-events -i "$work/$name.series.h5" --threshold-rule floor -o "$keep/$name.floor-catalog.h5" -q
+# The base segment cut alike (its series is on the machine that ran it), then both side by side.
+base=runs/results/r1/seg-012.series.h5
+if [[ -f $base ]]; then
+  $BIN/gs-events -i "$base" --threshold "$threshold" -o "$keep/r1-seg012-dt1.catalog.h5" -q
+  $BIN/gs-events -i "$base" --threshold-rule floor -o "$keep/r1-seg012-dt1.floor-catalog.h5" -q
+  python3 pipelines/compare_dt_segment.py --bin "$BIN" --series "$base" "$work/$name.series.h5" \
+    --catalogs "$keep/r1-seg012-dt1.catalog.h5" "$keep/$name.catalog.h5" --names dt "dt x $DT_SCALE" \
+    --out "$keep/compare.md"
+fi
