@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
-"""One segment of the full bed at two time steps, side by side (issue 15, docs/results-runs.md
-"The time step"): replica 1's segment 12 at dt (the base run) and again from the same state
-at dt/2 (scripts/results-dt-check.sh), both sampled at the same times and cut at one Udot_c
-(results/base/catalog.h5's).
+"""Segments of the full bed at two time steps, side by side (issue 15, docs/results-runs.md
+"The time step"): replica 1's segments from 12 on at dt (the base run) and again from the
+same state at dt/2 (scripts/results-dt-check.sh), both sampled at the same times and cut at
+one Udot_c (results/base/catalog.h5's).
 
-  pipelines/compare_dt_segment.py --series BASE.h5 OTHER.h5 --catalogs BASE.h5 OTHER.h5 \\
-      [--names dt dt/2] [--out FILE]
+  pipelines/compare_dt_segment.py --series BASE1.h5,BASE2.h5 OTHER1.h5,OTHER2.h5 \\
+      --catalogs BASE.h5 OTHER.h5 [--names dt dt/2] [--out FILE]
+
+Each --series is one column's series (comma-separated segments), each --catalog its catalog.
 
 Rows: events and their rate, time above Udot_c, the power's percentiles, the force's mean and
 spread, the sizes' median and largest, the median duration; the floor rule's Udot_c where a
@@ -28,10 +30,12 @@ def column(series, catalog, tmp, k):
     ev = os.path.join(tmp, f"{k}.events.txt")
     cr.run(f"{cr.BIN}/gs-export", "catalog", "-i", catalog, "-o", ev, "--s-c", "0", "-q")
     rows = cr.table(ev)  # onset duration size peak replica tau tau_w ...
-    txt = os.path.join(tmp, f"{k}.force.txt")
-    cr.run(f"{cr.BIN}/gs-export", "series", "-i", series, "-o", txt, "--columns", "t,force", "--max-rows", "100000",
-           "--decimation", "stride", "-q")
-    force = [row[1] for row in cr.table(txt)]
+    force = []
+    for j, one in enumerate(series.split(",")):
+        txt = os.path.join(tmp, f"{k}.{j}.force.txt")
+        cr.run(f"{cr.BIN}/gs-export", "series", "-i", one, "-o", txt, "--columns", "t,force", "--max-rows", "100000",
+               "--decimation", "stride", "-q")
+        force += [row[1] for row in cr.table(txt)]
     mean_f = sum(force) / len(force)
     floor = catalog.replace(".catalog.h5", ".floor-catalog.h5")
     span = float(a["span"])
