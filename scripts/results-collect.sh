@@ -11,14 +11,19 @@
 #   results/base/spectrum.txt      replica 1: force PSD of that segment
 #   results/fast/series.txt, spectrum.txt   the same for the fast case (runs/results/fast/)
 #   results/base/replicas.md       the replicas side by side after loading (compare_replicas.py)
-#   results/base/rN/analysed-segments   the series of replica N's live piece, one per line
 # analysed-from (a segment number; default 2) leaves out the loading transient: the first
 # segments, in which the spring is still being loaded (docs/results-runs.md).
-#   scripts/results-collect.sh [REPLICA...]     (default: every results/base/rN)
+#   scripts/results-collect.sh [--parts-only] [REPLICA...]     (default: every results/base/rN)
+# --parts-only refreshes results/base/parts/live.* alone and leaves the published catalog,
+# excerpts and replicas.md as they are: at a session's end it keeps the segments finished
+# after the last publication safe (joinable from their catalog on a new machine, where their
+# series will be gone) without changing what docs/results.md was written from.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=${BIN:-bin}
 
+parts_only=0
+if [[ ${1:-} == --parts-only ]]; then parts_only=1; shift; fi
 replicas=("$@")
 if [[ ${#replicas[@]} -eq 0 ]]; then
   for d in results/base/r*/; do replicas+=("$(basename "$d" | sed 's/^r//')"); done
@@ -79,8 +84,6 @@ for r in "${replicas[@]}"; do
   for b in "${block[@]}"; do inputs+=("${b#*:}"); done
   counts+=("${#block[@]}")
   live_lines+=("r$r ${block[0]%%:*} ${block[-1]%%:*}")
-  # The segments joined, one series per line (compare_replicas.py reads the pieces).
-  printf '%s\n' "${inputs[@]: -${#block[@]}}" > "results/base/r$r/analysed-segments"
 done
 mv "$parts/not-joined.partial" "$parts/not-joined"
 if (( ${#inputs[@]} > 0 )); then
@@ -96,6 +99,10 @@ if (( ${#inputs[@]} > 0 )); then
   echo "results-collect: live part at Udot_c = $threshold W (part-1's); its own floor rule gives $own" >&2
   printf '%s\n' "${live_lines[@]}" > "$parts/live.segments"
   printf '%s\n' "${inputs[@]}" > "$parts/live.series"
+fi
+if (( parts_only )); then
+  echo "results-collect: --parts-only: results/base/parts/live.* refreshed; catalog.h5 and the page left as published" >&2
+  exit 0
 fi
 # In part order (part-1, part-2, ..., live): compare_replicas.py maps the runs back to beds so.
 joined=() joined_paper=()

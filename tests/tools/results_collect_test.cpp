@@ -49,9 +49,9 @@ class ResultsCollect : public ScratchDir {
   std::string keep(int r) const { return path("results/base/r" + std::to_string(r)); }
   std::string bin() const { return fs::absolute(fs::path(tool_path("gs-events")).parent_path()).string(); }
   int events(const std::string& args) const { return run_tool("gs-events", "-q " + args, path("")).exit_code; }
-  ToolResult run_collect() const {
-    const std::string cmd = "cd " + path("") + " && BIN=" + bin() + " scripts/results-collect.sh >" + path(".out") +
-                            " 2>" + path(".err");
+  ToolResult run_collect(const std::string& flags = "") const {
+    const std::string cmd = "cd " + path("") + " && BIN=" + bin() + " scripts/results-collect.sh " + flags + " >" +
+                            path(".out") + " 2>" + path(".err");
     ToolResult r;
     const int status = std::system(cmd.c_str());
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
@@ -69,7 +69,7 @@ class ResultsCollect : public ScratchDir {
       fs::create_directories(keep(r));
       std::ofstream(keep(r) + "/protocol") << (r == 1 ? "standard\n" : "fast\n");
       std::ofstream(keep(r) + "/analysed-from") << "1\n";
-      for (int k = 1; k <= 5; ++k) {
+      for (int k = 1; k <= 6; ++k) {
         write_segment(series(r, k), k);
         ASSERT_EQ(events("-i " + series(r, k) + " -o " + keep(r) + "/seg-00" + std::to_string(k) + ".catalog.h5"), 0);
       }
@@ -91,10 +91,11 @@ TEST_F(ResultsCollect, JoinsFrozenAndLivePartsAsGsEventsWouldTheirSeries) {
   for (int r = 1; r <= 2; ++r)
     for (int k = 1; k <= 2; ++k) fs::remove(series(r, k));
   fs::remove(series(2, 3));  // vanished before it was joined
-  fs::remove(series(1, 5));  // segment 5 is not finished yet: no series, no catalog
-  fs::remove(keep(1) + "/seg-005.catalog.h5");
-  fs::remove(series(2, 5));
-  fs::remove(keep(2) + "/seg-005.catalog.h5");
+  for (int r = 1; r <= 2; ++r)
+    for (int k : {5, 6}) {  // not finished yet: no series, no catalog
+      fs::remove(series(r, k));
+      fs::remove(keep(r) + "/seg-00" + std::to_string(k) + ".catalog.h5");
+    }
 
   auto r = run_collect();
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -110,21 +111,31 @@ TEST_F(ResultsCollect, JoinsFrozenAndLivePartsAsGsEventsWouldTheirSeries) {
   EXPECT_NE(table.find("| segments analysed | 1-2, 3-4 | 1-2, 4-4 |"), std::string::npos) << table;
   EXPECT_NE(table.find("| events above Udot_c | 40 | 30 |"), std::string::npos) << table;
 
-  // A new machine: the live part's series are gone; segment 5 of bed 1 is new.
-  for (int k : {3, 4}) fs::remove(series(1, k));
-  fs::remove(series(2, 4));
+  // Segment 5 of bed 1 finishes after the publication: --parts-only takes it into the live
+  // part and leaves the published catalog as it was.
   write_segment(series(1, 5), 5);
   ASSERT_EQ(events("-i " + series(1, 5) + " -o " + keep(1) + "/seg-005.catalog.h5"), 0);
+  const std::string published = slurp(path("results/base/catalog.h5"));
+  r = run_collect("--parts-only");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(path("results/base/catalog.h5")), published);
+  EXPECT_EQ(slurp(path("results/base/parts/live.segments")), "r1 3 5\nr2 4 4\n");
+
+  // A new machine: the live part's series are gone; segment 6 of bed 1 is new.
+  for (int k : {3, 4, 5}) fs::remove(series(1, k));
+  fs::remove(series(2, 4));
+  write_segment(series(1, 6), 6);
+  ASSERT_EQ(events("-i " + series(1, 6) + " -o " + keep(1) + "/seg-006.catalog.h5"), 0);
   r = run_collect();
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(path("results/base/parts/part-2.catalog.h5")));
-  EXPECT_EQ(slurp(path("results/base/parts/part-2.segments")), "r1 3 4\nr2 4 4\n");
-  EXPECT_EQ(slurp(path("results/base/parts/live.segments")), "r1 5 5\n");
+  EXPECT_EQ(slurp(path("results/base/parts/part-2.segments")), "r1 3 5\nr2 4 4\n");
+  EXPECT_EQ(slurp(path("results/base/parts/live.segments")), "r1 6 6\n");
   const auto f = gs::io::File::open(path("results/base/catalog.h5"), gs::io::Mode::read);
   EXPECT_EQ(f.attr_int("/events", "replicas"), 5);
-  EXPECT_EQ(f.attr_int("/events", "count"), 80);
-  // Runs of 1000, 1000, 1000, 500 and 500 samples 0.01 s apart.
-  EXPECT_NEAR(f.attr_double("/events", "span"), 3 * 9.99 + 2 * 4.99, 1e-9);
+  EXPECT_EQ(f.attr_int("/events", "count"), 90);
+  // Runs of 1000, 1000, 1500, 500 and 500 samples 0.01 s apart.
+  EXPECT_NEAR(f.attr_double("/events", "span"), 2 * 9.99 + 14.99 + 2 * 4.99, 1e-9);
 }
 
 }  // namespace
