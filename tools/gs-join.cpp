@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "cli/tool.hpp"
+#include "core/error.hpp"
 #include "io/output.hpp"
 #include "io/schemas.hpp"
 #include "seismic/catalog_file.hpp"
@@ -25,6 +26,11 @@ int main(int argc, char** argv) {
     std::vector<gs::seismic::CatalogPart> parts;
     for (const auto& in : inputs) {
       prov.add_input(in);
+      // The same events twice would count every one of them twice, silently.
+      for (std::size_t k = 0; k + 1 < prov.inputs.size(); ++k)
+        if (prov.inputs[k].sha256 == prov.inputs.back().sha256)
+          throw gs::InputError(in + ": the same file as " + prov.inputs[k].path + " (SHA-256 " +
+                               prov.inputs[k].sha256.substr(0, 12) + "...): its events would be joined twice");
       parts.push_back(gs::seismic::read_catalog_part(in));
     }
     const auto j = gs::seismic::join_catalogs(parts);

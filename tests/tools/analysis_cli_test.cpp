@@ -151,6 +151,12 @@ TEST_F(AnalysisCli, JoinedCatalogsAreTheCatalogOfAllTheirSeries) {
   EXPECT_FALSE(std::filesystem::exists(path("k.h5")));
   const auto series = run_tool("gs-join", "-q -i " + path("a.h5") + " -o " + path("k.h5"), path(""));
   EXPECT_EQ(series.exit_code, 2) << "a series is not a catalog";
+  std::filesystem::copy_file(path("ca.h5"), path("copy.h5"));
+  const auto twice = run_tool("gs-join", "-q -i " + path("ca.h5") + " " + path("cbc.h5") + " " + path("copy.h5") +
+                                             " -o " + path("k.h5"), path(""));
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_NE(twice.err.find("copy.h5: the same file as"), std::string::npos) << twice.err;
+  EXPECT_FALSE(std::filesystem::exists(path("k.h5")));
 }
 
 // A creep floor log-normal in Udot (median 10^m W, 0.2 decades) with `slips` slips of 1e-4 W,
