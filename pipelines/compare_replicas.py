@@ -122,7 +122,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         ev = os.path.join(tmp, "events.txt")
         run(f"{BIN}/gs-export", "catalog", "-i", pooled, "-o", ev, "--s-c", "0", "-q")
-        rows = table(ev)  # onset duration size peak replica tau tau_w ...
+        events = table(ev)  # onset duration size peak replica tau tau_w ...
     beds = {}
     for k, (r, first, last) in enumerate(runs):
         keep = os.path.join(a.results, "base", f"r{r}")
@@ -131,7 +131,7 @@ def main():
         c["segments"].append(f"{first}-{last}")
         for n in range(first, last + 1):
             c["span"] += float(attrs(os.path.join(keep, f"seg-{n:03d}.catalog.h5"))["span"])
-        mine = [row for row in rows if int(row[4]) == k]
+        mine = [row for row in events if int(row[4]) == k]
         c["sizes"] += [row[2] for row in mine]
         c["durations"] += [row[1] for row in mine]
         c["taus"] += [row[5] for row in mine if not math.isnan(row[5])]

@@ -78,24 +78,22 @@ int main(int argc, char** argv) {
     const auto& sum = res.summary;
     gs::io::write_output(out, gs::io::kCatalogSchema, prov, [&](gs::io::File& f) {
       gs::seismic::write_catalog(f, "/events", res.catalog);
-      f.set_attr("/events", "threshold", res.threshold, "W");
-      f.set_attr("/events", "threshold_rule", res.rule);
-      f.set_attr("/events", "threshold_paper", gs::seismic::kPaperThreshold, "W");
-      f.set_attr("/events", "paper_active_fraction", res.paper_active_fraction, "1");
+      gs::seismic::CatalogSummary summary;
+      summary.threshold = res.threshold;
+      summary.rule = res.rule;
+      summary.paper_active_fraction = res.paper_active_fraction;
+      for (const auto& t : res.per_replica) summary.per_replica.push_back(t.threshold);
+      summary.censored_dropped = static_cast<std::int64_t>(sum.censored);
+      summary.samples = static_cast<std::int64_t>(sum.samples);
+      summary.replicas = static_cast<std::int64_t>(runs.size());
+      summary.span = sum.span;
+      summary.active_time = sum.active_time;
+      gs::seismic::write_catalog_summary(f, summary);
       if (choice.from_floor) {
         f.set_attr("/events", "floor_median", res.floor.median, "W");
         f.set_attr("/events", "floor_sigma_log10", res.floor.sigma_log10, "1");
         f.set_attr("/events", "floor_sigmas", res.floor.sigmas, "1");
-        std::vector<double> per;
-        for (const auto& t : res.per_replica) per.push_back(t.threshold);
-        f.write("/threshold/per_replica", per, "W");
       }
-      f.set_attr("/events", "censored_dropped", static_cast<std::int64_t>(sum.censored), "1");
-      f.set_attr("/events", "samples", static_cast<std::int64_t>(sum.samples), "1");
-      f.set_attr("/events", "replicas", static_cast<std::int64_t>(runs.size()), "1");
-      f.set_attr("/events", "span", sum.span, "s");
-      f.set_attr("/events", "active_time", sum.active_time, "s");
-      f.set_attr("/events", "active_fraction", sum.active_fraction(), "1");
       f.set_attr("/events", "power_p10", sum.power.quantile(0.1), "W");
       f.set_attr("/events", "power_median", sum.power.quantile(0.5), "W");
       f.set_attr("/events", "power_p90", sum.power.quantile(0.9), "W");

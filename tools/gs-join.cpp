@@ -7,7 +7,6 @@
 #include "io/schemas.hpp"
 #include "seismic/catalog_file.hpp"
 #include "seismic/catalog_join.hpp"
-#include "seismic/threshold_rule.hpp"
 
 int main(int argc, char** argv) {
   gs::cli::Tool tool("gs-join",
@@ -36,22 +35,13 @@ int main(int argc, char** argv) {
     const auto j = gs::seismic::join_catalogs(parts);
     gs::io::write_output(out, gs::io::kCatalogSchema, prov, [&](gs::io::File& f) {
       gs::seismic::write_catalog(f, "/events", j.catalog);
-      f.set_attr("/events", "threshold", j.threshold, "W");
-      f.set_attr("/events", "threshold_rule", j.rule);
-      f.set_attr("/events", "threshold_paper", gs::seismic::kPaperThreshold, "W");
-      f.set_attr("/events", "paper_active_fraction", j.paper_active_fraction, "1");
-      if (!j.per_replica.empty()) f.write("/threshold/per_replica", j.per_replica, "W");
-      f.set_attr("/events", "censored_dropped", j.censored_dropped, "1");
-      f.set_attr("/events", "samples", j.samples, "1");
-      f.set_attr("/events", "replicas", j.replicas, "1");
-      f.set_attr("/events", "span", j.span, "s");
-      f.set_attr("/events", "active_time", j.active_time, "s");
-      f.set_attr("/events", "active_fraction", j.active_fraction(), "1");
+      gs::seismic::write_catalog_summary(f, j.summary);
       f.set_attr("/events", "joined", static_cast<std::int64_t>(parts.size()), "1");
     });
     char line[200];
     std::snprintf(line, sizeof line, "%zu events, %lld replicas, %.6g s from %zu catalogs at Udot_c = %.4g W -> ",
-                  j.catalog.count(), static_cast<long long>(j.replicas), j.span, parts.size(), j.threshold);
+                  j.catalog.count(), static_cast<long long>(j.summary.replicas), j.summary.span, parts.size(),
+                  j.summary.threshold);
     tool.note(line + out);
   });
 }

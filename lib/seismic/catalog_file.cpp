@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "io/schemas.hpp"
+#include "seismic/threshold_rule.hpp"
 
 namespace gs::seismic {
 
@@ -13,6 +14,46 @@ void write_catalog(io::File& file, const std::string& group, const Catalog& c) {
   file.write(group + "/peak", c.peak, "W");
   file.write(group + "/replica", c.replica, "1");
   file.set_attr(group, "count", static_cast<std::int64_t>(c.count()), "1");
+}
+
+void write_catalog_summary(io::File& f, const CatalogSummary& s) {
+  f.set_attr("/events", "threshold", s.threshold, "W");
+  f.set_attr("/events", "threshold_rule", s.rule);
+  f.set_attr("/events", "threshold_paper", kPaperThreshold, "W");
+  f.set_attr("/events", "paper_active_fraction", s.paper_active_fraction, "1");
+  if (!s.per_replica.empty()) f.write("/threshold/per_replica", s.per_replica, "W");
+  f.set_attr("/events", "censored_dropped", s.censored_dropped, "1");
+  f.set_attr("/events", "samples", s.samples, "1");
+  f.set_attr("/events", "replicas", s.replicas, "1");
+  f.set_attr("/events", "span", s.span, "s");
+  f.set_attr("/events", "active_time", s.active_time, "s");
+  f.set_attr("/events", "active_fraction", s.active_fraction(), "1");
+}
+
+CatalogSummary read_catalog_summary(const io::File& f) {
+  auto missing = [&](const char* attr) {
+    return InputError(f.path() + ": /events@" + attr + " is missing (written by an older gs-events?)");
+  };
+  auto real = [&](const char* attr) {
+    if (!f.has_attr("/events", attr)) throw missing(attr);
+    return f.attr_double("/events", attr);
+  };
+  auto whole = [&](const char* attr) {
+    if (!f.has_attr("/events", attr)) throw missing(attr);
+    return f.attr_int("/events", attr);
+  };
+  CatalogSummary s;
+  s.threshold = real("threshold");
+  if (f.has_attr("/events", "threshold_rule")) s.rule = f.attr_string("/events", "threshold_rule");
+  s.replicas = whole("replicas");
+  s.samples = whole("samples");
+  s.censored_dropped = whole("censored_dropped");
+  s.span = real("span");
+  s.active_time = real("active_time");
+  s.paper_active_fraction = real("paper_active_fraction");
+  if (f.exists("/threshold/per_replica"))
+    s.per_replica = f.read_doubles("/threshold/per_replica", static_cast<long long>(s.replicas));
+  return s;
 }
 
 Catalog read_catalog(const io::File& file, const std::string& group) {

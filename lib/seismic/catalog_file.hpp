@@ -15,6 +15,24 @@ namespace gs::seismic {
 
 // Writes /events/{onset,duration,size,peak,replica}; the caller adds schema and provenance.
 void write_catalog(io::File& file, const std::string& group, const Catalog& catalog);
+
+// The /events attributes every catalog of series carries beside its columns (gs-events,
+// gs-join; docs/schemas-analysis.md): what was cut, at which Udot_c, over how much time.
+struct CatalogSummary {
+  double threshold = 0;              // Udot_c [W]
+  std::string rule = "fixed";        // @threshold_rule
+  std::int64_t replicas = 0, samples = 0, censored_dropped = 0;
+  double span = 0, active_time = 0;  // [s]
+  double paper_active_fraction = 0;  // above the paper's 1e-6 W [1]
+  std::vector<double> per_replica;   // /threshold/per_replica [W]: the floor rule per replica; empty for fixed
+
+  double active_fraction() const { return span > 0 ? active_time / span : 0; }
+};
+// Sets them on /events (and @threshold_paper, @active_fraction).
+void write_catalog_summary(io::File& file, const CatalogSummary& summary);
+// Reads them; InputError naming the file and attribute where one is missing (a catalog
+// written before issue 15 has no @span).
+CatalogSummary read_catalog_summary(const io::File& file);
 // Reads and validates a catalog group; errors name file and dataset.
 Catalog read_catalog(const io::File& file, const std::string& group = "/events");
 // Opens a granseis.catalog file and reads /events.

@@ -9,11 +9,11 @@
 // a joined catalog has none (the inputs keep theirs).
 #pragma once
 
-#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "seismic/catalog.hpp"
+#include "seismic/catalog_file.hpp"
 
 namespace gs::seismic {
 
@@ -21,15 +21,7 @@ namespace gs::seismic {
 struct CatalogPart {
   std::string path;
   Catalog catalog;
-  double threshold = 0;              // Udot_c [W]
-  std::string rule;                  // @threshold_rule
-  std::int64_t replicas = 0;
-  double span = 0;                   // [s]
-  double active_time = 0;            // [s]
-  std::int64_t samples = 0;
-  std::int64_t censored_dropped = 0;
-  double paper_active_fraction = 0;  // [1]
-  std::vector<double> per_replica;   // the floor rule per replica [W]; empty for a fixed Udot_c
+  CatalogSummary summary;
 };
 
 // Reads one; InputError naming the file and attribute where one is missing (@span: a
@@ -39,13 +31,7 @@ CatalogPart read_catalog_part(const std::string& path);
 
 struct JoinedCatalog {
   Catalog catalog;
-  double threshold = 0;
-  std::string rule;  // "joined: [1] <rule of the first>; [2] ..."
-  std::int64_t replicas = 0, samples = 0, censored_dropped = 0;
-  double span = 0, active_time = 0, paper_active_fraction = 0;
-  std::vector<double> per_replica;  // the inputs' per_replica, where every input has one
-
-  double active_fraction() const { return span > 0 ? active_time / span : 0; }
+  CatalogSummary summary;  // rule "joined: [1] <rule of the first>; [2] ..."; per_replica only where every part has it
 };
 
 // InputError (naming both files and values) unless every part's Udot_c equals the first's to
