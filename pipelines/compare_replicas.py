@@ -5,8 +5,9 @@ loading": do the statistics after loading depend on the protocol?).
   pipelines/compare_replicas.py [--results results] [--out FILE]
 
 Reads results/base/catalog.h5 (one Udot_c for every event, so that an event means the same in
-every column) and which bed and segments each of its runs is: results/base/parts/ (part-K and
-live .segments, "rN FIRST LAST" per run, in the catalog's run order; scripts/results-collect.sh).
+every column) and which bed and segments each of its runs is: results/base/catalog.segments
+("rN FIRST LAST" per run, in the catalog's run order; scripts/results-collect.sh writes it
+with the join).
 Per bed (rN, its loading protocol; its pieces pooled, tau never crossing a seam): segments,
 span (the segments' own @span), events and their rate, the fraction of time inside events,
 the sizes' median and largest, the median duration and inter-event time; between each bed and
@@ -81,26 +82,16 @@ def median(v):
     return s[n // 2] if n % 2 else 0.5 * (s[n // 2 - 1] + s[n // 2])
 
 
-def part_files(results):
-    """The parts' .segments files in the order results-collect.sh joins them."""
-    parts = os.path.join(results, "base", "parts")
-    files, k = [], 1
-    while os.path.exists(os.path.join(parts, f"part-{k}.segments")):
-        files.append(os.path.join(parts, f"part-{k}.segments"))
-        k += 1
-    if os.path.exists(os.path.join(parts, "live.segments")):
-        files.append(os.path.join(parts, "live.segments"))
-    return files
-
-
 def pieces(results):
     """(bed number, first segment, last segment) of each run of the catalog, in run order."""
+    listed = os.path.join(results, "base", "catalog.segments")
+    if not os.path.exists(listed):
+        raise SystemExit(f"compare_replicas: {listed} is missing (scripts/results-collect.sh writes it)")
     out = []
-    for f in part_files(results):
-        for line in open(f):
-            if line.strip():
-                name, first, last = line.split()
-                out.append((int(name[1:]), int(first), int(last)))
+    for line in open(listed):
+        if line.strip():
+            name, first, last = line.split()
+            out.append((int(name[1:]), int(first), int(last)))
     return out
 
 
@@ -118,7 +109,7 @@ def main():
     info = attrs(pooled)
     runs = pieces(a.results)
     if len(runs) != int(info["replicas"]):
-        raise SystemExit(f"compare_replicas: {pooled} has {info['replicas']} runs, results/base/parts lists {len(runs)}")
+        raise SystemExit(f"compare_replicas: {pooled} has {info['replicas']} runs, catalog.segments lists {len(runs)}")
     with tempfile.TemporaryDirectory() as tmp:
         ev = os.path.join(tmp, "events.txt")
         run(f"{BIN}/gs-export", "catalog", "-i", pooled, "-o", ev, "--s-c", "0", "-q")

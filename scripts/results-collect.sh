@@ -113,6 +113,9 @@ done
 if [[ -f $parts/live.catalog.h5 ]]; then joined+=("$parts/live.catalog.h5"); joined_paper+=("$parts/live.catalog-paper.h5"); fi
 $BIN/gs-join -i "${joined[@]}" -o results/base/catalog.h5
 $BIN/gs-join -i "${joined_paper[@]}" -q -o results/base/catalog-paper.h5
+# Which bed and segments each run of catalog.h5 is, in run order, as joined (a later
+# --parts-only changes parts/live.segments, not this).
+for f in "${joined[@]}"; do cat "${f%.catalog.h5}.segments"; done > results/base/catalog.segments
 
 # Replica 1's first analysed segment stands for the series figures; where its series is gone
 # the committed excerpts stay as they are.

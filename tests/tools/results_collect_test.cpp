@@ -119,6 +119,8 @@ TEST_F(ResultsCollect, JoinsFrozenAndLivePartsAsGsEventsWouldTheirSeries) {
   r = run_collect("--parts-only");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(slurp(path("results/base/catalog.h5")), published);
+  EXPECT_EQ(slurp(path("results/base/catalog.segments")), "r1 1 2\nr2 1 2\nr1 3 4\nr2 4 4\n")
+      << "the published catalog's runs, not the refreshed live part's";
   EXPECT_EQ(slurp(path("results/base/parts/live.segments")), "r1 3 5\nr2 4 4\n");
 
   // A new machine: the live part's series are gone; segment 6 of bed 1 is new.
