@@ -12,7 +12,11 @@ Per bed (rN, its loading protocol; its pieces pooled, tau never crossing a seam)
 span (the segments' own @span), events and their rate, the fraction of time inside events,
 the sizes' median and largest, the median duration and inter-event time; between each bed and
 the first, two-sample Kolmogorov-Smirnov tests of the sizes, durations and inter-event times
-(asymptotic p). Writes a markdown table (default results/base/replicas.md). Standard library
+(asymptotic p); the events per segment (mean, its standard error and the sd against Poisson's,
+and Welch's t against the first bed), each event placed by its onset in the segment it
+started in. Catalogs do not carry segment times: segment k of a bed ends at
+t_K - (K - k) SEGMENT_S, from the time t_K of the bed's latest.state.h5, which ends its K-th
+segment (K = its last seg-NNN.catalog.h5; every segment is SEGMENT_S = 100 s, 1 cm at c). Writes a markdown table (default results/base/replicas.md). Standard library
 only; the tools do the reading. (Before the catalog was joined from parts this table also had
 the power percentiles and the force per replica, from the series: 6974f54's replicas.md.)
 """
@@ -25,6 +29,7 @@ import sys
 import tempfile
 
 BIN = "bin"
+SEGMENT_S = 100.0
 
 
 def run(*cmd):
@@ -82,6 +87,23 @@ def median(v):
     return s[n // 2] if n % 2 else 0.5 * (s[n // 2 - 1] + s[n // 2])
 
 
+def segment_ends(keep):
+    """{k: end time of segment k} for the bed kept in KEEP (see the module's docstring)."""
+    done = sorted(int(f[4:7]) for f in os.listdir(keep) if f.startswith("seg-") and f.endswith(".catalog.h5"))
+    if not done:
+        raise SystemExit(f"compare_replicas: {keep} has no seg-NNN.catalog.h5")
+    last = done[-1]
+    t_last = float(attrs(os.path.join(keep, "latest.state.h5"))["time"])
+    return {k: t_last - (last - k) * SEGMENT_S for k in range(1, last + 1)}
+
+
+def mean_se_sd(v):
+    n = len(v)
+    m = sum(v) / n
+    sd = math.sqrt(sum((x - m) ** 2 for x in v) / (n - 1)) if n > 1 else math.nan
+    return m, sd / math.sqrt(n), sd
+
+
 def pieces(results):
     """(bed number, first segment, last segment) of each run of the catalog, in run order."""
     listed = os.path.join(results, "base", "catalog.segments")
@@ -96,13 +118,15 @@ def pieces(results):
 
 
 def main():
-    global BIN
+    global BIN, SEGMENT_S
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", default="results")
     ap.add_argument("--bin", default="bin")
     ap.add_argument("--out", help="markdown table (default RESULTS/base/replicas.md)")
+    ap.add_argument("--segment-s", type=float, default=SEGMENT_S, help="simulated seconds per segment (default 100)")
     a = ap.parse_args()
     BIN = a.bin
+    SEGMENT_S = a.segment_s
     pooled = os.path.join(a.results, "base", "catalog.h5")
     if not os.path.exists(pooled):
         raise SystemExit(f"compare_replicas: {pooled} is missing (scripts/results-collect.sh makes it)")
@@ -118,14 +142,20 @@ def main():
     for k, (r, first, last) in enumerate(runs):
         keep = os.path.join(a.results, "base", f"r{r}")
         c = beds.setdefault(r, dict(r=r, protocol=open(os.path.join(keep, "protocol")).read().strip(), segments=[],
-                                    span=0.0, sizes=[], durations=[], taus=[]))
+                                    span=0.0, sizes=[], durations=[], taus=[], per_segment=[]))
         c["segments"].append(f"{first}-{last}")
+        ends = c.get("ends") or c.setdefault("ends", segment_ends(keep))
         for n in range(first, last + 1):
             c["span"] += float(attrs(os.path.join(keep, f"seg-{n:03d}.catalog.h5"))["span"])
         mine = [row for row in events if int(row[4]) == k]
         c["sizes"] += [row[2] for row in mine]
         c["durations"] += [row[1] for row in mine]
         c["taus"] += [row[5] for row in mine if not math.isnan(row[5])]
+        for n in range(first, last + 1):
+            c["per_segment"].append(sum(1 for row in mine if ends[n] - SEGMENT_S <= row[0] < ends[n]))
+        if sum(c["per_segment"][-(last - first + 1):]) != len(mine):
+            raise SystemExit(f"compare_replicas: run {k} (r{r} segments {first}-{last}): {len(mine)} events, "
+                             f"{sum(c['per_segment'][-(last - first + 1):])} inside the segments' times")
     cols = [beds[r] for r in sorted(beds)]
     g = lambda v: f"{v:.3g}"
     rows = [("loading protocol", [c["protocol"] for c in cols]),
@@ -133,6 +163,8 @@ def main():
             ("span [s]", [f"{c['span']:.0f}" for c in cols]),
             ("events above Udot_c", [str(len(c["sizes"])) for c in cols]),
             ("events per 100 s", [f"{100 * len(c['sizes']) / c['span']:.1f}" for c in cols]),
+            ("events per segment: mean ± se (sd; Poisson's)",
+             [f"{m:.1f} ± {se:.1f} ({sd:.1f}; {math.sqrt(m):.1f})" for m, se, sd in map(mean_se_sd, (c["per_segment"] for c in cols))]),
             ("time inside events [%]", [f"{100 * sum(c['durations']) / c['span']:.1f}" for c in cols]),
             ("median / largest S [J]", [f"{g(median(c['sizes']))} / {g(max(c['sizes'], default=math.nan))}"
                                         for c in cols]),
@@ -144,6 +176,12 @@ def main():
             d, p = ks_two_sample(cols[0][key], c[key])
             cells.append(f"D = {d:.2f}, p = {p:.2g}")
         rows.append((f"KS vs replica {cols[0]['r']}: {name}", cells))
+    cells = ["(reference)"]
+    for c in cols[1:]:
+        (m0, se0, _), (m1, se1, _) = mean_se_sd(cols[0]["per_segment"]), mean_se_sd(c["per_segment"])
+        se = math.hypot(se0, se1)
+        cells.append(f"{(m1 - m0) / se:.2f}" if se > 0 else "– (no scatter)")
+    rows.append((f"Welch t of the events per segment vs replica {cols[0]['r']}", cells))
     out = a.out or os.path.join(a.results, "base", "replicas.md")
     lines = [f"Replicas after loading, at one Udot_c = {float(info['threshold']):.3g} W (results/base/catalog.h5's, "
              f"{info['replicas']} runs: each bed's pieces pooled); `pipelines/compare_replicas.py`.", "",

@@ -150,4 +150,5 @@ fi
 
 # The replicas side by side after loading, at the pooled catalog's Udot_c (the loading
 # protocols compared: docs/results-runs.md).
-python3 pipelines/compare_replicas.py --bin "$BIN" > /dev/null
+# SEGMENT_S: simulated seconds per segment (results-run.sh's SEGMENT_M at c; 1 cm at 0.1 mm/s).
+python3 pipelines/compare_replicas.py --bin "$BIN" --segment-s "${SEGMENT_S:-100}" > /dev/null

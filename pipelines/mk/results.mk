@@ -6,8 +6,9 @@
 #   and pipelines/results_page.py fills docs/results.md.in -> docs/results.md.
 # Every random stage has a fixed seed (below; recorded in its output and read onto the page).
 # Each output depends on its inputs, its config and the binary that makes it; a figure on its
-# tables and scripts; the page on the numbers it prints and its template. Changing a seed or
-# RESULTS_STUDY is not a file change: use a fresh RESULTS_BUILD.
+# tables and scripts; the page on the numbers it prints and its template. The shuffles also
+# depend on this file (their seeds and count are set here); a seed, count or RESULTS_STUDY
+# given on the command line is not a file change: use a fresh RESULTS_BUILD.
 # pipelines/check-results.sh runs all of it on a stand-in results folder (make test-results,
 # part of make test).
 
@@ -22,6 +23,10 @@ RESULTS_STUDY ?= paper
 RESULTS_SEED ?= 1
 RESULTS_SEED_PAPER ?= 1
 RESULTS_SEED_WHOLE_EVENT ?= 2
+# Members per null model. The study's shuffle.toml says 100 (the paper's figures), but a rank
+# p-value's resolution is 1/(K+1): at 2 600 s the Omori test sat on 1/101, the smallest value
+# 100 members can give. 1 000 costs ~3 s per model here.
+RESULTS_SHUFFLES ?= 1000
 RESULTS_MODELS := paper whole-event
 results_seed.paper = $(RESULTS_SEED_PAPER)
 results_seed.whole-event = $(RESULTS_SEED_WHOLE_EVENT)
@@ -43,9 +48,9 @@ $(RB)/threshold.txt: $(RB)/catalog-info.txt
 	awk '$$2 == "@threshold" { print $$4; f = 1 } END { if (!f) { print "results: no @threshold in $<" > "/dev/stderr"; exit 2 } }' $< > $@
 
 define RESULTS_MODEL
-$(RB)/$1/shuffles.h5: $(RESULTS)/base/catalog.h5 $(call cfgdeps,$(RESULTS_STUDY),shuffle) $(BIN)/gs-shuffle
+$(RB)/$1/shuffles.h5: $(RESULTS)/base/catalog.h5 $(call cfgdeps,$(RESULTS_STUDY),shuffle) $(BIN)/gs-shuffle pipelines/mk/results.mk
 	@mkdir -p $$(@D)
-	$$(ANALYSE) $(BIN)/gs-shuffle $(call cfgargs,$(RESULTS_STUDY),shuffle) --model $1 --seed $(results_seed.$1) -i $$< -o $$@ $$(Q)
+	$$(ANALYSE) $(BIN)/gs-shuffle $(call cfgargs,$(RESULTS_STUDY),shuffle) --count $(RESULTS_SHUFFLES) --model $1 --seed $(results_seed.$1) -i $$< -o $$@ $$(Q)
 $(RB)/$1/stats.h5 $(STATS_TABLES:%=$(RB)/$1/tables/%.txt) &: $(RESULTS)/base/catalog.h5 $(RB)/$1/shuffles.h5 $(call cfgdeps,$(RESULTS_STUDY),stats) $(BIN)/gs-stats
 	$$(ANALYSE) $(BIN)/gs-stats $(call cfgargs,$(RESULTS_STUDY),stats) --seed $(RESULTS_SEED) -i $(RESULTS)/base/catalog.h5 \
 	  --shuffles $(RB)/$1/shuffles.h5 -o $(RB)/$1/stats.h5 --tables $(RB)/$1/tables $$(Q)

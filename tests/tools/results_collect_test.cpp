@@ -48,9 +48,16 @@ class ResultsCollect : public ScratchDir {
   std::string series(int r, int k) const { return path("runs/results/r" + std::to_string(r) + "/seg-00" + std::to_string(k) + ".series.h5"); }
   std::string keep(int r) const { return path("results/base/r" + std::to_string(r)); }
   std::string bin() const { return fs::absolute(fs::path(tool_path("gs-events")).parent_path()).string(); }
+  // What results-run.sh keeps of bed r after its segment k: the state's time, which ends
+  // segment k (segments of 5 s from t = 0), is all compare_replicas reads of it.
+  void write_latest_state(int r, int k) const {
+    auto f = gs::io::File::open(keep(r) + "/latest.state.h5", gs::io::Mode::write);
+    f.set_attr("/run", "time", 5.0 * k, "s");
+    f.close();
+  }
   int events(const std::string& args) const { return run_tool("gs-events", "-q " + args, path("")).exit_code; }
   ToolResult run_collect(const std::string& flags = "") const {
-    const std::string cmd = "cd " + path("") + " && BIN=" + bin() + " scripts/results-collect.sh " + flags + " >" +
+    const std::string cmd = "cd " + path("") + " && SEGMENT_S=5 BIN=" + bin() + " scripts/results-collect.sh " + flags + " >" +
                             path(".out") + " 2>" + path(".err");
     ToolResult r;
     const int status = std::system(cmd.c_str());
@@ -96,6 +103,7 @@ TEST_F(ResultsCollect, JoinsFrozenAndLivePartsAsGsEventsWouldTheirSeries) {
       fs::remove(series(r, k));
       fs::remove(keep(r) + "/seg-00" + std::to_string(k) + ".catalog.h5");
     }
+  for (int r = 1; r <= 2; ++r) write_latest_state(r, 4);
 
   auto r = run_collect();
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -110,11 +118,15 @@ TEST_F(ResultsCollect, JoinsFrozenAndLivePartsAsGsEventsWouldTheirSeries) {
   const std::string table = slurp(path("results/base/replicas.md"));
   EXPECT_NE(table.find("| segments analysed | 1-2, 3-4 | 1-2, 4-4 |"), std::string::npos) << table;
   EXPECT_NE(table.find("| events above Udot_c | 40 | 30 |"), std::string::npos) << table;
+  // Ten pulses in every segment, each counted in the segment it starts in.
+  EXPECT_NE(table.find("| events per segment: mean ± se (sd; Poisson's) | 10.0 ± 0.0 (0.0; 3.2) | 10.0 ± 0.0 (0.0; 3.2) |"),
+            std::string::npos) << table;
 
   // Segment 5 of bed 1 finishes after the publication: --parts-only takes it into the live
   // part and leaves the published catalog as it was.
   write_segment(series(1, 5), 5);
   ASSERT_EQ(events("-i " + series(1, 5) + " -o " + keep(1) + "/seg-005.catalog.h5"), 0);
+  write_latest_state(1, 5);
   const std::string published = slurp(path("results/base/catalog.h5"));
   r = run_collect("--parts-only");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -128,6 +140,7 @@ TEST_F(ResultsCollect, JoinsFrozenAndLivePartsAsGsEventsWouldTheirSeries) {
   fs::remove(series(2, 4));
   write_segment(series(1, 6), 6);
   ASSERT_EQ(events("-i " + series(1, 6) + " -o " + keep(1) + "/seg-006.catalog.h5"), 0);
+  write_latest_state(1, 6);
   r = run_collect();
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(path("results/base/parts/part-2.catalog.h5")));
@@ -138,6 +151,13 @@ TEST_F(ResultsCollect, JoinsFrozenAndLivePartsAsGsEventsWouldTheirSeries) {
   EXPECT_EQ(f.attr_int("/events", "count"), 90);
   // Runs of 1000, 1000, 1500, 500 and 500 samples 0.01 s apart.
   EXPECT_NEAR(f.attr_double("/events", "span"), 2 * 9.99 + 14.99 + 2 * 4.99, 1e-9);
+
+  // A state that does not end the bed's last finished segment puts events outside the
+  // segments' times: refused, not binned wrong.
+  write_latest_state(2, 7);
+  r = run_collect();
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("inside the segments' times"), std::string::npos) << r.err;
 }
 
 }  // namespace
