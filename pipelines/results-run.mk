@@ -4,6 +4,8 @@
 #   make results-run RESULTS_SEGMENTS=30  continue further (each segment is 100 s simulated)
 #   make results-fast                   the fast case (1 m/s) from replica 1's bed
 #   make results-collect                join the finished segments into results/base/catalog.h5 & co.
+#   make results-thresholds             the live part's series cut at several Udot_c
+#                                       (results/base/threshold-study.md; pipelines/threshold_study.py)
 # Replica 1 is loaded the paper's way, replica 2 fast (scripts/results-run.sh).
 RESULTS_SEGMENTS ?= 20
 
@@ -15,6 +17,9 @@ results-run-2: $(TOOLS)
 	scripts/results-run.sh 2 $(RESULTS_SEGMENTS) fast
 results-collect: $(TOOLS)
 	scripts/results-collect.sh
+.PHONY: results-thresholds
+results-thresholds: $(TOOLS)
+	python3 pipelines/threshold_study.py --bin $(BIN)
 
 # The fast case (c = 1 m/s, 5 s; configs/paper-fast) from replica 1's relaxed bed.
 .PHONY: results-fast

@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""How the base case's statistics move with the threshold Udot_c (issue 15: the floor rule
+puts Udot_c 100x above the paper's 1e-6 W; a referee asks which of our differences from the
+paper are that choice).
+
+  pipelines/threshold_study.py [--runs "r1 12 16" "r2 11 17"] [--thresholds 3e-5,1e-4,...]
+                               [--shuffles 200] [--out results/base/threshold-study.md]
+
+Cuts the same series (runs/results/rN/seg-NNN.series.h5, each run's consecutive segments one
+run; default: the live part's, results/base/parts/live.segments) at each Udot_c with
+gs-events, shuffles each catalog whole (gs-shuffle --model whole-event, seed 1) and runs
+gs-stats on it (seed 1). One row per threshold: the events, the time above Udot_c, beta,
+gamma, the P(tau) and P(tau_w) exponents at S_c = 1e-6 J, c(0), and the whole-event rank p
+of productivity and of the Omori rates (all classes). The series must exist (this machine's
+runs); the table records which it read. Standard library only; the tools do the work.
+"""
+
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import compare_replicas as cr  # noqa: E402
+
+ROWS = [("events", "events", "{:.0f}"),
+        ("beta", "β", "{:.2f} ± {:.2f}"),
+        ("gamma", "γ", "{:.2f} ± {:.2f}"),
+        ("tau_exponent_sc1e-06", "P(τ) exp.", "{:.2f} ± {:.2f}"),
+        ("tau_w_exponent_sc1e-06", "P(τ_w) exp.", "{:.2f} ± {:.2f}"),
+        ("c0", "c(0)", "{:.2f} ± {:.2f}"),
+        ("productivity_vs_shuffled_rank_p", "productivity rank p", "{:.2g}"),
+        ("omori_vs_shuffled_rank_p_all_classes", "Omori rank p", "{:.2g}")]
+
+
+def summary(path):
+    out = {}
+    for line in open(path):
+        if line.startswith("#") or not line.strip():
+            continue
+        name, value, error = line.split()[:3]
+        out[name] = (float(value), float(error))
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--runs", nargs="+", help='"rN FIRST LAST" per run (default: results/base/parts/live.segments)')
+    ap.add_argument("--thresholds", default="3e-5,5e-5,1.023458937e-4,2e-4", help="Udot_c values [W]")
+    ap.add_argument("--shuffles", type=int, default=200)
+    ap.add_argument("--bin", default="bin")
+    ap.add_argument("--out", default="results/base/threshold-study.md")
+    a = ap.parse_args()
+    cr.BIN = a.bin
+    runs = a.runs or [ln for ln in open("results/base/parts/live.segments").read().splitlines() if ln.strip()]
+    files, counts = [], []
+    for spec in runs:
+        name, first, last = spec.split()
+        segs = [f"runs/results/{name}/seg-{k:03d}.series.h5" for k in range(int(first), int(last) + 1)]
+        missing = [s for s in segs if not os.path.exists(s)]
+        if missing:
+            raise SystemExit(f"threshold_study: {missing[0]} is missing (the series of this machine's runs)")
+        files += segs
+        counts.append(str(len(segs)))
+    cols = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for x in a.thresholds.split(","):
+            cat, sh, st = (os.path.join(tmp, f"{x}.{s}.h5") for s in ("catalog", "shuffles", "stats"))
+            tables = os.path.join(tmp, f"{x}.tables")
+            cr.run(f"{a.bin}/gs-events", "-i", *files, "--segments", ",".join(counts), "--threshold", x, "-o", cat, "-q")
+            cr.run(f"{a.bin}/gs-shuffle", "--model", "whole-event", "--count", str(a.shuffles), "--seed", "1",
+                   "-i", cat, "-o", sh, "-q")
+            cr.run(f"{a.bin}/gs-stats", "--seed", "1", "-i", cat, "--shuffles", sh, "-o", st, "--tables", tables, "-q")
+            s = summary(os.path.join(tables, "summary.txt"))
+            s["active"] = (100 * float(cr.attrs(cat)["active_fraction"]), 0.0)
+            cols.append((float(x), s))
+    span = sum(float(cr.attrs(f"results/base/{r.split()[0]}/seg-{k:03d}.catalog.h5")["span"])
+               for r in runs for k in range(int(r.split()[1]), int(r.split()[2]) + 1))
+    lines = [f"The same series cut at several Udot_c (`pipelines/threshold_study.py`): runs {', '.join(runs)} "
+             f"({span:.0f} s), each catalog against {a.shuffles} whole-event shuffles (seed 1), gs-stats seed 1. "
+             "The catalog's Udot_c is 1.02e-4 W (the floor rule's); the paper's is 1e-6 W.", "",
+             "| Udot_c [W] | " + " | ".join(f"{x:.3g}" for x, _ in cols) + " |",
+             "|---|" + "---|" * len(cols),
+             "| time above Udot_c [%] | " + " | ".join(f"{s['active'][0]:.1f}" for _, s in cols) + " |"]
+    for key, label, fmt in ROWS:
+        cells = [fmt.format(*s[key]) if key in s else "–" for _, s in cols]
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    with open(a.out + ".partial", "w") as f:
+        f.write("\n".join(lines) + "\n")
+    os.replace(a.out + ".partial", a.out)
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
