@@ -12,7 +12,8 @@ gs-events, shuffles each catalog whole (gs-shuffle --model whole-event, seed 1) 
 gs-stats on it (seed 1). One row per threshold: the events, the time above Udot_c, beta,
 gamma, the P(tau) and P(tau_w) exponents at S_c = 1e-6 J, c(0), and the whole-event rank p
 of productivity and of the Omori rates (all classes). The series must exist (this machine's
-runs); the table records which it read. Standard library only; the tools do the work.
+runs); the table records which it read. On the live part's runs, the column at its Udot_c must
+count what results/base/parts/live.catalog.h5 holds, or the study refuses. Standard library only; the tools do the work.
 """
 
 import argparse
@@ -74,6 +75,11 @@ def main():
             cr.run(f"{a.bin}/gs-stats", "--seed", "1", "-i", cat, "--shuffles", sh, "-o", st, "--tables", tables, "-q")
             s = summary(os.path.join(tables, "summary.txt"))
             s["active"] = (100 * float(cr.attrs(cat)["active_fraction"]), 0.0)
+            if not a.runs:  # the live part's series at its own Udot_c must give its catalog back
+                live = cr.attrs("results/base/parts/live.catalog.h5")
+                if abs(float(x) / float(live["threshold"]) - 1) < 1e-9 and int(s["events"][0]) != int(live["count"]):
+                    raise SystemExit(f"threshold_study: {int(s['events'][0])} events at Udot_c = {x} W, but "
+                                     f"results/base/parts/live.catalog.h5 has {live['count']}: not the live part's series")
             cols.append((float(x), s))
     span = sum(float(cr.attrs(f"results/base/{r.split()[0]}/seg-{k:03d}.catalog.h5")["span"])
                for r in runs for k in range(int(r.split()[1]), int(r.split()[2]) + 1))
