@@ -1,0 +1,146 @@
+// pipelines/threshold_study.py on a made-up tree: two beds of two segments, each a train of
+// triangular power pulses of known heights at irregular gaps, none crossing a seam. A pulse is
+// an event at Udot_c exactly when its peak exceeds Udot_c, and then lasts 2 w (1 - Udot_c / h)
+// (the triangle is linear between samples, so the interpolated crossings are exact): the
+// study's event counts and times above Udot_c are computed here without gs-events.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "run_tool.hpp"
+#include "synthetic_series.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kSegment = 10000;  // samples per segment
+constexpr int kHalfWidth = 5;    // samples: a pulse is non-zero on its centre +- 4
+constexpr double kDt = 0.01;     // s between samples
+const double kThresholds[] = {1.5e-5, 3e-5, 6e-5};
+
+struct Pulse {
+  int centre;
+  double height;
+};
+
+// Heights 1e-5 / u with u spread over (0.01, 1] (a power law of exponent 2 in h), gaps of
+// 11 + 5/u' samples (a heavy tail, capped): deterministic, so the test needs no seed.
+std::vector<Pulse> pulses(int bed) {
+  std::vector<Pulse> out;
+  int c = 20;
+  for (int j = 0;; ++j) {
+    const double u = 0.01 + 0.99 * std::fmod(0.5 + (j + 1000 * bed) * 0.6180339887498949, 1.0);
+    const double v = 0.01 + 0.99 * std::fmod(0.25 + (j + 1000 * bed) * 0.4142135623730951, 1.0);
+    c += 11 + std::min(300, static_cast<int>(5.0 / v));
+    const int seam = (c / kSegment + 1) * kSegment;  // the next segment boundary
+    if (c + kHalfWidth + 1 >= seam) c = seam + kHalfWidth + 1;
+    if (c + kHalfWidth + 1 >= 2 * kSegment) return out;
+    out.push_back({c, 1e-5 / u});
+  }
+}
+
+std::string slurp(const std::string& path) {
+  std::stringstream s;
+  s << std::ifstream(path).rdbuf();
+  return s.str();
+}
+
+// The cells of the markdown row whose label is `label`.
+std::vector<double> row(const std::string& table, const std::string& label) {
+  std::istringstream in(table);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| " + label + " |", 0) != 0) continue;
+    std::vector<double> cells;
+    std::istringstream cols(line.substr(label.size() + 4));
+    for (std::string cell; std::getline(cols, cell, '|');)
+      if (cell.find_first_not_of(' ') != std::string::npos) cells.push_back(std::stod(cell));
+    return cells;
+  }
+  return {};
+}
+
+class ThresholdStudy : public ScratchDir {
+ protected:
+  std::string series(int r, int k) const { return path("runs/results/r" + std::to_string(r) + "/seg-00" + std::to_string(k) + ".series.h5"); }
+  std::string keep(int r) const { return path("results/base/r" + std::to_string(r)); }
+  std::string bin() const { return fs::absolute(fs::path(tool_path("gs-events")).parent_path()).string(); }
+  int events(const std::string& args) const { return run_tool("gs-events", "-q " + args, path("")).exit_code; }
+  int study(std::string* err) const {
+    const std::string cmd = "cd " + path("") + " && python3 pipelines/threshold_study.py --bin " + bin() +
+                            " --thresholds 1.5e-5,3e-5,6e-5 --shuffles 20 >" + path(".out") + " 2>" + path(".err");
+    const int status = std::system(cmd.c_str());
+    *err = slurp(path(".err"));
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  }
+
+  void SetUp() override {
+    ScratchDir::SetUp();
+    for (const char* d : {"pipelines", "results/base/parts", "runs/results/r1", "runs/results/r2"})
+      fs::create_directories(path(d));
+    for (const char* f : {"pipelines/threshold_study.py", "pipelines/compare_replicas.py"})
+      fs::copy_file(f, path(f));
+    synthetic::SeriesAttrs attrs;
+    attrs.sample_interval = kDt;
+    for (int r = 1; r <= 2; ++r) {
+      fs::create_directories(keep(r));
+      std::vector<double> power(2 * kSegment, 0.0);
+      for (const Pulse& p : pulses(r))
+        for (int d = -kHalfWidth + 1; d < kHalfWidth; ++d) power[p.centre + d] = p.height * (1.0 - std::abs(d) / double(kHalfWidth));
+      for (int k = 1; k <= 2; ++k) {
+        synthetic::write_series(series(r, k), k * kSegment, [&](int i, std::vector<double>& row) {
+          row[synthetic::kT] = kDt * i;
+          row[synthetic::kPower] = power[i];
+        }, attrs, (k - 1) * kSegment);
+        ASSERT_EQ(events("-i " + series(r, k) + " -o " + keep(r) + "/seg-00" + std::to_string(k) + ".catalog.h5"), 0);
+      }
+    }
+    std::ofstream(path("results/base/parts/live.segments")) << "r1 1 2\nr2 1 2\n";
+  }
+};
+
+TEST_F(ThresholdStudy, CountsTheEventsAndTimeAboveEachThresholdThatThePulsesGive) {
+  const std::string all = series(1, 1) + " " + series(1, 2) + " " + series(2, 1) + " " + series(2, 2);
+  ASSERT_EQ(events("-i " + all + " --segments 2,2 --threshold 3e-5 -o " + path("results/base/parts/live.catalog.h5")), 0);
+  std::string err;
+  ASSERT_EQ(study(&err), 0) << err;
+  const std::string table = slurp(path("results/base/threshold-study.md"));
+  const auto counted = row(table, "events");
+  const auto above = row(table, "time above Udot_c [%]");
+  ASSERT_EQ(counted.size(), 3u) << table;
+  ASSERT_EQ(above.size(), 3u) << table;
+  // Each bed's two segments are one run: 2 x 10000 samples, spanning 199.99 s.
+  const double span = 2 * (2 * kSegment - 1) * kDt;
+  for (int i = 0; i < 3; ++i) {
+    int n = 0;
+    double inside = 0;
+    for (int r = 1; r <= 2; ++r)
+      for (const Pulse& p : pulses(r))
+        if (p.height > kThresholds[i]) {
+          ++n;
+          inside += 2 * kHalfWidth * kDt * (1 - kThresholds[i] / p.height);
+        }
+    EXPECT_EQ(counted[i], n) << "Udot_c = " << kThresholds[i] << "\n" << table;
+    EXPECT_NEAR(above[i], 100 * inside / span, 0.051) << "Udot_c = " << kThresholds[i] << "\n" << table;
+  }
+  EXPECT_GT(counted[0], counted[2] + 100) << "the thresholds must cut different catalogs for the test to mean anything";
+}
+
+TEST_F(ThresholdStudy, RefusesSeriesThatAreNotTheLivePartsOwn) {
+  // The live catalog made from bed 1 alone: at its Udot_c the study counts both beds.
+  ASSERT_EQ(events("-i " + series(1, 1) + " " + series(1, 2) + " --segments 2 --threshold 3e-5 -o " +
+                   path("results/base/parts/live.catalog.h5")),
+            0);
+  std::string err;
+  EXPECT_NE(study(&err), 0);
+  EXPECT_NE(err.find("not the live part's series"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(path("results/base/threshold-study.md")));
+}
+
+}  // namespace
