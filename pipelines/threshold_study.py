@@ -12,7 +12,8 @@ gs-events, shuffles each catalog whole (gs-shuffle --model whole-event, seed 1) 
 gs-stats on it (seed 1). One row per threshold: the events, the time above Udot_c, beta,
 gamma, the P(tau) and P(tau_w) exponents at S_c = 1e-6 J, c(0), and the whole-event rank p
 of productivity and of the Omori rates (all classes). The series must exist (this machine's
-runs); the table records which it read. On the live part's runs, the column at its Udot_c must
+runs); the table records which it read. A threshold with too few events for gs-stats' fits
+keeps its count and time above, and says "too few events" in the other rows. On the live part's runs, the column at its Udot_c must
 count what results/base/parts/live.catalog.h5 holds, or the study refuses. Standard library only; the tools do the work.
 """
 
@@ -48,7 +49,7 @@ def summary(path):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", nargs="+", help='"rN FIRST LAST" per run (default: results/base/parts/live.segments)')
-    ap.add_argument("--thresholds", default="3e-5,5e-5,1.023458937e-4,2e-4", help="Udot_c values [W]")
+    ap.add_argument("--thresholds", default="3e-5,5e-5,1.023458937e-4,2e-4,4e-4", help="Udot_c values [W]")
     ap.add_argument("--shuffles", type=int, default=200)
     ap.add_argument("--bin", default="bin")
     ap.add_argument("--out", default="results/base/threshold-study.md")
@@ -72,8 +73,14 @@ def main():
             cr.run(f"{a.bin}/gs-events", "-i", *files, "--segments", ",".join(counts), "--threshold", x, "-o", cat, "-q")
             cr.run(f"{a.bin}/gs-shuffle", "--model", "whole-event", "--count", str(a.shuffles), "--seed", "1",
                    "-i", cat, "-o", sh, "-q")
-            cr.run(f"{a.bin}/gs-stats", "--seed", "1", "-i", cat, "--shuffles", sh, "-o", st, "--tables", tables, "-q")
-            s = summary(os.path.join(tables, "summary.txt"))
+            r = subprocess.run([f"{a.bin}/gs-stats", "--seed", "1", "-i", cat, "--shuffles", sh, "-o", st,
+                                "--tables", tables, "-q"], capture_output=True, text=True)
+            if r.returncode != 0 and "need at least" not in r.stderr:
+                raise SystemExit(f"threshold_study: gs-stats at Udot_c = {x} W: exit {r.returncode}: {r.stderr.strip()}")
+            # Too few events for the fits at a high Udot_c is an answer, not a failure: that
+            # column keeps its count and time above, and says so.
+            s = summary(os.path.join(tables, "summary.txt")) if r.returncode == 0 else {
+                "events": (float(cr.attrs(cat)["count"]), 0.0), "too_few": True}
             s["active"] = (100 * float(cr.attrs(cat)["active_fraction"]), 0.0)
             if not a.runs:  # the live part's series at its own Udot_c must give its catalog back
                 live = cr.attrs("results/base/parts/live.catalog.h5")
@@ -90,7 +97,7 @@ def main():
              "|---|" + "---|" * len(cols),
              "| time above Udot_c [%] | " + " | ".join(f"{s['active'][0]:.1f}" for _, s in cols) + " |"]
     for key, label, fmt in ROWS:
-        cells = [fmt.format(*s[key]) if key in s else "–" for _, s in cols]
+        cells = [fmt.format(*s[key]) if key in s else "too few events" if s.get("too_few") else "–" for _, s in cols]
         lines.append(f"| {label} | " + " | ".join(cells) + " |")
     with open(a.out + ".partial", "w") as f:
         f.write("\n".join(lines) + "\n")

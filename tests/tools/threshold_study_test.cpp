@@ -23,7 +23,7 @@ namespace {
 constexpr int kSegment = 10000;  // samples per segment
 constexpr int kHalfWidth = 5;    // samples: a pulse is non-zero on its centre +- 4
 constexpr double kDt = 0.01;     // s between samples
-const double kThresholds[] = {1.5e-5, 3e-5, 6e-5};
+const double kThresholds[] = {1.5e-5, 3e-5, 6e-5, 3e-4};  // the last leaves too few for the fits
 
 struct Pulse {
   int centre;
@@ -52,7 +52,7 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-// The cells of the markdown row whose label is `label`.
+// The cells of the markdown row whose label is `label` (NaN: not a number).
 std::vector<double> row(const std::string& table, const std::string& label) {
   std::istringstream in(table);
   for (std::string line; std::getline(in, line);) {
@@ -60,7 +60,11 @@ std::vector<double> row(const std::string& table, const std::string& label) {
     std::vector<double> cells;
     std::istringstream cols(line.substr(label.size() + 4));
     for (std::string cell; std::getline(cols, cell, '|');)
-      if (cell.find_first_not_of(' ') != std::string::npos) cells.push_back(std::stod(cell));
+      if (cell.find_first_not_of(' ') != std::string::npos) {
+        char* end = nullptr;
+        const double v = std::strtod(cell.c_str(), &end);
+        cells.push_back(end == cell.c_str() ? NAN : v);
+      }
     return cells;
   }
   return {};
@@ -74,7 +78,7 @@ class ThresholdStudy : public ScratchDir {
   int events(const std::string& args) const { return run_tool("gs-events", "-q " + args, path("")).exit_code; }
   int study(std::string* err) const {
     const std::string cmd = "cd " + path("") + " && python3 pipelines/threshold_study.py --bin " + bin() +
-                            " --thresholds 1.5e-5,3e-5,6e-5 --shuffles 20 >" + path(".out") + " 2>" + path(".err");
+                            " --thresholds 1.5e-5,3e-5,6e-5,3e-4 --shuffles 20 >" + path(".out") + " 2>" + path(".err");
     const int status = std::system(cmd.c_str());
     *err = slurp(path(".err"));
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
@@ -113,11 +117,11 @@ TEST_F(ThresholdStudy, CountsTheEventsAndTimeAboveEachThresholdThatThePulsesGive
   const std::string table = slurp(path("results/base/threshold-study.md"));
   const auto counted = row(table, "events");
   const auto above = row(table, "time above Udot_c [%]");
-  ASSERT_EQ(counted.size(), 3u) << table;
-  ASSERT_EQ(above.size(), 3u) << table;
+  ASSERT_EQ(counted.size(), 4u) << table;
+  ASSERT_EQ(above.size(), 4u) << table;
   // Each bed's two segments are one run: 2 x 10000 samples, spanning 199.99 s.
   const double span = 2 * (2 * kSegment - 1) * kDt;
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 4; ++i) {
     int n = 0;
     double inside = 0;
     for (int r = 1; r <= 2; ++r)
@@ -129,6 +133,12 @@ TEST_F(ThresholdStudy, CountsTheEventsAndTimeAboveEachThresholdThatThePulsesGive
     EXPECT_EQ(counted[i], n) << "Udot_c = " << kThresholds[i] << "\n" << table;
     EXPECT_NEAR(above[i], 100 * inside / span, 0.051) << "Udot_c = " << kThresholds[i] << "\n" << table;
   }
+  EXPECT_LT(counted[3], 50) << "fewer than gs-stats' fits need";
+  EXPECT_NE(table.find("| β | "), std::string::npos);
+  const auto beta = row(table, "β");
+  ASSERT_EQ(beta.size(), 4u) << table;
+  EXPECT_TRUE(std::isfinite(beta[0]) && std::isfinite(beta[2])) << table;
+  EXPECT_NE(table.find("| too few events |"), std::string::npos) << table;
   EXPECT_GT(counted[0], counted[2] + 100) << "the thresholds must cut different catalogs for the test to mean anything";
 }
 
