@@ -6,6 +6,8 @@
 #   make results-collect                join the finished segments into results/base/catalog.h5 & co.
 #   make results-thresholds             the live part's series cut at several Udot_c
 #                                       (results/base/threshold-study.md; pipelines/threshold_study.py)
+#   make results-split-slips            the power inside the gaps after large slips
+#                                       (results/base/split-slips.md; pipelines/split_slips.py)
 # Replica 1 is loaded the paper's way, replica 2 fast (scripts/results-run.sh).
 RESULTS_SEGMENTS ?= 20
 
@@ -17,9 +19,11 @@ results-run-2: $(TOOLS)
 	scripts/results-run.sh 2 $(RESULTS_SEGMENTS) fast
 results-collect: $(TOOLS)
 	scripts/results-collect.sh
-.PHONY: results-thresholds
+.PHONY: results-thresholds results-split-slips
 results-thresholds: $(TOOLS)
 	python3 pipelines/threshold_study.py --bin $(BIN)
+results-split-slips: $(TOOLS)
+	python3 pipelines/split_slips.py --bin $(BIN)
 
 # The fast case (c = 1 m/s, 5 s; configs/paper-fast) from replica 1's relaxed bed.
 .PHONY: results-fast
