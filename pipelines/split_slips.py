@@ -73,6 +73,8 @@ def main():
                 (after if m[2] >= S_MS and nxt[0] - m[0] < WINDOW_S else other).append(gap)
 
     def cells(gaps):
+        if not gaps:
+            return ["0", "–", "–", "–", "–"]
         rest = [g[0] for g in gaps]
         low = [g[1] for g in gaps]
         return [str(len(gaps)), f"{statistics.median(rest):.3f}", f"{statistics.median(low):.1f}",

@@ -1,0 +1,80 @@
+// pipelines/split_slips.py on a made-up bed: a creep floor of constant power with, every 3 s,
+// a large pulse (a mainshock) and 0.2 s later a small one. Between the two the power either
+// stays at 5x the floor (a slip that dipped below Udot_c) or falls to half of it (a stop),
+// alternately, so the table's fractions are known: half of the gaps after mainshocks stay
+// above 3x the floor, half fall below it, and every other gap sits on the floor.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "run_tool.hpp"
+#include "synthetic_series.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kSegment = 6000;  // samples: 20 periods of 300
+constexpr int kPeriod = 300;
+constexpr double kFloor = 1e-5;  // W
+
+double power(int i) {
+  const int period = i / kPeriod, phase = i % kPeriod;
+  auto pulse = [&](int centre, double height) { return height * std::max(0.0, 1.0 - std::abs(phase - centre) / 5.0); };
+  if (phase > 10 && phase < 25) return kFloor + pulse(20, 1e-2);   // the mainshock: S ~ 5e-4 J
+  const double gap = period % 2 ? 5 * kFloor : 0.5 * kFloor;  // until the aftershock is over
+  if (phase >= 25 && phase < 45) return gap + pulse(40, 3e-4);  // the "aftershock": S ~ 1e-6 J
+  return kFloor;
+}
+
+std::string slurp(const std::string& path) {
+  std::stringstream s;
+  s << std::ifstream(path).rdbuf();
+  return s.str();
+}
+
+class SplitSlips : public ScratchDir {
+ protected:
+  std::string series(int k) const { return path("runs/results/r1/seg-00" + std::to_string(k) + ".series.h5"); }
+  int events(const std::string& args) const { return run_tool("gs-events", "-q " + args, path("")).exit_code; }
+  std::string bin() const { return fs::absolute(fs::path(tool_path("gs-events")).parent_path()).string(); }
+
+  void SetUp() override {
+    ScratchDir::SetUp();
+    for (const char* d : {"pipelines", "results/base/parts", "runs/results/r1"}) fs::create_directories(path(d));
+    fs::copy_file("pipelines/split_slips.py", path("pipelines/split_slips.py"));
+    synthetic::SeriesAttrs attrs;
+    attrs.sample_interval = 0.01;
+    for (int k = 1; k <= 2; ++k)
+      synthetic::write_series(series(k), k * kSegment, [](int i, std::vector<double>& row) {
+        row[synthetic::kT] = 0.01 * i;
+        row[synthetic::kPower] = power(i);
+      }, attrs, (k - 1) * kSegment);
+    std::ofstream(path("results/base/parts/live.segments")) << "r1 1 2\n";
+    ASSERT_EQ(events("-i " + series(1) + " " + series(2) + " --segments 2 --threshold 1e-4 -o " +
+                     path("results/base/parts/live.catalog.h5")),
+              0);
+  }
+};
+
+TEST_F(SplitSlips, TellsGapsThatStayAboveTheFloorFromStops) {
+  const std::string cmd = "cd " + path("") + " && python3 pipelines/split_slips.py --bin " + bin() + " >" +
+                          path(".out") + " 2>" + path(".err");
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(path(".err"));
+  const std::string table = slurp(path("results/base/split-slips.md"));
+  // 40 periods, each one mainshock-aftershock gap; 39 gaps from an aftershock to the next
+  // mainshock, on the floor. Gap minima: 5x (20 gaps) and 0.5x (20): median 2.75x.
+  EXPECT_NE(table.find("| within 2 s of a mainshock with S ≥ 1e-05 J | 40 | "), std::string::npos) << table;
+  EXPECT_NE(table.find(" | 2.8 | 0.50 | 0.50 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| all others | 39 | "), std::string::npos) << table;
+  EXPECT_NE(table.find(" | 1.0 | 0.00 | 0.00 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("creep floor: 1e-05 W"), std::string::npos) << table;
+}
+
+}  // namespace
