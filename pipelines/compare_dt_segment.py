@@ -87,12 +87,7 @@ def main():
              "`pipelines/compare_dt_segment.py`.", "",
              "| | " + " | ".join(names) + " |", "|---|" + "---|" * len(cols)]
     lines += [f"| {name} | " + " | ".join(cells) + " |" for name, cells in rows]
-    text = "\n".join(lines) + "\n"
-    if a.out:
-        with open(a.out + ".partial", "w") as f:
-            f.write(text)
-        os.replace(a.out + ".partial", a.out)
-    print(text, end="")
+    cr.write_table(a.out, lines)
 
 
 if __name__ == "__main__":

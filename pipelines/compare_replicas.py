@@ -16,8 +16,8 @@ the first, two-sample Kolmogorov-Smirnov tests of the sizes, durations and inter
 and Welch's t against the first bed), each event placed by its onset in the segment it
 started in. Catalogs do not carry segment times: segment k of a bed ends at
 t_K - (K - k) SEGMENT_S, from the time t_K of the bed's latest.state.h5, which ends its K-th
-segment (K = its last seg-NNN.catalog.h5; every segment is SEGMENT_S = 100 s, 1 cm at c). Writes a markdown table (default results/base/replicas.md). Standard library
-only; the tools do the reading. (Before the catalog was joined from parts this table also had
+segment (K = its last seg-NNN.catalog.h5; every segment is SEGMENT_S = 100 s, 1 cm at c).
+Writes a markdown table (default results/base/replicas.md). Standard library only; the tools do the reading. (Before the catalog was joined from parts this table also had
 the power percentiles and the force per replica, from the series: 6974f54's replicas.md.)
 """
 
@@ -87,6 +87,15 @@ def median(v):
     return s[n // 2] if n % 2 else 0.5 * (s[n // 2 - 1] + s[n // 2])
 
 
+def write_table(out, lines):
+    """A markdown table written whole (a .partial renamed when complete) and echoed."""
+    if out:
+        with open(out + ".partial", "w") as f:
+            f.write("\n".join(lines) + "\n")
+        os.replace(out + ".partial", out)
+    print("\n".join(lines))
+
+
 def segment_ends(keep):
     """{k: end time of segment k} for the bed kept in KEEP (see the module's docstring)."""
     done = sorted(int(f[4:7]) for f in os.listdir(keep) if f.startswith("seg-") and f.endswith(".catalog.h5"))
@@ -141,21 +150,23 @@ def main():
     beds = {}
     for k, (r, first, last) in enumerate(runs):
         keep = os.path.join(a.results, "base", f"r{r}")
-        c = beds.setdefault(r, dict(r=r, protocol=open(os.path.join(keep, "protocol")).read().strip(), segments=[],
-                                    span=0.0, sizes=[], durations=[], taus=[], per_segment=[]))
+        if r not in beds:
+            beds[r] = dict(r=r, protocol=open(os.path.join(keep, "protocol")).read().strip(), segments=[], span=0.0,
+                           sizes=[], durations=[], taus=[], per_segment=[], ends=segment_ends(keep))
+        c = beds[r]
         c["segments"].append(f"{first}-{last}")
-        ends = c.get("ends") or c.setdefault("ends", segment_ends(keep))
         for n in range(first, last + 1):
             c["span"] += float(attrs(os.path.join(keep, f"seg-{n:03d}.catalog.h5"))["span"])
         mine = [row for row in events if int(row[4]) == k]
         c["sizes"] += [row[2] for row in mine]
         c["durations"] += [row[1] for row in mine]
         c["taus"] += [row[5] for row in mine if not math.isnan(row[5])]
-        for n in range(first, last + 1):
-            c["per_segment"].append(sum(1 for row in mine if ends[n] - SEGMENT_S <= row[0] < ends[n]))
-        if sum(c["per_segment"][-(last - first + 1):]) != len(mine):
+        ends = c["ends"]
+        counts = [sum(1 for row in mine if ends[n] - SEGMENT_S <= row[0] < ends[n]) for n in range(first, last + 1)]
+        if sum(counts) != len(mine):
             raise SystemExit(f"compare_replicas: run {k} (r{r} segments {first}-{last}): {len(mine)} events, "
-                             f"{sum(c['per_segment'][-(last - first + 1):])} inside the segments' times")
+                             f"{sum(counts)} inside the segments' times")
+        c["per_segment"] += counts
     cols = [beds[r] for r in sorted(beds)]
     g = lambda v: f"{v:.3g}"
     rows = [("loading protocol", [c["protocol"] for c in cols]),
@@ -188,10 +199,7 @@ def main():
              "| | " + " | ".join(f"replica {c['r']}" for c in cols) + " |",
              "|---|" + "---|" * len(cols)]
     lines += [f"| {name} | " + " | ".join(cells) + " |" for name, cells in rows]
-    with open(out + ".partial", "w") as f:
-        f.write("\n".join(lines) + "\n")
-    os.replace(out + ".partial", out)
-    print("\n".join(lines))
+    write_table(out, lines)
 
 
 if __name__ == "__main__":

@@ -19,23 +19,14 @@ import argparse
 import bisect
 import os
 import statistics
-import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import compare_replicas as cr  # noqa: E402
+
 S_MS = 1e-5     # J: the mainshock classes where the Omori excess sits
 WINDOW_S = 2.0  # s after the mainshock's onset
-
-
-def rows(path):
-    with open(path) as fh:
-        return [[float(x) for x in ln.split()] for ln in fh if ln.strip() and not ln.startswith("#")]
-
-
-def run(*cmd):
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode != 0:
-        raise SystemExit(f"split_slips: {' '.join(cmd)}: exit {r.returncode}: {r.stderr.strip()}")
 
 
 def main():
@@ -43,12 +34,15 @@ def main():
     ap.add_argument("--bin", default="bin")
     ap.add_argument("--out", default="results/base/split-slips.md")
     a = ap.parse_args()
+    for f in ("results/base/parts/live.segments", "results/base/parts/live.catalog.h5"):
+        if not os.path.exists(f):
+            raise SystemExit(f"split_slips: {f} is missing (scripts/results-collect.sh writes it)")
     runs = [ln.split() for ln in open("results/base/parts/live.segments") if ln.strip()]
     after, other, floors = [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         ev_txt = os.path.join(tmp, "events.txt")
-        run(f"{a.bin}/gs-export", "catalog", "-i", "results/base/parts/live.catalog.h5", "-o", ev_txt, "--s-c", "0", "-q")
-        events = rows(ev_txt)  # onset duration size peak replica ...
+        cr.run(f"{a.bin}/gs-export", "catalog", "-i", "results/base/parts/live.catalog.h5", "-o", ev_txt, "--s-c", "0", "-q")
+        events = cr.table(ev_txt)  # onset duration size peak replica ...
         for k, (name, first, last) in enumerate(runs):
             t, power = [], []
             for n in range(int(first), int(last) + 1):
@@ -56,9 +50,9 @@ def main():
                 if not os.path.exists(series):
                     raise SystemExit(f"split_slips: {series} is missing (the series of this machine's runs)")
                 txt = os.path.join(tmp, "series.txt")
-                run(f"{a.bin}/gs-export", "series", "-i", series, "-o", txt, "--columns", "t,power",
+                cr.run(f"{a.bin}/gs-export", "series", "-i", series, "-o", txt, "--columns", "t,power",
                     "--max-rows", "100000000", "-q")
-                for tt, pp in rows(txt):
+                for tt, pp in cr.table(txt):
                     t.append(tt)
                     power.append(pp)
             floor = statistics.median(power)
@@ -88,10 +82,7 @@ def main():
              f"| within {WINDOW_S:g} s of a mainshock with S ≥ {S_MS:g} J | " + " | ".join(cells(after)) + " |",
              "| all others | " + " | ".join(cells(other)) + " |",
              "| all others with rest < 0.2 s | " + " | ".join(cells([g for g in other if g[0] < 0.2])) + " |"]
-    with open(a.out + ".partial", "w") as f:
-        f.write("\n".join(lines) + "\n")
-    os.replace(a.out + ".partial", a.out)
-    print("\n".join(lines))
+    cr.write_table(a.out, lines)
 
 
 if __name__ == "__main__":

@@ -3,7 +3,7 @@
 puts Udot_c 100x above the paper's 1e-6 W; a referee asks which of our differences from the
 paper are that choice).
 
-  pipelines/threshold_study.py [--runs "r1 12 16" "r2 11 17"] [--thresholds 3e-5,1e-4,...]
+  pipelines/threshold_study.py [--runs "r1 12 16" "r2 11 17"] [--thresholds 3e-5,catalog,...]
                                [--shuffles 200] [--out results/base/threshold-study.md]
 
 Cuts the same series (runs/results/rN/seg-NNN.series.h5, each run's consecutive segments one
@@ -11,7 +11,8 @@ run; default: the live part's, results/base/parts/live.segments) at each Udot_c 
 gs-events, shuffles each catalog whole (gs-shuffle --model whole-event, seed 1) and runs
 gs-stats on it (seed 1). One row per threshold: the events, the time above Udot_c, beta,
 gamma, the P(tau) and P(tau_w) exponents at S_c = 1e-6 J, c(0), and the whole-event rank p
-of productivity and of the Omori rates (all classes). The series must exist (this machine's
+of productivity and of the Omori rates (all classes). "catalog" in --thresholds is the live
+part's own Udot_c (results/base/parts/live.catalog.h5's @threshold). The series must exist (this machine's
 runs); the table records which it read. A threshold with too few events for gs-stats' fits
 keeps its count and time above, and says "too few events" in the other rows. On the live part's runs, the column at its Udot_c must
 count what results/base/parts/live.catalog.h5 holds, or the study refuses. Standard library only; the tools do the work.
@@ -25,6 +26,9 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import compare_replicas as cr  # noqa: E402
+from results_page import read_summary  # noqa: E402
+
+LIVE = "results/base/parts/live"
 
 ROWS = [("events", "events", "{:.0f}"),
         ("beta", "β", "{:.2f} ± {:.2f}"),
@@ -36,30 +40,29 @@ ROWS = [("events", "events", "{:.0f}"),
         ("omori_vs_shuffled_rank_p_all_classes", "Omori rank p", "{:.2g}")]
 
 
-def summary(path):
-    out = {}
-    for line in open(path):
-        if line.startswith("#") or not line.strip():
-            continue
-        name, value, error = line.split()[:3]
-        out[name] = (float(value), float(error))
-    return out
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", nargs="+", help='"rN FIRST LAST" per run (default: results/base/parts/live.segments)')
-    ap.add_argument("--thresholds", default="3e-5,5e-5,1.023458937e-4,2e-4,4e-4", help="Udot_c values [W]")
+    ap.add_argument("--thresholds", default="3e-5,5e-5,catalog,2e-4,4e-4",
+                    help="Udot_c values [W]; catalog: the live part's")
     ap.add_argument("--shuffles", type=int, default=200)
     ap.add_argument("--bin", default="bin")
     ap.add_argument("--out", default="results/base/threshold-study.md")
     a = ap.parse_args()
     cr.BIN = a.bin
-    runs = a.runs or [ln for ln in open("results/base/parts/live.segments").read().splitlines() if ln.strip()]
+    for f in (LIVE + ".segments", LIVE + ".catalog.h5"):
+        if not os.path.exists(f):
+            raise SystemExit(f"threshold_study: {f} is missing (scripts/results-collect.sh writes it)")
+    live = cr.attrs(LIVE + ".catalog.h5")
+    runs = a.runs or [ln for ln in open(LIVE + ".segments").read().splitlines() if ln.strip()]
+    try:
+        parsed = [(name, int(first), int(last)) for name, first, last in (spec.split() for spec in runs)]
+    except ValueError:
+        raise SystemExit(f"threshold_study: runs must be \"rN FIRST LAST\", not {runs}")
+    thresholds = [live["threshold"] if x == "catalog" else x for x in a.thresholds.split(",")]
     files, counts = [], []
-    for spec in runs:
-        name, first, last = spec.split()
-        segs = [f"runs/results/{name}/seg-{k:03d}.series.h5" for k in range(int(first), int(last) + 1)]
+    for name, first, last in parsed:
+        segs = [f"runs/results/{name}/seg-{k:03d}.series.h5" for k in range(first, last + 1)]
         missing = [s for s in segs if not os.path.exists(s)]
         if missing:
             raise SystemExit(f"threshold_study: {missing[0]} is missing (the series of this machine's runs)")
@@ -67,7 +70,7 @@ def main():
         counts.append(str(len(segs)))
     cols = []
     with tempfile.TemporaryDirectory() as tmp:
-        for x in a.thresholds.split(","):
+        for x in thresholds:
             cat, sh, st = (os.path.join(tmp, f"{x}.{s}.h5") for s in ("catalog", "shuffles", "stats"))
             tables = os.path.join(tmp, f"{x}.tables")
             cr.run(f"{a.bin}/gs-events", "-i", *files, "--segments", ",".join(counts), "--threshold", x, "-o", cat, "-q")
@@ -79,30 +82,27 @@ def main():
                 raise SystemExit(f"threshold_study: gs-stats at Udot_c = {x} W: exit {r.returncode}: {r.stderr.strip()}")
             # Too few events for the fits at a high Udot_c is an answer, not a failure: that
             # column keeps its count and time above, and says so.
-            s = summary(os.path.join(tables, "summary.txt")) if r.returncode == 0 else {
-                "events": (float(cr.attrs(cat)["count"]), 0.0), "too_few": True}
-            s["active"] = (100 * float(cr.attrs(cat)["active_fraction"]), 0.0)
-            if not a.runs:  # the live part's series at its own Udot_c must give its catalog back
-                live = cr.attrs("results/base/parts/live.catalog.h5")
-                if abs(float(x) / float(live["threshold"]) - 1) < 1e-9 and int(s["events"][0]) != int(live["count"]):
-                    raise SystemExit(f"threshold_study: {int(s['events'][0])} events at Udot_c = {x} W, but "
-                                     f"results/base/parts/live.catalog.h5 has {live['count']}: not the live part's series")
+            got = cr.attrs(cat)
+            s = read_summary(os.path.join(tables, "summary.txt"))[0] if r.returncode == 0 else {"too_few": True}
+            s["events"] = (float(got["count"]), 0.0)
+            s["active"] = (100 * float(got["active_fraction"]), 0.0)
+            # The live part's series at its own Udot_c must give its catalog back.
+            if not a.runs and abs(float(x) / float(live["threshold"]) - 1) < 1e-9 and got["count"] != live["count"]:
+                raise SystemExit(f"threshold_study: {got['count']} events at Udot_c = {x} W, but "
+                                 f"{LIVE}.catalog.h5 has {live['count']}: not the live part's series")
             cols.append((float(x), s))
-    span = sum(float(cr.attrs(f"results/base/{r.split()[0]}/seg-{k:03d}.catalog.h5")["span"])
-               for r in runs for k in range(int(r.split()[1]), int(r.split()[2]) + 1))
+    span = sum(float(cr.attrs(f"results/base/{name}/seg-{k:03d}.catalog.h5")["span"])
+               for name, first, last in parsed for k in range(first, last + 1))
     lines = [f"The same series cut at several Udot_c (`pipelines/threshold_study.py`): runs {', '.join(runs)} "
              f"({span:.0f} s), each catalog against {a.shuffles} whole-event shuffles (seed 1), gs-stats seed 1. "
-             "The catalog's Udot_c is 1.02e-4 W (the floor rule's); the paper's is 1e-6 W.", "",
+             f"The catalog's Udot_c is {float(live['threshold']):.3g} W; the paper's is 1e-6 W.", "",
              "| Udot_c [W] | " + " | ".join(f"{x:.3g}" for x, _ in cols) + " |",
              "|---|" + "---|" * len(cols),
              "| time above Udot_c [%] | " + " | ".join(f"{s['active'][0]:.1f}" for _, s in cols) + " |"]
     for key, label, fmt in ROWS:
         cells = [fmt.format(*s[key]) if key in s else "too few events" if s.get("too_few") else "–" for _, s in cols]
         lines.append(f"| {label} | " + " | ".join(cells) + " |")
-    with open(a.out + ".partial", "w") as f:
-        f.write("\n".join(lines) + "\n")
-    os.replace(a.out + ".partial", a.out)
-    print("\n".join(lines))
+    cr.write_table(a.out, lines)
 
 
 if __name__ == "__main__":

@@ -47,7 +47,7 @@ class SplitSlips : public ScratchDir {
   void SetUp() override {
     ScratchDir::SetUp();
     for (const char* d : {"pipelines", "results/base/parts", "runs/results/r1"}) fs::create_directories(path(d));
-    fs::copy_file("pipelines/split_slips.py", path("pipelines/split_slips.py"));
+    for (const char* f : {"pipelines/split_slips.py", "pipelines/compare_replicas.py"}) fs::copy_file(f, path(f));
     synthetic::SeriesAttrs attrs;
     attrs.sample_interval = 0.01;
     for (int k = 1; k <= 2; ++k)

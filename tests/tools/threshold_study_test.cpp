@@ -88,7 +88,7 @@ class ThresholdStudy : public ScratchDir {
     ScratchDir::SetUp();
     for (const char* d : {"pipelines", "results/base/parts", "runs/results/r1", "runs/results/r2"})
       fs::create_directories(path(d));
-    for (const char* f : {"pipelines/threshold_study.py", "pipelines/compare_replicas.py"})
+    for (const char* f : {"pipelines/threshold_study.py", "pipelines/compare_replicas.py", "pipelines/results_page.py"})
       fs::copy_file(f, path(f));
     synthetic::SeriesAttrs attrs;
     attrs.sample_interval = kDt;
@@ -139,6 +139,7 @@ TEST_F(ThresholdStudy, CountsTheEventsAndTimeAboveEachThresholdThatThePulsesGive
   ASSERT_EQ(beta.size(), 4u) << table;
   EXPECT_TRUE(std::isfinite(beta[0]) && std::isfinite(beta[2])) << table;
   EXPECT_NE(table.find("| too few events |"), std::string::npos) << table;
+  EXPECT_NE(table.find("The catalog's Udot_c is 3e-05 W"), std::string::npos) << "read from the live catalog\n" << table;
   EXPECT_GT(counted[0], counted[2] + 100) << "the thresholds must cut different catalogs for the test to mean anything";
 }
 
