@@ -7,6 +7,8 @@
 # Catalogs of the joined segments (at the base catalog's Udot_c, and by the floor rule) go to
 # results/dt-check/, with pipelines/compare_dt_segment.py's table beside replica 1's own
 # segments where their series are on this machine (compare.md).
+# DT_SCALE may be a fraction: DT_SCALE=5/3 is the median-contact basis of this bed
+# (omega_stiffest / omega_median = 1.660 in its state's /timescales), sampled every 6 steps.
 #   scripts/results-dt-check.sh [LAST]     (default 12; ~40 min of one core per segment at dt/2)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,12 +20,19 @@ work=runs/results/dt-check keep=results/dt-check
 mkdir -p "$work" "$keep"
 start=$work/r1-seg011.state.h5
 [[ -f $start ]] || git show 3409345:results/base/r1/latest.state.h5 > "$start"
-every=$(awk -v s="$DT_SCALE" 'BEGIN { e = 10 / s; if (e != int(e) || e < 1) exit 1; print e }') || {
+[[ $DT_SCALE =~ ^[0-9.]+(/[0-9]+)?$ ]] || {
+  echo "results-dt-check: DT_SCALE must be a number or a fraction a/b, not $DT_SCALE" >&2; exit 1; }
+read -r factor every < <(awk -v s="$DT_SCALE" 'BEGIN {
+  n = split(s, ab, "/"); f = (n == 2) ? ab[1] / ab[2] : s + 0
+  e = (n == 2) ? 10 * ab[2] / ab[1] : 10 / f
+  if (f <= 0 || e != int(e) || e < 1) exit 1; printf "%.17g %d\n", f, e }') || {
   echo "results-dt-check: 10 / DT_SCALE must be a whole number of steps (DT_SCALE = $DT_SCALE)" >&2; exit 1; }
-scale=(--dt-scale "$DT_SCALE")
+label=${DT_SCALE//\//over}   # a file-name-safe spelling of the factor (5over3)
+suffix=; [[ $DT_SCALE == 0.5 ]] || suffix=-dt$label   # dt/2's table keeps its first name
+scale=(--dt-scale "$factor")
 ours=() base=()
 for ((k = 12; k <= last; k++)); do
-  name=r1-seg$(printf %03d "$k")-dt$DT_SCALE
+  name=r1-seg$(printf %03d "$k")-dt$label
   if [[ ! -f $work/$name.state.h5 ]]; then
     $BIN/gs-shear --config configs/paper/shear.toml --distance 0.01 --threads 1 "${scale[@]}" \
       --sample-every "$every" --resume-or-start -i "$start" -o "$work/$name.series.h5" \
@@ -35,12 +44,12 @@ for ((k = 12; k <= last; k++)); do
 done
 tag=r1-seg012-$(printf %03d "$last")
 threshold=$($BIN/gs-info results/base/parts/part-1.catalog.h5 | awk '$2 == "@threshold" { print $4 }')
-$BIN/gs-events -i "${ours[@]}" --segments "${#ours[@]}" --threshold "$threshold" -o "$keep/$tag-dt$DT_SCALE.catalog.h5" -q
-$BIN/gs-events -i "${ours[@]}" --segments "${#ours[@]}" --threshold-rule floor -o "$keep/$tag-dt$DT_SCALE.floor-catalog.h5" -q
+$BIN/gs-events -i "${ours[@]}" --segments "${#ours[@]}" --threshold "$threshold" -o "$keep/$tag-dt$label.catalog.h5" -q
+$BIN/gs-events -i "${ours[@]}" --segments "${#ours[@]}" --threshold-rule floor -o "$keep/$tag-dt$label.floor-catalog.h5" -q
 # The base segments cut alike (their series are on the machine that ran them), then both side by side.
 for s in "${base[@]}"; do [[ -f $s ]] || { echo "results-dt-check: $s is not here: no comparison table" >&2; exit 0; }; done
 $BIN/gs-events -i "${base[@]}" --segments "${#base[@]}" --threshold "$threshold" -o "$keep/$tag-dt1.catalog.h5" -q
 $BIN/gs-events -i "${base[@]}" --segments "${#base[@]}" --threshold-rule floor -o "$keep/$tag-dt1.floor-catalog.h5" -q
 python3 pipelines/compare_dt_segment.py --bin "$BIN" --series "$(IFS=,; echo "${base[*]}")" "$(IFS=,; echo "${ours[*]}")" \
-  --catalogs "$keep/$tag-dt1.catalog.h5" "$keep/$tag-dt$DT_SCALE.catalog.h5" --names dt "dt x $DT_SCALE" \
-  --out "$keep/compare-$tag.md"
+  --catalogs "$keep/$tag-dt1.catalog.h5" "$keep/$tag-dt$label.catalog.h5" --names dt "dt x $DT_SCALE" \
+  --out "$keep/compare-$tag$suffix.md"
