@@ -91,8 +91,11 @@ def observables(series, speed, mass, fast, skip_s=0.0):
     """The table's rows of one series; a slow pull's first skip_s seconds (the transient of a
     start without contact history) are left out."""
     rows = series_table(series)
+    t_from = rows[0][0]
     if not fast and skip_s > 0:
-        rows = [r for r in rows if r[0] - rows[0][0] >= skip_s] or rows
+        kept = [r for r in rows if r[0] - rows[0][0] >= skip_s]
+        if kept:
+            rows, t_from = kept, kept[0][0]
     t, F, y, v, P = zip(*rows)
     quiet = [vi / speed for vi, p in zip(v, P) if p < UDOT_C]
     o = {"creep_v_over_c": statistics.median(quiet) if quiet else float("nan"),
@@ -100,7 +103,8 @@ def observables(series, speed, mass, fast, skip_s=0.0):
          "largest_v_over_c": max(v) / speed}
     cat = series + ".catalog.h5"
     run([os.path.join(BIN, "gs-events"), "-i", series, "-o", cat, "--threshold", repr(UDOT_C), "-q"])
-    sizes = dataset(cat, "/events/size")
+    # Events by onset, like every other row: none from the skipped start.
+    sizes = [s for s, t in zip(dataset(cat, "/events/size"), dataset(cat, "/events/onset")) if t >= t_from]
     o["events"] = len(sizes)
     o["events_S_gt_Sc"] = sum(s > S_C for s in sizes)
     o["largest_S_J"] = max(sizes) if sizes else 0.0
