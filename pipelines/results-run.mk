@@ -6,6 +6,8 @@
 #   make results-collect                join the finished segments into results/base/catalog.h5 & co.
 #   make results-thresholds             the live part's series cut at several Udot_c
 #                                       (results/base/threshold-study.md; pipelines/threshold_study.py)
+#   make results-threshold-grid         the same on 14 Udot_c, 20 shuffles each: how c(0) and
+#                                       the fits wander from cut to cut (results/base/threshold-grid.md)
 #   make results-split-slips            the power inside the gaps after large slips
 #                                       (results/base/split-slips.md; pipelines/split_slips.py)
 # Replica 1 is loaded the paper's way, replica 2 fast (scripts/results-run.sh).
@@ -19,9 +21,13 @@ results-run-2: $(TOOLS)
 	scripts/results-run.sh 2 $(RESULTS_SEGMENTS) fast
 results-collect: $(TOOLS)
 	scripts/results-collect.sh
-.PHONY: results-thresholds results-split-slips
+.PHONY: results-thresholds results-threshold-grid results-split-slips
 results-thresholds: $(TOOLS)
 	python3 pipelines/threshold_study.py --bin $(BIN)
+RESULTS_THRESHOLD_GRID ?= 3e-5,4e-5,5e-5,6e-5,7e-5,8.5e-5,catalog,1.2e-4,1.4e-4,1.7e-4,2e-4,2.5e-4,3e-4,4e-4
+results-threshold-grid: $(TOOLS)
+	python3 pipelines/threshold_study.py --bin $(BIN) --thresholds $(RESULTS_THRESHOLD_GRID) --shuffles 20 \
+	  --out results/base/threshold-grid.md
 results-split-slips: $(TOOLS)
 	python3 pipelines/split_slips.py --bin $(BIN)
 
