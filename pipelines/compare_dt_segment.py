@@ -8,10 +8,16 @@ one Udot_c (results/base/catalog.h5's).
       --catalogs BASE.h5 OTHER.h5 [--names dt dt/2] [--out FILE]
 
 Each --series is one column's series (comma-separated segments), each --catalog its catalog.
+--spread SEG13.h5 SEG14.h5 ... adds a column of other segments of the base run, each cut alone
+at the same Udot_c: every row's mean ± standard deviation over them, the segment-to-segment
+spread that a one-segment difference must exceed to mean anything (the KS row: the range of p
+of those segments against the base column).
 
 Rows: events and their rate, time above Udot_c, the power's percentiles, the force's mean and
-spread, the sizes' median and largest, the median duration; the floor rule's Udot_c where a
-`*.floor-catalog.h5` sits beside a catalog; two-sample KS tests of S, T and tau (asymptotic p).
+spread, the sizes' median and largest, the median duration; the duration at fixed size (mean
+of log10 T - 0.55 log10 S: 0.55 = 1/gamma of the base catalog) and the unbinned least-squares
+slope of log10 T on log10 S (1/gamma), each ± its standard error; the floor rule's Udot_c where
+a `*.floor-catalog.h5` sits beside a catalog; two-sample KS tests of S, T and tau (asymptotic p).
 Writes a markdown table (default: stdout only). Standard library only; the tools do the reading.
 """
 
@@ -48,11 +54,87 @@ def column(series, catalog, tmp, k):
                 taus=[r[5] for r in rows if not math.isnan(r[5])])
 
 
+def duration_at_fixed_size(sizes, durations, slope=0.55):
+    """Mean and standard error of log10 T - slope log10 S."""
+    r = [math.log10(t) - slope * math.log10(s) for s, t in zip(sizes, durations)]
+    if len(r) < 2:
+        return math.nan, math.nan
+    m = sum(r) / len(r)
+    return m, math.sqrt(sum((x - m) ** 2 for x in r) / (len(r) - 1) / len(r))
+
+
+def log_slope(sizes, durations):
+    """Least-squares slope of log10 T on log10 S and its standard error."""
+    x = [math.log10(s) for s in sizes]
+    y = [math.log10(t) for t in durations]
+    n = len(x)
+    if n < 3:
+        return math.nan, math.nan
+    mx, my = sum(x) / n, sum(y) / n
+    sxx = sum((u - mx) ** 2 for u in x)
+    b = sum((u - mx) * (v - my) for u, v in zip(x, y)) / sxx
+    resid = sum((v - my - b * (u - mx)) ** 2 for u, v in zip(x, y))
+    return b, math.sqrt(resid / (n - 2) / sxx)
+
+
+# Each row: its label, a function of one column giving its numbers, and their format.
+def rows():
+    g = "{:.3g}"
+    return [
+        ("span [s]", lambda c: (c["span"],), "{:.0f}"),
+        ("events above Udot_c", lambda c: (c["events"],), "{:.0f}"),
+        ("events per 100 s", lambda c: (c["rate"],), "{:.1f}"),
+        ("time above Udot_c [%]", lambda c: (c["active"],), "{:.2f}"),
+        ("floor rule's own Udot_c [W]", lambda c: (c["floor"],), g),
+        ("Udot 10 / 50 / 90 % [W]", lambda c: (c["p10"], c["p50"], c["p90"]), g),
+        ("force mean [N]", lambda c: (c["force"],), "{:.4f}"),
+        ("force sd [N]", lambda c: (c["force_sd"],), "{:.4f}"),
+        ("median / largest S [J]", lambda c: (cr.median(c["sizes"]), max(c["sizes"], default=math.nan)), g),
+        ("median / longest T [s]", lambda c: (cr.median(c["durations"]), max(c["durations"], default=math.nan)), g),
+        ("log10 T − 0.55 log10 S (duration at fixed size), mean ± se",
+         lambda c: duration_at_fixed_size(c["sizes"], c["durations"]), "{:.2f}"),
+        ("slope of log10 T on log10 S (1/γ, all events, unbinned) ± se",
+         lambda c: log_slope(c["sizes"], c["durations"]), "{:.2f}")]
+
+
+def cell(values, fmt, with_se):
+    """One column's numbers: 'a / b / c', or 'a ± se' for a row of (value, se)."""
+    if with_se:
+        return f"{fmt.format(values[0])} ± {fmt.format(values[1])}"
+    return " / ".join(fmt.format(v) for v in values)
+
+
+def spread_cell(per_segment, fmt, with_se):
+    """mean ± sd over segments of each number of a row (its se dropped: the sd is the spread)."""
+    per_segment = [v[:1] if with_se else v for v in per_segment]
+    out = []
+    for k in range(len(per_segment[0])):
+        x = [v[k] for v in per_segment if not math.isnan(v[k])]
+        m = sum(x) / len(x) if x else math.nan
+        sd = math.sqrt(sum((u - m) ** 2 for u in x) / (len(x) - 1)) if len(x) > 1 else math.nan
+        out.append(f"{fmt.format(m)} ± {fmt.format(sd)}")
+    return " / ".join(out)
+
+
+def spread_columns(series, threshold, tmp):
+    """Each base segment on its own, cut at the common Udot_c (and by the floor rule)."""
+    cols = []
+    for j, one in enumerate(series):
+        cat = os.path.join(tmp, f"spread{j}.catalog.h5")
+        cr.run(f"{cr.BIN}/gs-events", "-i", one, "--threshold", repr(threshold), "-o", cat, "-q")
+        cr.run(f"{cr.BIN}/gs-events", "-i", one, "--threshold-rule", "floor", "-o",
+               cat.replace(".catalog.h5", ".floor-catalog.h5"), "-q")
+        cols.append(column(one, cat, tmp, f"spread{j}"))
+    return cols
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--series", nargs="+", required=True)
     ap.add_argument("--catalogs", nargs="+", required=True)
     ap.add_argument("--names", nargs="+")
+    ap.add_argument("--spread", nargs="*", default=[],
+                    help="more segments of the base run, one series each: a last column, mean ± sd over them")
     ap.add_argument("--bin", default="bin")
     ap.add_argument("--out")
     a = ap.parse_args()
@@ -60,33 +142,35 @@ def main():
     names = a.names or [os.path.basename(s) for s in a.series]
     if not (len(a.series) == len(a.catalogs) == len(names) >= 2):
         raise SystemExit("compare_dt_segment: give as many --series, --catalogs and --names, at least two")
+    if len(a.spread) == 1:
+        raise SystemExit("compare_dt_segment: --spread needs two segments or more for a standard deviation")
     with tempfile.TemporaryDirectory() as tmp:
         cols = [column(s, c, tmp, k) for k, (s, c) in enumerate(zip(a.series, a.catalogs))]
-    if len({c["threshold"] for c in cols}) != 1:
-        raise SystemExit("compare_dt_segment: the catalogs are cut at different Udot_c: "
-                         + ", ".join(f"{c['threshold']:.6g}" for c in cols))
-    g = lambda v: f"{v:.3g}"
-    rows = [("span [s]", [f"{c['span']:.0f}" for c in cols]),
-            ("events above Udot_c", [str(c["events"]) for c in cols]),
-            ("events per 100 s", [f"{c['rate']:.1f}" for c in cols]),
-            ("time above Udot_c [%]", [f"{c['active']:.2f}" for c in cols]),
-            ("floor rule's own Udot_c [W]", [g(c["floor"]) for c in cols]),
-            ("Udot 10 / 50 / 90 % [W]", [f"{g(c['p10'])} / {g(c['p50'])} / {g(c['p90'])}" for c in cols]),
-            ("force mean ± sd [N]", [f"{c['force']:.4f} ± {c['force_sd']:.4f}" for c in cols]),
-            ("median / largest S [J]", [f"{g(cr.median(c['sizes']))} / {g(max(c['sizes'], default=math.nan))}"
-                                        for c in cols]),
-            ("median / longest T [s]", [f"{g(cr.median(c['durations']))} / {g(max(c['durations'], default=math.nan))}"
-                                        for c in cols])]
+        if len({c["threshold"] for c in cols}) != 1:
+            raise SystemExit("compare_dt_segment: the catalogs are cut at different Udot_c: "
+                             + ", ".join(f"{c['threshold']:.6g}" for c in cols))
+        spread = spread_columns(a.spread, cols[0]["threshold"], tmp)
+    table = []
+    for label, values, fmt in rows():
+        with_se = label.endswith("± se")
+        cells = [cell(values(c), fmt, with_se) for c in cols]
+        if spread:
+            cells.append(spread_cell([values(c) for c in spread], fmt, with_se))
+        table.append((label, cells))
     for key, name in (("sizes", "S"), ("durations", "T"), ("taus", "tau")):
         cells = ["(reference)"]
         for c in cols[1:]:
             d, p = cr.ks_two_sample(cols[0][key], c[key])
             cells.append(f"D = {d:.2f}, p = {p:.2g}")
-        rows.append((f"KS vs {names[0]}: {name}", cells))
+        if spread:
+            ps = sorted(cr.ks_two_sample(cols[0][key], c[key])[1] for c in spread)
+            cells.append(f"p from {ps[0]:.2g} to {ps[-1]:.2g}")
+        table.append((f"KS vs {names[0]}: {name}", cells))
+    heads = names + ([f"{len(spread)} other base segments, mean ± sd"] if spread else [])
     lines = [f"One segment at two time steps, at one Udot_c = {cols[0]['threshold']:.4g} W; "
              "`pipelines/compare_dt_segment.py`.", "",
-             "| | " + " | ".join(names) + " |", "|---|" + "---|" * len(cols)]
-    lines += [f"| {name} | " + " | ".join(cells) + " |" for name, cells in rows]
+             "| | " + " | ".join(heads) + " |", "|---|" + "---|" * len(heads)]
+    lines += [f"| {label} | " + " | ".join(cells) + " |" for label, cells in table]
     cr.write_table(a.out, lines)
 
 

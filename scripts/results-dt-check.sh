@@ -50,6 +50,15 @@ $BIN/gs-events -i "${ours[@]}" --segments "${#ours[@]}" --threshold-rule floor -
 for s in "${base[@]}"; do [[ -f $s ]] || { echo "results-dt-check: $s is not here: no comparison table" >&2; exit 0; }; done
 $BIN/gs-events -i "${base[@]}" --segments "${#base[@]}" --threshold "$threshold" -o "$keep/$tag-dt1.catalog.h5" -q
 $BIN/gs-events -i "${base[@]}" --segments "${#base[@]}" --threshold-rule floor -o "$keep/$tag-dt1.floor-catalog.h5" -q
+# One segment against one: the base run's later segments, each alone, give the spread that a
+# difference must exceed (--spread; up to 10 of those this machine has).
+spread=()
+if ((last == 12)); then
+  for ((k = 13; k <= 22; k++)); do
+    s=runs/results/r1/seg-$(printf %03d "$k").series.h5
+    [[ -f $s ]] && spread+=("$s")
+  done
+fi
 python3 pipelines/compare_dt_segment.py --bin "$BIN" --series "$(IFS=,; echo "${base[*]}")" "$(IFS=,; echo "${ours[*]}")" \
   --catalogs "$keep/$tag-dt1.catalog.h5" "$keep/$tag-dt$label.catalog.h5" --names dt "dt x $DT_SCALE" \
-  --out "$keep/compare-$tag$suffix.md"
+  --out "$keep/compare-$tag$suffix.md" ${spread[@]+--spread "${spread[@]}"}
