@@ -167,7 +167,7 @@ def main():
             cells.append(f"p from {ps[0]:.2g} to {ps[-1]:.2g}")
         table.append((f"KS vs {names[0]}: {name}", cells))
     heads = names + ([f"{len(spread)} other base segments, mean ± sd"] if spread else [])
-    lines = [f"One segment at two time steps, at one Udot_c = {cols[0]['threshold']:.4g} W; "
+    lines = [f"The same stretch of replica 1 ({cols[0]['span']:.0f} s) at two time steps, at one Udot_c = {cols[0]['threshold']:.4g} W; "
              "`pipelines/compare_dt_segment.py`.", "",
              "| | " + " | ".join(heads) + " |", "|---|" + "---|" * len(heads)]
     lines += [f"| {label} | " + " | ".join(cells) + " |" for label, cells in table]
