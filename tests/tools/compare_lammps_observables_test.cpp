@@ -4,20 +4,16 @@
 // triangle's area, h w dt, known here without gs-events).
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "run_tool.hpp"
+#include "script_tree.hpp"
 #include "synthetic_series.hpp"
 
-namespace fs = std::filesystem;
-
 namespace {
+
+using script_tree::slurp;
 
 constexpr double kDt = 0.01;   // s between samples
 constexpr int kSamples = 10000;  // 100 s
@@ -32,17 +28,12 @@ class CompareLammpsObservables : public ScratchDir {
  protected:
   // observables(series, speed, mass, fast, skip_s) as JSON on stdout.
   std::string observables(double skip_s) const {
-    const std::string bin = fs::absolute(fs::path(tool_path("gs-events")).parent_path()).string();
     const std::string py = "import json, sys; sys.path.insert(0, 'pipelines/compare'); import compare_lammps as c; c.BIN = '" +
-                           bin + "'; print(json.dumps(c.observables('" + path("pull.series.h5") + "', 1e-4, 0.008752, False, " +
+                           script_tree::bin() + "'; print(json.dumps(c.observables('pull.series.h5', 1e-4, 0.008752, False, " +
                            std::to_string(skip_s) + ")))";
-    const std::string cmd = "python3 -c \"" + py + "\" >" + path(".out") + " 2>" + path(".err");
-    const int status = std::system(cmd.c_str());
-    std::stringstream out, err;
-    out << std::ifstream(path(".out")).rdbuf();
-    err << std::ifstream(path(".err")).rdbuf();
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << err.str();
-    return out.str();
+    const ToolResult r = script_tree::run_in(path(""), "python3 -c \"" + py + "\"");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return r.out;
   }
   static double field(const std::string& json, const std::string& key) {
     const auto at = json.find("\"" + key + "\": ");
@@ -51,6 +42,7 @@ class CompareLammpsObservables : public ScratchDir {
   }
   void SetUp() override {
     ScratchDir::SetUp();
+    script_tree::copy_in(path(""), {"pipelines/compare/compare_lammps.py"});
     synthetic::SeriesAttrs attrs;
     attrs.sample_interval = kDt;
     attrs.speed = 1e-4;

@@ -6,8 +6,6 @@
 // listed, not silently skipped; a live part whose series are gone is frozen as part-2.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,12 +13,15 @@
 
 #include "io/hdf5.hpp"
 #include "run_tool.hpp"
+#include "script_tree.hpp"
 #include "seismic/catalog_file.hpp"
 #include "synthetic_series.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
+
+using script_tree::slurp;
 
 constexpr int kSegment = 500;  // samples per segment: ten pulses
 
@@ -37,17 +38,10 @@ void write_segment(const std::string& path, int k) {
   }, attrs, (k - 1) * kSegment);
 }
 
-std::string slurp(const std::string& path) {
-  std::stringstream s;
-  s << std::ifstream(path).rdbuf();
-  return s.str();
-}
-
 class ResultsCollect : public ScratchDir {
  protected:
   std::string series(int r, int k) const { return path("runs/results/r" + std::to_string(r) + "/seg-00" + std::to_string(k) + ".series.h5"); }
   std::string keep(int r) const { return path("results/base/r" + std::to_string(r)); }
-  std::string bin() const { return fs::absolute(fs::path(tool_path("gs-events")).parent_path()).string(); }
   // What results-run.sh keeps of bed r after its segment k: the state's time, which ends
   // segment k (segments of 5 s from t = 0), is all compare_replicas reads of it.
   void write_latest_state(int r, int k) const {
@@ -57,21 +51,14 @@ class ResultsCollect : public ScratchDir {
   }
   int events(const std::string& args) const { return run_tool("gs-events", "-q " + args, path("")).exit_code; }
   ToolResult run_collect(const std::string& flags = "") const {
-    const std::string cmd = "cd " + path("") + " && SEGMENT_S=5 BIN=" + bin() + " scripts/results-collect.sh " + flags + " >" +
-                            path(".out") + " 2>" + path(".err");
-    ToolResult r;
-    const int status = std::system(cmd.c_str());
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-    r.err = slurp(path(".err"));
-    return r;
+    return script_tree::run_in(path(""), "SEGMENT_S=5 BIN=" + script_tree::bin() + " scripts/results-collect.sh " + flags);
   }
 
   void SetUp() override {
     ScratchDir::SetUp();
     for (const char* d : {"scripts", "pipelines", "results/base/parts", "runs/results/r1", "runs/results/r2"})
       fs::create_directories(path(d));
-    fs::copy_file("scripts/results-collect.sh", path("scripts/results-collect.sh"));
-    fs::copy_file("pipelines/compare_replicas.py", path("pipelines/compare_replicas.py"));
+    script_tree::copy_in(path(""), {"scripts/results-collect.sh", "pipelines/compare_replicas.py"});
     for (int r = 1; r <= 2; ++r) {
       fs::create_directories(keep(r));
       std::ofstream(keep(r) + "/protocol") << (r == 1 ? "standard\n" : "fast\n");

@@ -5,19 +5,20 @@
 // above 3x the floor, half fall below it, and every other gap sits on the floor.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "run_tool.hpp"
+#include "script_tree.hpp"
 #include "synthetic_series.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
+
+using script_tree::slurp;
 
 constexpr int kSegment = 6000;  // samples: 20 periods of 300
 constexpr int kPeriod = 300;
@@ -32,22 +33,15 @@ double power(int i) {
   return kFloor;
 }
 
-std::string slurp(const std::string& path) {
-  std::stringstream s;
-  s << std::ifstream(path).rdbuf();
-  return s.str();
-}
-
 class SplitSlips : public ScratchDir {
  protected:
   std::string series(int k) const { return path("runs/results/r1/seg-00" + std::to_string(k) + ".series.h5"); }
   int events(const std::string& args) const { return run_tool("gs-events", "-q " + args, path("")).exit_code; }
-  std::string bin() const { return fs::absolute(fs::path(tool_path("gs-events")).parent_path()).string(); }
 
   void SetUp() override {
     ScratchDir::SetUp();
     for (const char* d : {"pipelines", "results/base/parts", "runs/results/r1"}) fs::create_directories(path(d));
-    for (const char* f : {"pipelines/split_slips.py", "pipelines/compare_replicas.py"}) fs::copy_file(f, path(f));
+    script_tree::copy_in(path(""), {"pipelines/split_slips.py", "pipelines/compare_replicas.py"});
     synthetic::SeriesAttrs attrs;
     attrs.sample_interval = 0.01;
     for (int k = 1; k <= 2; ++k)
@@ -63,10 +57,8 @@ class SplitSlips : public ScratchDir {
 };
 
 TEST_F(SplitSlips, TellsGapsThatStayAboveTheFloorFromStops) {
-  const std::string cmd = "cd " + path("") + " && python3 pipelines/split_slips.py --bin " + bin() + " >" +
-                          path(".out") + " 2>" + path(".err");
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(path(".err"));
+  const ToolResult r = script_tree::run_in(path(""), "python3 pipelines/split_slips.py --bin " + script_tree::bin());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string table = slurp(path("results/base/split-slips.md"));
   // 40 periods, each one mainshock-aftershock gap; 39 gaps from an aftershock to the next
   // mainshock, on the floor. Gap minima: 5x (20 gaps) and 0.5x (20): median 2.75x.

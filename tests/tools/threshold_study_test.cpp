@@ -5,8 +5,6 @@
 // study's event counts and times above Udot_c are computed here without gs-events.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -14,11 +12,14 @@
 #include <sstream>
 
 #include "run_tool.hpp"
+#include "script_tree.hpp"
 #include "synthetic_series.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
+
+using script_tree::slurp;
 
 constexpr int kSegment = 10000;  // samples per segment
 constexpr int kHalfWidth = 5;    // samples: a pulse is non-zero on its centre +- 4
@@ -46,12 +47,6 @@ std::vector<Pulse> pulses(int bed) {
   }
 }
 
-std::string slurp(const std::string& path) {
-  std::stringstream s;
-  s << std::ifstream(path).rdbuf();
-  return s.str();
-}
-
 // The cells of the markdown row whose label is `label` (NaN: not a number).
 std::vector<double> row(const std::string& table, const std::string& label) {
   std::istringstream in(table);
@@ -74,22 +69,19 @@ class ThresholdStudy : public ScratchDir {
  protected:
   std::string series(int r, int k) const { return path("runs/results/r" + std::to_string(r) + "/seg-00" + std::to_string(k) + ".series.h5"); }
   std::string keep(int r) const { return path("results/base/r" + std::to_string(r)); }
-  std::string bin() const { return fs::absolute(fs::path(tool_path("gs-events")).parent_path()).string(); }
   int events(const std::string& args) const { return run_tool("gs-events", "-q " + args, path("")).exit_code; }
   int study(std::string* err) const {
-    const std::string cmd = "cd " + path("") + " && python3 pipelines/threshold_study.py --bin " + bin() +
-                            " --thresholds 1.5e-5,3e-5,6e-5,3e-4 --shuffles 20 >" + path(".out") + " 2>" + path(".err");
-    const int status = std::system(cmd.c_str());
-    *err = slurp(path(".err"));
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    const ToolResult r = script_tree::run_in(path(""), "python3 pipelines/threshold_study.py --bin " + script_tree::bin() +
+                                                       " --thresholds 1.5e-5,3e-5,6e-5,3e-4 --shuffles 20");
+    *err = r.err;
+    return r.exit_code;
   }
 
   void SetUp() override {
     ScratchDir::SetUp();
     for (const char* d : {"pipelines", "results/base/parts", "runs/results/r1", "runs/results/r2"})
       fs::create_directories(path(d));
-    for (const char* f : {"pipelines/threshold_study.py", "pipelines/compare_replicas.py", "pipelines/results_page.py"})
-      fs::copy_file(f, path(f));
+    script_tree::copy_in(path(""), {"pipelines/threshold_study.py", "pipelines/compare_replicas.py", "pipelines/results_page.py"});
     synthetic::SeriesAttrs attrs;
     attrs.sample_interval = kDt;
     for (int r = 1; r <= 2; ++r) {
