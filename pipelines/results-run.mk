@@ -10,6 +10,8 @@
 #                                       the fits wander from cut to cut (results/base/threshold-grid.md)
 #   make results-split-slips            the power inside the gaps after large slips
 #                                       (results/base/split-slips.md; pipelines/split_slips.py)
+#   make results-omori-confirm          the Omori excess's one confirmatory look, on the data run
+#                                       after part-2 once they span 2 800 s (pipelines/omori_confirm.py)
 # Replica 1 is loaded the paper's way, replica 2 fast (scripts/results-run.sh).
 RESULTS_SEGMENTS ?= 20
 
@@ -21,7 +23,7 @@ results-run-2: $(TOOLS)
 	scripts/results-run.sh 2 $(RESULTS_SEGMENTS) fast
 results-collect: $(TOOLS)
 	scripts/results-collect.sh
-.PHONY: results-thresholds results-threshold-grid results-split-slips
+.PHONY: results-thresholds results-threshold-grid results-split-slips results-omori-confirm
 results-thresholds: $(TOOLS)
 	python3 pipelines/threshold_study.py --bin $(BIN)
 RESULTS_THRESHOLD_GRID ?= 3e-5,4e-5,5e-5,6e-5,7e-5,8.5e-5,catalog,1.2e-4,1.4e-4,1.7e-4,2e-4,2.5e-4,3e-4,4e-4
@@ -30,6 +32,8 @@ results-threshold-grid: $(TOOLS)
 	  --out results/base/threshold-grid.md
 results-split-slips: $(TOOLS)
 	python3 pipelines/split_slips.py --bin $(BIN)
+results-omori-confirm: $(TOOLS)
+	python3 pipelines/omori_confirm.py --bin $(BIN)
 
 # The fast case (c = 1 m/s, 5 s; configs/paper-fast) from replica 1's relaxed bed.
 .PHONY: results-fast

@@ -27,6 +27,7 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import compare_replicas as cr  # noqa: E402
 from results_page import read_summary  # noqa: E402
+from omori_confirm import pending  # noqa: E402
 
 LIVE = "results/base/parts/live"
 
@@ -99,7 +100,11 @@ def main():
              "| Udot_c [W] | " + " | ".join(f"{x:.3g}" for x, _ in cols) + " |",
              "|---|" + "---|" * len(cols),
              "| time above Udot_c [%] | " + " | ".join(f"{s['active'][0]:.1f}" for _, s in cols) + " |"]
+    held = pending()  # the live part is the Omori confirmation's sample: its one look is omori_confirm.py's
     for key, label, fmt in ROWS:
+        if held and key.startswith("omori"):
+            lines.append(f"| {label} | " + " | ".join("held back (omori_confirm.py)" for _ in cols) + " |")
+            continue
         cells = [fmt.format(*s[key]) if key in s else "too few events" if s.get("too_few") else "–" for _, s in cols]
         lines.append(f"| {label} | " + " | ".join(cells) + " |")
     cr.write_table(a.out, lines)

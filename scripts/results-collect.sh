@@ -14,16 +14,21 @@
 # analysed-from (a segment number; default 2) leaves out the loading transient: the first
 # segments, in which the spring is still being loaded (docs/results-runs.md).
 #   scripts/results-collect.sh [--parts-only] [REPLICA...]     (default: every results/base/rN)
+#   scripts/results-collect.sh --freeze
 # --parts-only refreshes results/base/parts/live.* alone and leaves the published catalog,
 # excerpts and replicas.md as they are: at a session's end it keeps the segments finished
 # after the last publication safe (joinable from their catalog on a new machine, where their
 # series will be gone) without changing what docs/results.md was written from.
+# --freeze makes the live part the next part-K now, its series still here, and does nothing
+# else: the segments finished after it form a new live part, a sample of their own (the
+# Omori confirmation, docs/results-runs.md, reads only those).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=${BIN:-bin}
 
-parts_only=0
+parts_only=0 freeze=0
 if [[ ${1:-} == --parts-only ]]; then parts_only=1; shift; fi
+if [[ ${1:-} == --freeze ]]; then freeze=1; shift; fi
 replicas=("$@")
 if [[ ${#replicas[@]} -eq 0 ]]; then
   for d in results/base/r*/; do replicas+=("$(basename "$d" | sed 's/^r//')"); done
@@ -42,13 +47,20 @@ fi
 # means the same in all; the live part's own floor-rule value is printed beside it.
 parts=results/base/parts
 mkdir -p "$parts"
+if (( freeze )) && [[ ! -f $parts/live.catalog.h5 ]]; then
+  echo "results-collect: --freeze: there is no live part ($parts/live.catalog.h5) to freeze" >&2; exit 2
+fi
 if [[ -f $parts/live.catalog.h5 ]]; then
-  gone=0
+  gone=$freeze
   while read -r s; do [[ -f $s ]] || gone=1; done < "$parts/live.series"
   if (( gone )); then
     k=1; while [[ -f $parts/part-$k.catalog.h5 ]]; do k=$((k + 1)); done
     for x in catalog.h5 catalog-paper.h5 segments; do mv "$parts/live.$x" "$parts/part-$k.$x"; done
     rm -f "$parts/live.series"
+    if (( freeze )); then
+      echo "results-collect: --freeze: the live part is now $parts/part-$k ($(paste -sd, "$parts/part-$k.segments"))" >&2
+      exit 0
+    fi
     echo "results-collect: the live part's series are gone: frozen as $parts/part-$k" >&2
   fi
 fi

@@ -147,4 +147,41 @@ TEST_F(ResultsCollect, JoinsFrozenAndLivePartsAsGsEventsWouldTheirSeries) {
   EXPECT_NE(r.err.find("inside the segments' times"), std::string::npos) << r.err;
 }
 
+// --freeze: the live part becomes part-2 with its series still here; what finishes after it
+// is a live part of its own, and the published catalog joins all three.
+TEST_F(ResultsCollect, FreezeStartsANewLivePartAfterTheFrozenOne) {
+  const std::string p1 = series(1, 1) + " " + series(1, 2) + " " + series(2, 1) + " " + series(2, 2);
+  ASSERT_EQ(events("-i " + p1 + " --segments 2,2 --threshold 1 -o " + path("results/base/parts/part-1.catalog.h5")), 0);
+  ASSERT_EQ(events("-i " + p1 + " --segments 2,2 --threshold 1e-6 -o " + path("results/base/parts/part-1.catalog-paper.h5")), 0);
+  std::ofstream(path("results/base/parts/part-1.segments")) << "r1 1 2\nr2 1 2\n";
+  for (int r = 1; r <= 2; ++r)
+    for (int k = 1; k <= 2; ++k) fs::remove(series(r, k));  // part-1's machine is gone
+  for (int r = 1; r <= 2; ++r)
+    for (int k : {5, 6}) {  // not finished yet
+      fs::remove(series(r, k));
+      fs::remove(keep(r) + "/seg-00" + std::to_string(k) + ".catalog.h5");
+    }
+  for (int r = 1; r <= 2; ++r) write_latest_state(r, 4);
+  EXPECT_NE(run_collect("--freeze").exit_code, 0) << "no live part yet: nothing to freeze";
+  auto r = run_collect();
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(path("results/base/parts/live.segments")), "r1 3 4\nr2 3 4\n");
+
+  r = run_collect("--freeze");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(path("results/base/parts/part-2.segments")), "r1 3 4\nr2 3 4\n");
+  EXPECT_FALSE(fs::exists(path("results/base/parts/live.catalog.h5")));
+
+  write_segment(series(1, 5), 5);
+  ASSERT_EQ(events("-i " + series(1, 5) + " -o " + keep(1) + "/seg-005.catalog.h5"), 0);
+  write_latest_state(1, 5);
+  r = run_collect();
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(path("results/base/parts/live.segments")), "r1 5 5\n") << "only what finished after the freeze";
+  EXPECT_EQ(slurp(path("results/base/catalog.segments")), "r1 1 2\nr2 1 2\nr1 3 4\nr2 3 4\nr1 5 5\n");
+  const auto f = gs::io::File::open(path("results/base/catalog.h5"), gs::io::Mode::read);
+  EXPECT_EQ(f.attr_int("/events", "replicas"), 5);
+  EXPECT_EQ(f.attr_int("/events", "count"), 90) << "ten pulses in each of nine segments";
+}
+
 }  // namespace

@@ -81,7 +81,8 @@ class ThresholdStudy : public ScratchDir {
     ScratchDir::SetUp();
     for (const char* d : {"pipelines", "results/base/parts", "runs/results/r1", "runs/results/r2"})
       fs::create_directories(path(d));
-    script_tree::copy_in(path(""), {"pipelines/threshold_study.py", "pipelines/compare_replicas.py", "pipelines/results_page.py"});
+    script_tree::copy_in(path(""), {"pipelines/threshold_study.py", "pipelines/compare_replicas.py", "pipelines/results_page.py",
+                                    "pipelines/omori_confirm.py", "configs/analysis/shuffle.toml", "configs/analysis/stats.toml"});
     synthetic::SeriesAttrs attrs;
     attrs.sample_interval = kDt;
     for (int r = 1; r <= 2; ++r) {
@@ -144,6 +145,50 @@ TEST_F(ThresholdStudy, RefusesSeriesThatAreNotTheLivePartsOwn) {
   EXPECT_NE(study(&err), 0);
   EXPECT_NE(err.find("not the live part's series"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(path("results/base/threshold-study.md")));
+}
+
+// pipelines/omori_confirm.py on the same tree: bed 1's two segments frozen as part-2 (the data
+// already looked at), bed 2's as the live part (run after). The one look reads the live part
+// alone, only once it spans --min-span, and only once; until it is taken the threshold study
+// holds the Omori rank p of the live part back.
+TEST_F(ThresholdStudy, TheOmoriConfirmationLooksOnceAtTheDataAfterPartTwo) {
+  const std::string parts = path("results/base/parts/");
+  ASSERT_EQ(events("-i " + series(1, 1) + " " + series(1, 2) + " --segments 2 --threshold 3e-5 -o " + parts + "part-2.catalog.h5"), 0);
+  std::ofstream(parts + "part-2.segments") << "r1 1 2\n";
+  auto confirm = [&](const std::string& flags) {
+    return script_tree::run_in(path(""), "python3 pipelines/omori_confirm.py --bin " + script_tree::bin() + " " + flags);
+  };
+  auto r = confirm("--min-span 150");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("nothing run after part-2 yet"), std::string::npos) << r.err;
+
+  ASSERT_EQ(events("-i " + series(2, 1) + " " + series(2, 2) + " --segments 2 --threshold 3e-5 -o " + parts + "live.catalog.h5"), 0);
+  std::ofstream(parts + "live.segments") << "r2 1 2\n";
+  std::string err;
+  ASSERT_EQ(study(&err), 0) << err;  // (its own check: the live part at 3e-5 W is bed 2's alone here)
+  const std::string table = slurp(path("results/base/threshold-study.md"));
+  EXPECT_NE(table.find("| Omori rank p | held back (omori_confirm.py) |"), std::string::npos) << table;
+  EXPECT_EQ(row(table, "productivity rank p").size(), 4u) << "only the Omori row is held back\n" << table;
+
+  r = confirm("--min-span 1000");  // the live part spans 199.99 s
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("200 of 1000 s run after part-2 (r2 1 2): the look waits"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("results/base/omori-confirmation.md")));
+
+  r = confirm("--min-span 150");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string look = slurp(path("results/base/omori-confirmation.md"));
+  int bed2 = 0;
+  for (const Pulse& p : pulses(2)) bed2 += p.height > 3e-5;
+  EXPECT_NE(look.find("| events | " + std::to_string(bed2) + " |"), std::string::npos) << "bed 2's events alone\n" << look;
+  EXPECT_NE(look.find("| runs | r2 1 2 |"), std::string::npos) << look;
+  EXPECT_NE(look.find("**Omori rates, all classes: rank p** (tested at 0.05) | **"), std::string::npos) << look;
+
+  r = confirm("--min-span 150");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("the one look has been taken"), std::string::npos) << r.err;
+  ASSERT_EQ(study(&err), 0) << err;
+  EXPECT_EQ(row(slurp(path("results/base/threshold-study.md")), "Omori rank p").size(), 4u) << "shown once the look is taken";
 }
 
 }  // namespace
