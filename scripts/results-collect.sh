@@ -72,17 +72,28 @@ inputs=() counts=() live_lines=()
 : > "$parts/not-joined.partial"
 for r in "${replicas[@]}"; do
   from=$(cat "results/base/r$r/analysed-from" 2>/dev/null || echo 2)
-  covered=$((from - 1))
+  covered=$((from - 1)) ranges=()
   for f in "$parts"/part-*.segments; do
     [[ -f $f ]] || continue
     while read -r name first last; do
-      [[ $name == "r$r" ]] && (( last > covered )) && covered=$last
+      [[ $name == "r$r" ]] || continue
+      ranges+=("$first $last")
+      (( last > covered )) && covered=$last
     done < "$f"
   done
   block=()
   for cat in results/base/r$r/seg-*.catalog.h5; do
     k=$(basename "$cat" .catalog.h5 | sed 's/^seg-0*//')
-    (( k > covered )) || continue
+    (( k >= from )) || continue
+    if (( k <= covered )); then  # before the live block: in a part, or never joined
+      joined=0
+      for range in "${ranges[@]}"; do
+        read -r first last <<< "$range"
+        (( k >= first && k <= last )) && joined=1
+      done
+      (( joined )) || echo "r$r $k (series gone before it was joined)" >> "$parts/not-joined.partial"
+      continue
+    fi
     series=runs/results/r$r/$(basename "$cat" .catalog.h5).series.h5
     if [[ -f $series ]]; then
       block+=("$k:$series")

@@ -133,6 +133,8 @@ TEST_F(ResultsCollect, JoinsFrozenAndLivePartsAsGsEventsWouldTheirSeries) {
   EXPECT_TRUE(fs::exists(path("results/base/parts/part-2.catalog.h5")));
   EXPECT_EQ(slurp(path("results/base/parts/part-2.segments")), "r1 3 5\nr2 4 4\n");
   EXPECT_EQ(slurp(path("results/base/parts/live.segments")), "r1 6 6\n");
+  EXPECT_EQ(slurp(path("results/base/parts/not-joined")), "r2 3 (series gone before it was joined)\n")
+      << "a gap stays listed when a later part covers the segments after it";
   const auto f = gs::io::File::open(path("results/base/catalog.h5"), gs::io::Mode::read);
   EXPECT_EQ(f.attr_int("/events", "replicas"), 5);
   EXPECT_EQ(f.attr_int("/events", "count"), 90);
