@@ -77,24 +77,26 @@ def log_slope(sizes, durations):
     return b, math.sqrt(resid / (n - 2) / sxx)
 
 
-# Each row: its label, a function of one column giving its numbers, and their format.
+# Each row: its label, a function of one column giving its numbers, their format, and whether
+# those numbers are (value, standard error).
 def rows():
     g = "{:.3g}"
     return [
-        ("span [s]", lambda c: (c["span"],), "{:.0f}"),
-        ("events above Udot_c", lambda c: (c["events"],), "{:.0f}"),
-        ("events per 100 s", lambda c: (c["rate"],), "{:.1f}"),
-        ("time above Udot_c [%]", lambda c: (c["active"],), "{:.2f}"),
-        ("floor rule's own Udot_c [W]", lambda c: (c["floor"],), g),
-        ("Udot 10 / 50 / 90 % [W]", lambda c: (c["p10"], c["p50"], c["p90"]), g),
-        ("force mean [N]", lambda c: (c["force"],), "{:.4f}"),
-        ("force sd [N]", lambda c: (c["force_sd"],), "{:.4f}"),
-        ("median / largest S [J]", lambda c: (cr.median(c["sizes"]), max(c["sizes"], default=math.nan)), g),
-        ("median / longest T [s]", lambda c: (cr.median(c["durations"]), max(c["durations"], default=math.nan)), g),
+        ("span [s]", lambda c: (c["span"],), "{:.0f}", False),
+        ("events above Udot_c", lambda c: (c["events"],), "{:.0f}", False),
+        ("events per 100 s", lambda c: (c["rate"],), "{:.1f}", False),
+        ("time above Udot_c [%]", lambda c: (c["active"],), "{:.2f}", False),
+        ("floor rule's own Udot_c [W]", lambda c: (c["floor"],), g, False),
+        ("Udot 10 / 50 / 90 % [W]", lambda c: (c["p10"], c["p50"], c["p90"]), g, False),
+        ("force mean [N]", lambda c: (c["force"],), "{:.4f}", False),
+        ("force sd [N]", lambda c: (c["force_sd"],), "{:.4f}", False),
+        ("median / largest S [J]", lambda c: (cr.median(c["sizes"]), max(c["sizes"], default=math.nan)), g, False),
+        ("median / longest T [s]", lambda c: (cr.median(c["durations"]), max(c["durations"], default=math.nan)), g,
+         False),
         ("log10 T − 0.55 log10 S (duration at fixed size), mean ± se",
-         lambda c: duration_at_fixed_size(c["sizes"], c["durations"]), "{:.2f}"),
+         lambda c: duration_at_fixed_size(c["sizes"], c["durations"]), "{:.2f}", True),
         ("slope of log10 T on log10 S (1/γ, all events, unbinned) ± se",
-         lambda c: log_slope(c["sizes"], c["durations"]), "{:.2f}")]
+         lambda c: log_slope(c["sizes"], c["durations"]), "{:.2f}", True)]
 
 
 def cell(values, fmt, with_se):
@@ -151,8 +153,7 @@ def main():
                              + ", ".join(f"{c['threshold']:.6g}" for c in cols))
         spread = spread_columns(a.spread, cols[0]["threshold"], tmp)
     table = []
-    for label, values, fmt in rows():
-        with_se = label.endswith("± se")
+    for label, values, fmt, with_se in rows():
         cells = [cell(values(c), fmt, with_se) for c in cols]
         if spread:
             cells.append(spread_cell([values(c) for c in spread], fmt, with_se))
