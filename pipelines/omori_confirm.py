@@ -29,10 +29,21 @@ PARTS = "results/base/parts"
 ALPHA = 0.05
 
 
-def pending(after=2, out="results/base/omori-confirmation.md"):
-    """True while the look waits: part-`after` is frozen and the table is not written. The
-    live studies (threshold_study.py) hold the Omori rank p of newer data back till then."""
-    return os.path.exists(f"{PARTS}/part-{after}.catalog.h5") and not os.path.exists(out)
+def held_back(runs, after=2, out="results/base/omori-confirmation.md"):
+    """True while the look waits (part-`after` frozen, its table not written) and one of
+    `runs`, (bed, first, last) segment ranges, reaches past what parts 1..`after` cover: data
+    of the sample, whose Omori rank p other studies (threshold_study.py) must not print yet."""
+    if not os.path.exists(f"{PARTS}/part-{after}.catalog.h5") or os.path.exists(out):
+        return False
+    covered = {}
+    for k in range(1, after + 1):
+        if not os.path.exists(f"{PARTS}/part-{k}.segments"):
+            continue
+        for line in open(f"{PARTS}/part-{k}.segments"):
+            if line.strip():
+                name, _, last = line.split()
+                covered[name] = max(covered.get(name, 0), int(last))
+    return any(last > covered.get(name, 0) for name, first, last in runs)
 
 
 def sample(after):

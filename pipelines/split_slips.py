@@ -3,7 +3,7 @@
 models": after mainshocks of S >= 1e-5 J the next events come sooner than the whole-event
 shuffles give, after rests of ~0.1 s.)
 
-  pipelines/split_slips.py [--out results/base/split-slips.md]
+  pipelines/split_slips.py [--bin bin] [--out results/base/split-slips.md]
 
 For every run of the live part (results/base/parts/live.segments; its series under
 runs/results/rN/, its catalog results/base/parts/live.catalog.h5) it reads the power between

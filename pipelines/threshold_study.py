@@ -15,7 +15,9 @@ of productivity and of the Omori rates (all classes). "catalog" in --thresholds 
 part's own Udot_c (results/base/parts/live.catalog.h5's @threshold). The series must exist (this machine's
 runs); the table records which it read. A threshold with too few events for gs-stats' fits
 keeps its count and time above, and says "too few events" in the other rows. On the live part's runs, the column at its Udot_c must
-count what results/base/parts/live.catalog.h5 holds, or the study refuses. Standard library only; the tools do the work.
+count what results/base/parts/live.catalog.h5 holds, or the study refuses. While the Omori
+confirmation waits (pipelines/omori_confirm.py), runs that reach into its sample print "held
+back" in the Omori row. Standard library only; the tools do the work.
 """
 
 import argparse
@@ -27,7 +29,7 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import compare_replicas as cr  # noqa: E402
 from results_page import read_summary  # noqa: E402
-from omori_confirm import pending  # noqa: E402
+from omori_confirm import held_back  # noqa: E402
 
 LIVE = "results/base/parts/live"
 
@@ -100,7 +102,7 @@ def main():
              "| Udot_c [W] | " + " | ".join(f"{x:.3g}" for x, _ in cols) + " |",
              "|---|" + "---|" * len(cols),
              "| time above Udot_c [%] | " + " | ".join(f"{s['active'][0]:.1f}" for _, s in cols) + " |"]
-    held = pending()  # the live part is the Omori confirmation's sample: its one look is omori_confirm.py's
+    held = held_back(parsed)  # runs of the Omori confirmation's sample: its one look is omori_confirm.py's
     for key, label, fmt in ROWS:
         if held and key.startswith("omori"):
             lines.append(f"| {label} | " + " | ".join("held back (omori_confirm.py)" for _ in cols) + " |")

@@ -28,7 +28,10 @@ BIN=${BIN:-bin}
 
 parts_only=0 freeze=0
 if [[ ${1:-} == --parts-only ]]; then parts_only=1; shift; fi
-if [[ ${1:-} == --freeze ]]; then freeze=1; shift; fi
+if [[ ${1:-} == --freeze ]]; then
+  (( parts_only == 0 && $# == 1 )) || { echo "results-collect: --freeze takes nothing else" >&2; exit 1; }
+  freeze=1; shift
+fi
 replicas=("$@")
 if [[ ${#replicas[@]} -eq 0 ]]; then
   for d in results/base/r*/; do replicas+=("$(basename "$d" | sed 's/^r//')"); done

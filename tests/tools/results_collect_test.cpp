@@ -165,6 +165,7 @@ TEST_F(ResultsCollect, FreezeStartsANewLivePartAfterTheFrozenOne) {
     }
   for (int r = 1; r <= 2; ++r) write_latest_state(r, 4);
   EXPECT_NE(run_collect("--freeze").exit_code, 0) << "no live part yet: nothing to freeze";
+  EXPECT_NE(run_collect("--freeze 1").err.find("--freeze takes nothing else"), std::string::npos);
   auto r = run_collect();
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(slurp(path("results/base/parts/live.segments")), "r1 3 4\nr2 3 4\n");

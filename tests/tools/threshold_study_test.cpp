@@ -168,7 +168,12 @@ TEST_F(ThresholdStudy, TheOmoriConfirmationLooksOnceAtTheDataAfterPartTwo) {
   ASSERT_EQ(study(&err), 0) << err;  // (its own check: the live part at 3e-5 W is bed 2's alone here)
   const std::string table = slurp(path("results/base/threshold-study.md"));
   EXPECT_NE(table.find("| Omori rank p | held back (omori_confirm.py) |"), std::string::npos) << table;
-  EXPECT_EQ(row(table, "productivity rank p").size(), 4u) << "only the Omori row is held back\n" << table;
+  EXPECT_TRUE(std::isfinite(row(table, "productivity rank p")[0])) << "only the Omori row is held back\n" << table;
+  // Bed 1's segments are part-2's, looked at already: a study of them alone shows the row.
+  const ToolResult old = script_tree::run_in(path(""), "python3 pipelines/threshold_study.py --bin " + script_tree::bin() +
+                                                           " --runs 'r1 1 2' --thresholds 3e-5 --shuffles 20 --out old.md");
+  ASSERT_EQ(old.exit_code, 0) << old.err;
+  EXPECT_TRUE(std::isfinite(row(slurp(path("old.md")), "Omori rank p")[0])) << slurp(path("old.md"));
 
   r = confirm("--min-span 1000");  // the live part spans 199.99 s
   EXPECT_NE(r.exit_code, 0);
@@ -188,7 +193,9 @@ TEST_F(ThresholdStudy, TheOmoriConfirmationLooksOnceAtTheDataAfterPartTwo) {
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("the one look has been taken"), std::string::npos) << r.err;
   ASSERT_EQ(study(&err), 0) << err;
-  EXPECT_EQ(row(slurp(path("results/base/threshold-study.md")), "Omori rank p").size(), 4u) << "shown once the look is taken";
+  const std::string after = slurp(path("results/base/threshold-study.md"));
+  EXPECT_EQ(after.find("held back"), std::string::npos) << after;
+  EXPECT_TRUE(std::isfinite(row(after, "Omori rank p")[0])) << "shown once the look is taken\n" << after;
 }
 
 }  // namespace
