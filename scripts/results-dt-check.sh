@@ -9,17 +9,21 @@
 # segments where their series are on this machine (compare.md).
 # DT_SCALE may be a fraction: DT_SCALE=5/3 is the median-contact basis of this bed
 # (omega_stiffest / omega_median = 1.660 in its state's /timescales), sampled every 6 steps.
+# DAMPING=exact|stable|stable-implicit-walls runs the same segments under that damping mode
+# (gs-shear --damping; DT_SCALE then defaults to 1): the scene's other open choice, e.g. the
+# slider's contacts solved implicitly instead of with the stable cap (docs/contact-law.md).
 #   scripts/results-dt-check.sh [LAST]     (default 12; ~40 min of one core per segment at dt/2)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 last=${1:-12}
-DT_SCALE=${DT_SCALE:-0.5}
+DAMPING=${DAMPING:-}
+case $DAMPING in
+  '' | exact | stable | stable-implicit-walls) ;;
+  *) echo "results-dt-check: DAMPING must be exact, stable or stable-implicit-walls, not $DAMPING" >&2; exit 1 ;;
+esac
+if [[ -n $DAMPING ]]; then DT_SCALE=${DT_SCALE:-1}; else DT_SCALE=${DT_SCALE:-0.5}; fi
 BIN=${BIN:-bin}
 export OMP_NUM_THREADS=1
-work=runs/results/dt-check keep=results/dt-check
-mkdir -p "$work" "$keep"
-start=$work/r1-seg011.state.h5
-[[ -f $start ]] || git show 3409345:results/base/r1/latest.state.h5 > "$start"
 [[ $DT_SCALE =~ ^[0-9.]+(/[0-9]+)?$ ]] || {
   echo "results-dt-check: DT_SCALE must be a number or a fraction a/b, not $DT_SCALE" >&2; exit 1; }
 read -r factor every < <(awk -v s="$DT_SCALE" 'BEGIN {
@@ -27,9 +31,16 @@ read -r factor every < <(awk -v s="$DT_SCALE" 'BEGIN {
   e = (n == 2) ? 10 * ab[2] / ab[1] : 10 / f
   if (f <= 0 || e != int(e) || e < 1) exit 1; printf "%.17g %d\n", f, e }') || {
   echo "results-dt-check: 10 / DT_SCALE must be a whole number of steps (DT_SCALE = $DT_SCALE)" >&2; exit 1; }
-label=${DT_SCALE//\//over}   # a file-name-safe spelling of the factor (5over3)
-suffix=; [[ $DT_SCALE == 0.5 ]] || suffix=-dt$label   # dt/2's table keeps its first name
-scale=(--dt-scale "$factor")
+work=runs/results/dt-check keep=results/dt-check
+mkdir -p "$work" "$keep"
+start=$work/r1-seg011.state.h5
+[[ -f $start ]] || git show 3409345:results/base/r1/latest.state.h5 > "$start"
+label=${DT_SCALE//\//over}${DAMPING:+-$DAMPING}   # file-name-safe (5over3, 1-stable-implicit-walls)
+suffix=; [[ $label == 0.5 ]] || suffix=-dt$label   # dt/2's table keeps its first name
+scale=()   # the first segment's changes; the states it writes carry them on
+[[ $DT_SCALE == 1 ]] || scale+=(--dt-scale "$factor")
+[[ -z $DAMPING ]] || scale+=(--damping "$DAMPING")
+variant="dt x $DT_SCALE${DAMPING:+, $DAMPING}"
 ours=() base=()
 for ((k = 12; k <= last; k++)); do
   name=r1-seg$(printf %03d "$k")-dt$label
@@ -60,5 +71,5 @@ if ((last == 12)); then
   done
 fi
 python3 pipelines/compare_dt_segment.py --bin "$BIN" --series "$(IFS=,; echo "${base[*]}")" "$(IFS=,; echo "${ours[*]}")" \
-  --catalogs "$keep/$tag-dt1.catalog.h5" "$keep/$tag-dt$label.catalog.h5" --names dt "dt x $DT_SCALE" \
+  --catalogs "$keep/$tag-dt1.catalog.h5" "$keep/$tag-dt$label.catalog.h5" --names dt "$variant" \
   --out "$keep/compare-$tag$suffix.md" ${spread[@]+--spread "${spread[@]}"}
