@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   std::string out, rule = "fixed";
   gs::seismic::ThresholdChoice choice;
   std::size_t chunk = 1 << 20;
+  double bridge_power = 0;
   tool.app().add_option("-i,--in", inputs, "granseis.series files (one per replica, or see --segments)")->required();
   tool.declare("-i", gs::cli::PathRole::input, inputs);
   tool.add_output(out, "granseis.catalog file to write");
@@ -62,6 +63,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"fixed", "floor"}))->capture_default_str();
   tool.app().add_option("--floor-sigmas", choice.sigmas, "k of the floor rule")
       ->check(gs::cli::positive())->capture_default_str();
+  tool.app().add_option("--bridge-power", bridge_power,
+                        "join events across rests whose Udot never falls to this [W] (below Udot_c; "
+                        "lib/seismic/gap_bridge.hpp); 0: off, the paper's definition")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   tool.app().add_option("--chunk", chunk, "samples read per chunk")->check(CLI::Range(1ul, 1ul << 30))->capture_default_str();
   return tool.run(argc, argv, [&] {
     choice.from_floor = rule == "floor";
@@ -71,7 +76,7 @@ int main(int argc, char** argv) {
     auto& prov = tool.provenance();
     for (const auto& in : inputs) prov.add_input(in);
     const auto runs = group_runs(inputs, segments);
-    const auto res = gs::seismic::catalog_from_series(runs, choice, chunk);
+    const auto res = gs::seismic::catalog_from_series(runs, choice, chunk, bridge_power);
     if (const auto warning = gs::seismic::threshold_warning(res.summary, res.threshold); !warning.empty()) {
       tool.warn(warning);
     }
@@ -88,6 +93,7 @@ int main(int argc, char** argv) {
       summary.replicas = static_cast<std::int64_t>(runs.size());
       summary.span = sum.span;
       summary.active_time = sum.active_time;
+      summary.bridge_power = res.bridge_power;
       gs::seismic::write_catalog_summary(f, summary);
       if (choice.from_floor) {
         f.set_attr("/events", "floor_median", res.floor.median, "W");
@@ -104,6 +110,11 @@ int main(int argc, char** argv) {
                   res.threshold, res.rule.c_str(), sum.active_time, sum.span, 100 * sum.active_fraction(),
                   gs::seismic::kPaperThreshold, 100 * res.paper_active_fraction);
     tool.note(line);
+    if (res.bridge_power > 0) {
+      std::snprintf(line, sizeof line, "rests whose Udot stays above %.3g W bridged (not the paper's definition)",
+                    res.bridge_power);
+      tool.note(line);
+    }
     for (std::size_t r = 0; r < res.per_replica.size(); ++r) {
       std::snprintf(line, sizeof line, "replica %zu: the floor rule alone gives %.3g W", r, res.per_replica[r].threshold);
       tool.note(line);

@@ -28,6 +28,7 @@ void write_catalog_summary(io::File& f, const CatalogSummary& s) {
   f.set_attr("/events", "span", s.span, "s");
   f.set_attr("/events", "active_time", s.active_time, "s");
   f.set_attr("/events", "active_fraction", s.active_fraction(), "1");
+  f.set_attr("/events", "bridge_power", s.bridge_power, "W");
 }
 
 CatalogSummary read_catalog_summary(const io::File& f) {
@@ -51,6 +52,8 @@ CatalogSummary read_catalog_summary(const io::File& f) {
   s.span = real("span");
   s.active_time = real("active_time");
   s.paper_active_fraction = real("paper_active_fraction");
+  // Catalogs from before the bridge option cut every event at Udot_c alone: 0 is what they did.
+  if (f.has_attr("/events", "bridge_power")) s.bridge_power = f.attr_double("/events", "bridge_power");
   if (f.exists("/threshold/per_replica"))
     s.per_replica = f.read_doubles("/threshold/per_replica", static_cast<long long>(s.replicas));
   return s;

@@ -36,6 +36,7 @@ JoinedCatalog join_catalogs(const std::vector<CatalogPart>& parts) {
   JoinedCatalog j;
   CatalogSummary& s = j.summary;
   s.threshold = parts.front().summary.threshold;
+  s.bridge_power = parts.front().summary.bridge_power;
   s.rule = "joined:";
   bool all_per_replica = true;
   double paper_samples = 0;
@@ -45,6 +46,9 @@ JoinedCatalog join_catalogs(const std::vector<CatalogPart>& parts) {
     if (std::abs(q.threshold - s.threshold) > 1e-9 * s.threshold)
       throw InputError(p.path + ": Udot_c = " + printed(q.threshold) + " W, but " + parts.front().path + " has " +
                        printed(s.threshold) + " W: an event would not mean the same in both");
+    if (q.bridge_power != parts.front().summary.bridge_power)
+      throw InputError(p.path + ": rests bridged above " + printed(q.bridge_power) + " W, but " + parts.front().path +
+                       " above " + printed(parts.front().summary.bridge_power) + " W (0: none): an event would not mean the same in both");
     const auto offset = static_cast<std::int32_t>(s.replicas);
     for (std::size_t i = 0; i < p.catalog.count(); ++i)
       j.catalog.push_back(p.catalog.onset[i], p.catalog.duration[i], p.catalog.size[i], p.catalog.peak[i],

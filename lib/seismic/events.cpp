@@ -1,6 +1,7 @@
 // Streaming avalanche detection; the definition of an event is in events.hpp.
 #include "seismic/events.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -8,15 +9,21 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "seismic/gap_bridge.hpp"
 
 namespace gs::seismic {
 
 EventDetector::EventDetector(EventOptions options, Sink sink)
-    : opt_(options), sink_(std::move(sink)), max_udot_(-std::numeric_limits<double>::infinity()) {
+    : opt_(options),
+      sink_(std::move(sink)),
+      max_udot_(-std::numeric_limits<double>::infinity()),
+      rest_min_(std::numeric_limits<double>::infinity()) {
   if (!std::isfinite(opt_.threshold))
     throw UsageError("events: threshold must be finite, got " + std::to_string(opt_.threshold));
   if (!(opt_.uniform_rtol >= 0))
     throw UsageError("events: uniform_rtol must be >= 0");
+  if (!(opt_.bridge_power >= 0) || !std::isfinite(opt_.bridge_power))
+    throw UsageError("events: bridge_power must be finite and >= 0");
 }
 
 void EventDetector::feed(const std::vector<double>& t, const std::vector<double>& udot) {
@@ -47,6 +54,7 @@ void EventDetector::feed(const double* t, const double* udot, std::size_t n) {
         cur_.peak = uk;
         cur_.first_sample = cur_.last_sample = g;
         cur_.left_censored = true;
+        cur_.rest_min_power = rest_min_;
       }
     } else {
       const double dt = tk - prev_t_;
@@ -71,12 +79,14 @@ void EventDetector::feed(const double* t, const double* udot, std::size_t n) {
         cur_.size = 0.5 * ek * (dt * (1.0 - frac));
         cur_.peak = uk;
         cur_.first_sample = cur_.last_sample = g;
+        cur_.rest_min_power = rest_min_;
       } else if (ep > 0) {  // down-crossing: ep > 0 >= ek
         const double frac = ep / (ep - ek);  // fraction of dt still above
         cur_.size += 0.5 * ep * (dt * frac);
         emit(prev_t_ + dt * frac, false);
       }
     }
+    if (ek <= 0) rest_min_ = std::min(rest_min_, uk);
     prev_t_ = tk;
     prev_e_ = ek;
     ++count_;
@@ -87,6 +97,7 @@ void EventDetector::emit(double end_time, bool right_censored) {
   cur_.duration = end_time - cur_.onset;
   cur_.right_censored = right_censored;
   open_ = false;
+  rest_min_ = std::numeric_limits<double>::infinity();
   ++emitted_;
   if (sink_) sink_(cur_);
 }
@@ -100,9 +111,11 @@ void EventDetector::finish() {
 std::vector<Event> detect_events(const std::vector<double>& t, const std::vector<double>& udot,
                                  const EventOptions& options) {
   std::vector<Event> out;
-  EventDetector d(options, [&out](const Event& e) { out.push_back(e); });
+  GapBridge bridge(options.bridge_power, [&out](const Event& e) { out.push_back(e); });
+  EventDetector d(options, [&bridge](const Event& e) { bridge.add(e); });
   d.feed(t, udot);
   d.finish();
+  bridge.finish();
   return out;
 }
 

@@ -17,6 +17,16 @@
 // sample long (e ≤ 0, > 0, ≤ 0): its duration and size are then those of the interpolated
 // triangle between the two crossings.
 //
+// Rest. Each event records rest_min_power, the smallest sample Udot between the previous
+// event's last sample (or the series' start) and its own first sample, i.e. over the samples
+// with e <= 0 before it (+inf for an event that opens the series). A rest whose minimum stays high is a slip whose power dipped under
+// Udot_c rather than a stop.
+//
+// Bridging (opt-in; not the paper's definition). With options.bridge_power > 0, detect_events
+// and extract_catalog (series_events.hpp) pass the detector's events through a GapBridge
+// (gap_bridge.hpp), which joins an event to the one before it when its rest_min_power is
+// above bridge_power. The detector itself always emits the events as detected.
+//
 // Censoring. If the first sample is above the threshold the true onset is unknown: the
 // event gets onset t_0 and left_censored = true. If the series ends above the threshold
 // (finish() called while an event is open) it ends at the last sample with
@@ -49,6 +59,7 @@ namespace gs::seismic {
 struct EventOptions {
   double threshold = 1e-6;    // Udot_c [W]
   double uniform_rtol = 0.0;  // > 0: require |dt − dt_0| ≤ rtol·dt_0 for every step
+  double bridge_power = 0.0;  // > 0: join events across rests whose Udot stays above it [W]
 };
 
 struct Event {
@@ -58,6 +69,7 @@ struct Event {
   double peak = 0;      // max Udot over the event's samples [W]
   std::uint64_t first_sample = 0;  // global index of the first sample with e > 0
   std::uint64_t last_sample = 0;   // ... and of the last
+  double rest_min_power = 0;       // smallest Udot in the rest before it [W] (+inf: none)
   bool left_censored = false;      // series started inside this event
   bool right_censored = false;     // series ended inside this event
   bool censored() const { return left_censored || right_censored; }
@@ -91,6 +103,7 @@ class EventDetector {
   bool finished_ = false;
   double prev_t_ = 0, prev_e_ = 0, dt0_ = 0;
   double max_udot_;
+  double rest_min_;  // smallest Udot since the last event closed
   // Open event.
   bool open_ = false;
   Event cur_;

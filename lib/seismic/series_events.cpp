@@ -7,6 +7,7 @@
 #include "core/progress.hpp"
 #include "io/hdf5.hpp"
 #include "io/schemas.hpp"
+#include "seismic/gap_bridge.hpp"
 
 namespace gs::seismic {
 
@@ -81,7 +82,8 @@ Catalog extract_catalog(const std::vector<SeriesRun>& runs, const EventOptions& 
   SeriesEventsSummary sum;
   for (std::size_t r = 0; r < runs.size(); ++r) {
     std::vector<Event> events;
-    EventDetector detector(options, [&](const Event& e) { events.push_back(e); });
+    GapBridge bridge(options.bridge_power, [&](const Event& e) { events.push_back(e); });
+    EventDetector detector(options, [&](const Event& e) { bridge.add(e); });
     bool first = true;
     double first_t = 0, last_t = 0;
     for_each_chunk(runs[r], chunk, [&](const std::vector<double>& tb, const std::vector<double>& pb) {
@@ -91,6 +93,7 @@ Catalog extract_catalog(const std::vector<SeriesRun>& runs, const EventOptions& 
       if (!tb.empty()) last_t = tb.back();
     });
     detector.finish();
+    bridge.finish();
     sum.samples += detector.samples();
     sum.events += events.size();
     sum.span += last_t - first_t;
@@ -117,10 +120,12 @@ PowerDistribution read_power_distribution(const SeriesRun& run, std::size_t chun
 }
 
 SeriesCatalog catalog_from_series(const std::vector<SeriesRun>& runs, const ThresholdChoice& choice,
-                                  std::size_t chunk) {
+                                  std::size_t chunk, double bridge_power) {
   SeriesCatalog out;
   EventOptions options;
   options.threshold = choice.fixed;
+  options.bridge_power = bridge_power;
+  out.bridge_power = bridge_power;
   out.rule = "fixed";
   if (choice.from_floor) {
     // The largest of the replicas' values, so that Udot_c lies above every replica's floor.
@@ -135,6 +140,12 @@ SeriesCatalog catalog_from_series(const std::vector<SeriesRun>& runs, const Thre
     if (runs.size() > 1) out.rule += ", the largest of the replicas'";
   }
   out.threshold = options.threshold;
+  if (bridge_power >= out.threshold) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "the bridge power %.3g W is not below Udot_c = %.3g W: no rest could be bridged",
+                  bridge_power, out.threshold);
+    throw UsageError(buf);
+  }
   out.catalog = extract_catalog(runs, options, chunk, &out.summary);
   out.paper_active_fraction = out.summary.power.fraction_above(kPaperThreshold);
   return out;

@@ -23,8 +23,9 @@ struct SeriesEventsSummary {
   std::uint64_t events = 0;    // all detected, censored included
   std::uint64_t censored = 0;  // dropped from the catalog (series began or ended inside)
   double max_power = 0;        // W
-  // Time above Udot_c (every event, censored included) and the series' spans, summed over
-  // replicas [s]: their ratio says whether Udot_c lies above the quiet floor.
+  // Time above Udot_c (every event, censored included; with bridging, the bridged rests too)
+  // and the series' spans, summed over replicas [s]: their ratio says whether Udot_c lies
+  // above the quiet floor.
   double active_time = 0;
   double span = 0;
   PowerDistribution power;     // all samples of all replicas
@@ -64,9 +65,11 @@ struct SeriesCatalog {
   FloorThreshold floor;                  // the replica's whose value was taken (from_floor only)
   std::vector<FloorThreshold> per_replica;  // each replica's own (from_floor only)
   double paper_active_fraction = 0;      // fraction of samples above the paper's 1e-6 W
+  double bridge_power = 0;               // W; 0: no bridging
 };
 
+// bridge_power > 0 joins events across rests whose power stays above it (gap_bridge.hpp).
 SeriesCatalog catalog_from_series(const std::vector<SeriesRun>& runs, const ThresholdChoice& choice,
-                                  std::size_t chunk);
+                                  std::size_t chunk, double bridge_power = 0);
 
 }  // namespace gs::seismic

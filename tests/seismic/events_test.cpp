@@ -195,6 +195,7 @@ TEST(Events, ChunkingDoesNotChangeAnyBit) {
       ASSERT_EQ(got[i].peak, whole[i].peak);
       ASSERT_EQ(got[i].first_sample, whole[i].first_sample);
       ASSERT_EQ(got[i].right_censored, whole[i].right_censored);
+      ASSERT_EQ(got[i].rest_min_power, whole[i].rest_min_power);
     }
   }
 }

@@ -71,6 +71,38 @@ TEST_F(AnalysisCli, EventsRecordsTheTimeAboveTheThresholdAndThePowerPercentiles)
   EXPECT_EQ(f.attr_unit("/events", "power_p90"), "W");
 }
 
+TEST_F(AnalysisCli, BridgingJoinsPulsesWhoseRestsStayAboveTheBridgeAndIsRecorded) {
+  // Seven pulses on a floor of 0.8 W: each rest's lowest sample is the pulses' own foot, 0.4 W
+  // (phases 11 and 19). A bridge below 0.4 W joins all seven; one above it none.
+  const double dt = 0.01;
+  write_pulse_series(path("s.h5"), 7, dt, -1, 0.8);
+  auto events = [&](const std::string& bridge, const std::string& out) {
+    return run_tool("gs-events", "-q -i " + path("s.h5") + " -o " + path(out) + " --threshold 1 --bridge-power " + bridge,
+                    path(""));
+  };
+  ASSERT_EQ(events("0.3", "joined.h5").exit_code, 0);
+  const auto c = gs::seismic::load_catalog(path("joined.h5"));
+  ASSERT_EQ(c.count(), 1u);
+  EXPECT_NEAR(c.onset[0], 12.5 * dt, 1e-9);
+  EXPECT_NEAR(c.duration[0], (300 + 5) * dt, 1e-9);  // first onset to the seventh pulse's end
+  EXPECT_NEAR(c.size[0], 7 * 2.5 * dt, 1e-12);
+  auto f = gs::io::File::open(path("joined.h5"), gs::io::Mode::read);
+  EXPECT_EQ(f.attr_double("/events", "bridge_power"), 0.3);
+  EXPECT_EQ(f.attr_unit("/events", "bridge_power"), "W");
+  ASSERT_EQ(events("0.5", "apart.h5").exit_code, 0);
+  EXPECT_EQ(gs::seismic::load_catalog(path("apart.h5")).count(), 7u);
+  ASSERT_EQ(events("0", "plain.h5").exit_code, 0);
+  EXPECT_EQ(gs::io::File::open(path("plain.h5"), gs::io::Mode::read).attr_double("/events", "bridge_power"), 0.0);
+  // Catalogs cut with different bridges do not join; a bridge at or above Udot_c is refused.
+  const auto mixed = run_tool("gs-join", "-q -i " + path("apart.h5") + " " + path("plain.h5") + " -o " + path("k.h5"), path(""));
+  EXPECT_EQ(mixed.exit_code, 2);
+  EXPECT_NE(mixed.err.find("rests bridged above 0 W"), std::string::npos) << mixed.err;
+  const auto high = events("1", "high.h5");
+  EXPECT_EQ(high.exit_code, 1);
+  EXPECT_NE(high.err.find("not below Udot_c"), std::string::npos) << high.err;
+  EXPECT_FALSE(std::filesystem::exists(path("high.h5")));
+}
+
 TEST_F(AnalysisCli, SegmentsOfOneRunGiveTheCatalogOfTheWholeSeries) {
   const double dt = 0.01;
   write_pulse_series(path("whole.h5"), 7, dt);
