@@ -3,21 +3,24 @@
 puts Udot_c 100x above the paper's 1e-6 W; a referee asks which of our differences from the
 paper are that choice).
 
-  pipelines/threshold_study.py [--runs "r1 12 16" "r2 11 17"] [--thresholds 3e-5,catalog,...]
-                               [--shuffles 200] [--out results/base/threshold-study.md]
+  pipelines/threshold_study.py [--part live | --runs "r1 12 16" "r2 11 17"] [--thresholds 3e-5,catalog,...]
+                               [--bridges 0,3e-5,...] [--shuffles 200] [--out results/base/threshold-study.md]
 
 Cuts the same series (runs/results/rN/seg-NNN.series.h5, each run's consecutive segments one
-run; default: the live part's, results/base/parts/live.segments) at each Udot_c with
+run; default: --part's, results/base/parts/PART.segments, PART = live) at each Udot_c with
 gs-events, shuffles each catalog whole (gs-shuffle --model whole-event, seed 1) and runs
 gs-stats on it (seed 1). One row per threshold: the events, the time above Udot_c, beta,
 gamma, the P(tau) and P(tau_w) exponents at S_c = 1e-6 J, c(0), and the whole-event rank p
-of productivity and of the Omori rates (all classes). "catalog" in --thresholds is the live
-part's own Udot_c (results/base/parts/live.catalog.h5's @threshold). The series must exist (this machine's
+of productivity and of the Omori rates (all classes). "catalog" in --thresholds is the
+part's own Udot_c (results/base/parts/PART.catalog.h5's @threshold). The series must exist (this machine's
 runs); the table records which it read. A threshold with too few events for gs-stats' fits
-keeps its count and time above, and says "too few events" in the other rows. On the live part's runs, the column at its Udot_c must
-count what results/base/parts/live.catalog.h5 holds, or the study refuses. While the Omori
+keeps its count and time above, and says "too few events" in the other rows. On the part's runs, the column at its Udot_c must
+count what results/base/parts/PART.catalog.h5 holds, or the study refuses. While the Omori
 confirmation waits (pipelines/omori_confirm.py), runs that reach into its sample print "held
-back" in the Omori row. Standard library only; the tools do the work.
+back" in the Omori row. --bridges adds, for each Udot_c, columns cut with gs-events
+--bridge-power (events joined across rests whose power stays above it; 0: the paper's cut);
+their "time above" row is then the time inside events. Standard library only; the tools do
+the work.
 """
 
 import argparse
@@ -31,7 +34,7 @@ import compare_replicas as cr  # noqa: E402
 from results_page import read_summary  # noqa: E402
 from omori_confirm import held_back  # noqa: E402
 
-LIVE = "results/base/parts/live"
+PARTS = "results/base/parts"
 
 ROWS = [("events", "events", "{:.0f}"),
         ("beta", "β", "{:.2f} ± {:.2f}"),
@@ -45,24 +48,33 @@ ROWS = [("events", "events", "{:.0f}"),
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--runs", nargs="+", help='"rN FIRST LAST" per run (default: results/base/parts/live.segments)')
+    ap.add_argument("--runs", nargs="+", help='"rN FIRST LAST" per run (default: the part\'s)')
+    ap.add_argument("--part", default="live", help="results/base/parts/PART.{segments,catalog.h5} (default live)")
     ap.add_argument("--thresholds", default="3e-5,5e-5,catalog,2e-4,4e-4",
-                    help="Udot_c values [W]; catalog: the live part's")
+                    help="Udot_c values [W]; catalog: the part's")
+    ap.add_argument("--bridges", default="0", help="bridge powers [W] per Udot_c (gs-events --bridge-power); 0: none")
     ap.add_argument("--shuffles", type=int, default=200)
     ap.add_argument("--bin", default="bin")
     ap.add_argument("--out", default="results/base/threshold-study.md")
     a = ap.parse_args()
     cr.BIN = a.bin
-    for f in (LIVE + ".segments", LIVE + ".catalog.h5"):
+    part = f"{PARTS}/{a.part}"
+    for f in (part + ".segments", part + ".catalog.h5"):
         if not os.path.exists(f):
             raise SystemExit(f"threshold_study: {f} is missing (scripts/results-collect.sh writes it)")
-    live = cr.attrs(LIVE + ".catalog.h5")
-    runs = a.runs or [ln for ln in open(LIVE + ".segments").read().splitlines() if ln.strip()]
+    live = cr.attrs(part + ".catalog.h5")
+    runs = a.runs or [ln for ln in open(part + ".segments").read().splitlines() if ln.strip()]
     try:
         parsed = [(name, int(first), int(last)) for name, first, last in (spec.split() for spec in runs)]
     except ValueError:
         raise SystemExit(f"threshold_study: runs must be \"rN FIRST LAST\", not {runs}")
     thresholds = [live["threshold"] if x == "catalog" else x for x in a.thresholds.split(",")]
+    bridges = a.bridges.split(",")
+    try:
+        if any(float(b) < 0 for b in bridges):
+            raise ValueError
+    except ValueError:
+        raise SystemExit(f"threshold_study: --bridges must be powers >= 0 [W], not {a.bridges}")
     files, counts = [], []
     for name, first, last in parsed:
         segs = [f"runs/results/{name}/seg-{k:03d}.series.h5" for k in range(first, last + 1)]
@@ -73,10 +85,11 @@ def main():
         counts.append(str(len(segs)))
     cols = []
     with tempfile.TemporaryDirectory() as tmp:
-        for x in thresholds:
-            cat, sh, st = (os.path.join(tmp, f"{x}.{s}.h5") for s in ("catalog", "shuffles", "stats"))
-            tables = os.path.join(tmp, f"{x}.tables")
-            cr.run(f"{a.bin}/gs-events", "-i", *files, "--segments", ",".join(counts), "--threshold", x, "-o", cat, "-q")
+        for x, b in ((x, b) for x in thresholds for b in bridges):
+            cat, sh, st = (os.path.join(tmp, f"{x}-{b}.{s}.h5") for s in ("catalog", "shuffles", "stats"))
+            tables = os.path.join(tmp, f"{x}-{b}.tables")
+            cr.run(f"{a.bin}/gs-events", "-i", *files, "--segments", ",".join(counts), "--threshold", x,
+                   "--bridge-power", b, "-o", cat, "-q")
             cr.run(f"{a.bin}/gs-shuffle", "--model", "whole-event", "--count", str(a.shuffles), "--seed", "1",
                    "-i", cat, "-o", sh, "-q")
             r = subprocess.run([f"{a.bin}/gs-stats", "--seed", "1", "-i", cat, "--shuffles", sh, "-o", st,
@@ -89,19 +102,24 @@ def main():
             s = read_summary(os.path.join(tables, "summary.txt"))[0] if r.returncode == 0 else {"too_few": True}
             s["events"] = (float(got["count"]), 0.0)
             s["active"] = (100 * float(got["active_fraction"]), 0.0)
-            # The live part's series at its own Udot_c must give its catalog back.
-            if not a.runs and abs(float(x) / float(live["threshold"]) - 1) < 1e-9 and got["count"] != live["count"]:
+            # The part's series at its own Udot_c, unbridged, must give its catalog back.
+            if (not a.runs and float(b) == 0 and abs(float(x) / float(live["threshold"]) - 1) < 1e-9
+                    and got["count"] != live["count"]):
                 raise SystemExit(f"threshold_study: {got['count']} events at Udot_c = {x} W, but "
-                                 f"{LIVE}.catalog.h5 has {live['count']}: not the live part's series")
-            cols.append((float(x), s))
+                                 f"{part}.catalog.h5 has {live['count']}: not the part's series")
+            cols.append(((float(x), float(b)), s))
     span = sum(float(cr.attrs(f"results/base/{name}/seg-{k:03d}.catalog.h5")["span"])
                for name, first, last in parsed for k in range(first, last + 1))
     lines = [f"The same series cut at several Udot_c (`pipelines/threshold_study.py`): runs {', '.join(runs)} "
              f"({span:.0f} s), each catalog against {a.shuffles} whole-event shuffles (seed 1), gs-stats seed 1. "
              f"The catalog's Udot_c is {float(live['threshold']):.3g} W; the paper's is 1e-6 W.", "",
-             "| Udot_c [W] | " + " | ".join(f"{x:.3g}" for x, _ in cols) + " |",
-             "|---|" + "---|" * len(cols),
-             "| time above Udot_c [%] | " + " | ".join(f"{s['active'][0]:.1f}" for _, s in cols) + " |"]
+             "| Udot_c [W] | " + " | ".join(f"{x:.3g}" for (x, _), _ in cols) + " |",
+             "|---|" + "---|" * len(cols)]
+    if any(b > 0 for (_, b), _ in cols):
+        lines += ["| rests bridged above [W] | " + " | ".join(f"{b:.3g}" if b > 0 else "none" for (_, b), _ in cols) + " |",
+                  "| time inside events [%] | " + " | ".join(f"{s['active'][0]:.1f}" for _, s in cols) + " |"]
+    else:
+        lines.append("| time above Udot_c [%] | " + " | ".join(f"{s['active'][0]:.1f}" for _, s in cols) + " |")
     held = held_back(parsed)  # runs of the Omori confirmation's sample: its one look is omori_confirm.py's
     for key, label, fmt in ROWS:
         if held and key.startswith("omori"):

@@ -83,13 +83,19 @@ class ThresholdStudy : public ScratchDir {
       fs::create_directories(path(d));
     script_tree::copy_in(path(""), {"pipelines/threshold_study.py", "pipelines/compare_replicas.py", "pipelines/results_page.py",
                                     "pipelines/omori_confirm.py", "configs/analysis/shuffle.toml", "configs/analysis/stats.toml"});
+    write_beds(0.0);
+    std::ofstream(path("results/base/parts/live.segments")) << "r1 1 2\nr2 1 2\n";
+  }
+  // The two beds' series and segment catalogs; `floor` W added to every sample.
+  void write_beds(double floor) const {
     synthetic::SeriesAttrs attrs;
     attrs.sample_interval = kDt;
     for (int r = 1; r <= 2; ++r) {
       fs::create_directories(keep(r));
-      std::vector<double> power(2 * kSegment, 0.0);
+      std::vector<double> power(2 * kSegment, floor);
       for (const Pulse& p : pulses(r))
-        for (int d = -kHalfWidth + 1; d < kHalfWidth; ++d) power[p.centre + d] = p.height * (1.0 - std::abs(d) / double(kHalfWidth));
+        for (int d = -kHalfWidth + 1; d < kHalfWidth; ++d)
+          power[p.centre + d] = floor + p.height * (1.0 - std::abs(d) / double(kHalfWidth));
       for (int k = 1; k <= 2; ++k) {
         synthetic::write_series(series(r, k), k * kSegment, [&](int i, std::vector<double>& row) {
           row[synthetic::kT] = kDt * i;
@@ -98,7 +104,6 @@ class ThresholdStudy : public ScratchDir {
         ASSERT_EQ(events("-i " + series(r, k) + " -o " + keep(r) + "/seg-00" + std::to_string(k) + ".catalog.h5"), 0);
       }
     }
-    std::ofstream(path("results/base/parts/live.segments")) << "r1 1 2\nr2 1 2\n";
   }
 };
 
@@ -143,8 +148,37 @@ TEST_F(ThresholdStudy, RefusesSeriesThatAreNotTheLivePartsOwn) {
             0);
   std::string err;
   EXPECT_NE(study(&err), 0);
-  EXPECT_NE(err.find("not the live part's series"), std::string::npos) << err;
+  EXPECT_NE(err.find("not the part's series"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(path("results/base/threshold-study.md")));
+}
+
+TEST_F(ThresholdStudy, BridgesJoinAcrossRestsAboveTheBridgeOnlyAndReadTheNamedPart) {
+  // Every rest now sits on a 1e-6 W floor: a bridge below it joins each run into one event
+  // (its first onset to its last end), one above it changes nothing. Part "p" is the beds'.
+  write_beds(1e-6);
+  const std::string all = series(1, 1) + " " + series(1, 2) + " " + series(2, 1) + " " + series(2, 2);
+  ASSERT_EQ(events("-i " + all + " --segments 2,2 --threshold 3e-5 -o " + path("results/base/parts/p.catalog.h5")), 0);
+  std::ofstream(path("results/base/parts/p.segments")) << "r1 1 2\nr2 1 2\n";
+  const ToolResult r = script_tree::run_in(path(""), "python3 pipelines/threshold_study.py --bin " + script_tree::bin() +
+                                                         " --part p --thresholds catalog --bridges 0,5e-7,2e-6 --shuffles 20 --out b.md");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string table = slurp(path("b.md"));
+  const auto counted = row(table, "events"), inside = row(table, "time inside events [%]");
+  ASSERT_EQ(counted.size(), 3u) << table;
+  ASSERT_EQ(inside.size(), 3u) << table;
+  int n = 0;
+  for (int bed = 1; bed <= 2; ++bed)
+    for (const Pulse& p : pulses(bed)) n += p.height + 1e-6 > 3e-5;
+  EXPECT_EQ(counted[0], n) << table;
+  EXPECT_EQ(counted[1], 2) << table;
+  EXPECT_EQ(counted[2], n) << table;
+  EXPECT_GT(inside[1], 90) << "each run is one event from its first pulse to its last\n" << table;
+  EXPECT_DOUBLE_EQ(inside[2], inside[0]) << table;
+  EXPECT_NE(table.find("| rests bridged above [W] | none | 5e-07 | 2e-06 |"), std::string::npos) << table;
+  const ToolResult bad = script_tree::run_in(path(""), "python3 pipelines/threshold_study.py --bin " + script_tree::bin() +
+                                                           " --part p --bridges 0,-1 --out c.md");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--bridges must be powers >= 0"), std::string::npos) << bad.err;
 }
 
 // pipelines/omori_confirm.py on the same tree: bed 1's two segments frozen as part-2 (the data
