@@ -821,7 +821,8 @@ def write_report(res, out):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
+                         epilog="Exit codes: 0 ok; 1 a refusal or a failed tool (one line saying why); 2 bad arguments.")
     ap.add_argument("--quick", action="store_true", help="fewer repetitions, smaller sweep and analysis")
     ap.add_argument("--out", default=os.path.join(ROOT, "bench", "results", "latest"), help="OUT.txt, OUT.json")
     ap.add_argument("--reps", type=int, help="repetitions of each paper-bed run (default 3, quick 2)")

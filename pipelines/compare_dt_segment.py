@@ -131,7 +131,8 @@ def spread_columns(series, threshold, tmp):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
+                         epilog="Exit codes: 0 ok; 1 a refusal or a failed tool (one line saying why); 2 bad arguments.")
     ap.add_argument("--series", nargs="+", required=True)
     ap.add_argument("--catalogs", nargs="+", required=True)
     ap.add_argument("--names", nargs="+")

@@ -128,7 +128,8 @@ def pieces(results):
 
 def main():
     global BIN, SEGMENT_S
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
+                         epilog="Exit codes: 0 ok; 1 a refusal or a failed tool (one line saying why); 2 bad arguments.")
     ap.add_argument("--results", default="results")
     ap.add_argument("--bin", default="bin")
     ap.add_argument("--out", help="markdown table (default RESULTS/base/replicas.md)")

@@ -62,7 +62,8 @@ def sample(after):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
+                         epilog="Exit codes: 0 ok; 1 a refusal or a failed tool (one line saying why); 2 bad arguments.")
     ap.add_argument("--after", type=int, default=2, help="the last part already looked at")
     ap.add_argument("--min-span", type=float, default=2800.0, help="the sample's size at the one look [s]")
     ap.add_argument("--bin", default="bin")

@@ -190,7 +190,8 @@ def series_facts(path):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
+                         epilog="Exit codes: 0 ok; 1 a refusal or a failed tool (one line saying why); 2 bad arguments.")
     ap.add_argument("--template", required=True)
     ap.add_argument("--build", required=True, help="make results' analysis folder (build/results)")
     ap.add_argument("--results", required=True, help="the committed inputs (results/)")

@@ -30,7 +30,8 @@ WINDOW_S = 2.0  # s after the mainshock's onset
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
+                         epilog="Exit codes: 0 ok; 1 a refusal or a failed tool (one line saying why); 2 bad arguments.")
     ap.add_argument("--bin", default="bin")
     ap.add_argument("--out", default="results/base/split-slips.md")
     a = ap.parse_args()

@@ -47,7 +47,8 @@ ROWS = [("events", "events", "{:.0f}"),
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
+                         epilog="Exit codes: 0 ok; 1 a refusal or a failed tool (one line saying why); 2 bad arguments.")
     ap.add_argument("--runs", nargs="+", help='"rN FIRST LAST" per run (default: the part\'s)')
     ap.add_argument("--part", default="live", help="results/base/parts/PART.{segments,catalog.h5} (default live)")
     ap.add_argument("--thresholds", default="3e-5,5e-5,catalog,2e-4,4e-4",
