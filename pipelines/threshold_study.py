@@ -10,7 +10,8 @@ Cuts the same series (runs/results/rN/seg-NNN.series.h5, each run's consecutive 
 run; default: --part's, results/base/parts/PART.segments, PART = live) at each Udot_c with
 gs-events, shuffles each catalog whole (gs-shuffle --model whole-event, seed 1) and runs
 gs-stats on it (seed 1). One row per threshold: the events, the time above Udot_c, beta,
-gamma, the P(tau) and P(tau_w) exponents at S_c = 1e-6 J, c(0), and the whole-event rank p
+gamma (gs-stats' fit, and the least-squares slope 1/gamma of log T on log S over all events),
+the P(tau) and P(tau_w) exponents at S_c = 1e-6 J, c(0), and the whole-event rank p
 of productivity and of the Omori rates (all classes). "catalog" in --thresholds is the
 part's own Udot_c (results/base/parts/PART.catalog.h5's @threshold). The series must exist (this machine's
 runs); the table records which it read. A threshold with too few events for gs-stats' fits
@@ -33,12 +34,14 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import compare_replicas as cr  # noqa: E402
 from results_page import read_summary  # noqa: E402
 from omori_confirm import held_back  # noqa: E402
+from compare_dt_segment import log_slope  # noqa: E402
 
 PARTS = "results/base/parts"
 
 ROWS = [("events", "events", "{:.0f}"),
         ("beta", "β", "{:.2f} ± {:.2f}"),
         ("gamma", "γ", "{:.2f} ± {:.2f}"),
+        ("ts_slope", "1/γ by least squares, all events", "{:.2f} ± {:.2f}"),
         ("tau_exponent_sc1e-06", "P(τ) exp.", "{:.2f} ± {:.2f}"),
         ("tau_w_exponent_sc1e-06", "P(τ_w) exp.", "{:.2f} ± {:.2f}"),
         ("c0", "c(0)", "{:.2f} ± {:.2f}"),
@@ -103,6 +106,12 @@ def main():
             s = read_summary(os.path.join(tables, "summary.txt"))[0] if r.returncode == 0 else {"too_few": True}
             s["events"] = (float(got["count"]), 0.0)
             s["active"] = (100 * float(got["active_fraction"]), 0.0)
+            # The slope of log T on log S over every event: no binning or fit range to move
+            # with the catalog, as gs-stats' γ fit does (the paper's 1/γ is 0.83).
+            ev = os.path.join(tmp, f"{x}-{b}.events.txt")
+            cr.run(f"{a.bin}/gs-export", "catalog", "-i", cat, "-o", ev, "--s-c", "0", "-q")
+            rows = cr.table(ev)  # onset duration size ...
+            s["ts_slope"] = log_slope([r[2] for r in rows], [r[1] for r in rows])
             # The part's series at its own Udot_c, unbridged, must give its catalog back.
             if (not a.runs and float(b) == 0 and abs(float(x) / float(live["threshold"]) - 1) < 1e-9
                     and got["count"] != live["count"]):

@@ -82,7 +82,8 @@ class ThresholdStudy : public ScratchDir {
     for (const char* d : {"pipelines", "results/base/parts", "runs/results/r1", "runs/results/r2"})
       fs::create_directories(path(d));
     script_tree::copy_in(path(""), {"pipelines/threshold_study.py", "pipelines/compare_replicas.py", "pipelines/results_page.py",
-                                    "pipelines/omori_confirm.py", "configs/analysis/shuffle.toml", "configs/analysis/stats.toml"});
+                                    "pipelines/omori_confirm.py", "pipelines/compare_dt_segment.py",
+                                    "configs/analysis/shuffle.toml", "configs/analysis/stats.toml"});
     write_beds(0.0);
     std::ofstream(path("results/base/parts/live.segments")) << "r1 1 2\nr2 1 2\n";
   }
@@ -132,6 +133,24 @@ TEST_F(ThresholdStudy, CountsTheEventsAndTimeAboveEachThresholdThatThePulsesGive
     EXPECT_NEAR(above[i], 100 * inside / span, 0.051) << "Udot_c = " << kThresholds[i] << "\n" << table;
   }
   EXPECT_LT(counted[3], 50) << "fewer than gs-stats' fits need";
+  // The least-squares slope of log T on log S, from the pulses: above Udot_c a pulse of height
+  // h is a triangle of duration T = 2 w (1 - c/h) and size S = w h (1 - c/h)^2 (w = its half-width).
+  const auto slope = row(table, "1/γ by least squares, all events");
+  ASSERT_EQ(slope.size(), 4u) << table;
+  for (int i = 0; i < 3; ++i) {
+    const double c = kThresholds[i], w = kHalfWidth * kDt;
+    std::vector<double> x, y;
+    for (int r = 1; r <= 2; ++r)
+      for (const Pulse& p : pulses(r))
+        if (p.height > c) {
+          x.push_back(std::log10(w * p.height * (1 - c / p.height) * (1 - c / p.height)));
+          y.push_back(std::log10(2 * w * (1 - c / p.height)));
+        }
+    double mx = 0, my = 0, sxx = 0, sxy = 0;
+    for (std::size_t j = 0; j < x.size(); ++j) mx += x[j] / x.size(), my += y[j] / x.size();
+    for (std::size_t j = 0; j < x.size(); ++j) sxx += (x[j] - mx) * (x[j] - mx), sxy += (x[j] - mx) * (y[j] - my);
+    EXPECT_NEAR(slope[i], sxy / sxx, 0.006) << "Udot_c = " << c << "\n" << table;  // printed to 2 decimals
+  }
   EXPECT_NE(table.find("| β | "), std::string::npos);
   const auto beta = row(table, "β");
   ASSERT_EQ(beta.size(), 4u) << table;
