@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""Segments of the full bed at two time steps, side by side (issue 15, docs/results-runs.md
-"The time step"): replica 1's segments from 12 on at dt (the base run) and again from the
-same state at dt/2 (scripts/results-dt-check.sh), both sampled at the same times and cut at
-one Udot_c (results/base/catalog.h5's).
+"""Segments of the full bed run two ways, side by side (issue 15, docs/results-runs.md
+"The time step"): replica 1's segments from 12 on as the base run made them and again from
+the same state at another time step or damping mode (scripts/results-dt-check.sh), both
+sampled at the same times and cut at one Udot_c (results/base/catalog.h5's).
 
   pipelines/compare_dt_segment.py --series BASE1.h5,BASE2.h5 OTHER1.h5,OTHER2.h5 \\
       --catalogs BASE.h5 OTHER.h5 [--names dt dt/2] [--out FILE]
@@ -169,7 +169,8 @@ def main():
             cells.append(f"p from {ps[0]:.2g} to {ps[-1]:.2g}")
         table.append((f"KS vs {names[0]}: {name}", cells))
     heads = names + ([f"{len(spread)} other base segments, mean ± sd"] if spread else [])
-    lines = [f"The same stretch of replica 1 ({cols[0]['span']:.0f} s) at two time steps, at one Udot_c = {cols[0]['threshold']:.4g} W; "
+    lines = [f"The same stretch of replica 1 ({cols[0]['span']:.0f} s) run two ways ({names[0]}; {names[1]}), "
+             f"at one Udot_c = {cols[0]['threshold']:.4g} W; "
              "`pipelines/compare_dt_segment.py`.", "",
              "| | " + " | ".join(heads) + " |", "|---|" + "---|" * len(heads)]
     lines += [f"| {label} | " + " | ".join(cells) + " |" for label, cells in table]

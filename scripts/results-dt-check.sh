@@ -40,7 +40,7 @@ suffix=; [[ $label == 0.5 ]] || suffix=-dt$label   # dt/2's table keeps its firs
 scale=()   # the first segment's changes; the states it writes carry them on
 [[ $DT_SCALE == 1 ]] || scale+=(--dt-scale "$factor")
 [[ -z $DAMPING ]] || scale+=(--damping "$DAMPING")
-variant="dt x $DT_SCALE${DAMPING:+, $DAMPING}"
+variant="dt x $DT_SCALE${DAMPING:+, $DAMPING}" origin=$start
 ours=() base=()
 for ((k = 12; k <= last; k++)); do
   name=r1-seg$(printf %03d "$k")-dt$label
@@ -70,6 +70,8 @@ if ((last == 12)); then
     [[ -f $s ]] && spread+=("$s")
   done
 fi
+base_name=dt   # with DAMPING, the base run's mode beside it
+[[ -z $DAMPING ]] || base_name="dt, $($BIN/gs-info "$origin" | awk '$2 == "@damping_mode" { print $4 }')"
 python3 pipelines/compare_dt_segment.py --bin "$BIN" --series "$(IFS=,; echo "${base[*]}")" "$(IFS=,; echo "${ours[*]}")" \
-  --catalogs "$keep/$tag-dt1.catalog.h5" "$keep/$tag-dt$label.catalog.h5" --names dt "$variant" \
+  --catalogs "$keep/$tag-dt1.catalog.h5" "$keep/$tag-dt$label.catalog.h5" --names "$base_name" "$variant" \
   --out "$keep/compare-$tag$suffix.md" ${spread[@]+--spread "${spread[@]}"}
