@@ -11,6 +11,8 @@
 #   make results-bridges                part-2's series at the catalog's Udot_c with events joined
 #                                       across rests that stay above 2e-5 ... 7e-5 W: what the
 #                                       splitting of slips by Udot_c does (results/base/bridge-study.md)
+#   make results-segments               each bed segment by segment: force, slider height and
+#                                       tilt, creep floor, event rate (results/base/segment-drift.md)
 #   make results-split-slips            the power inside the gaps after large slips
 #                                       (results/base/split-slips.md; pipelines/split_slips.py)
 #   make results-omori-confirm          the Omori excess's one confirmatory look, on the data run
@@ -26,7 +28,7 @@ results-run-2: $(TOOLS)
 	scripts/results-run.sh 2 $(RESULTS_SEGMENTS) fast
 results-collect: $(TOOLS)
 	scripts/results-collect.sh
-.PHONY: results-thresholds results-threshold-grid results-bridges results-split-slips results-omori-confirm
+.PHONY: results-thresholds results-threshold-grid results-bridges results-segments results-split-slips results-omori-confirm
 results-thresholds: $(TOOLS)
 	python3 pipelines/threshold_study.py --bin $(BIN)
 RESULTS_THRESHOLD_GRID ?= 3e-5,4e-5,5e-5,6e-5,7e-5,8.5e-5,catalog,1.2e-4,1.4e-4,1.7e-4,2e-4,2.5e-4,3e-4,4e-4
@@ -37,6 +39,8 @@ RESULTS_BRIDGES ?= 0,2e-5,3e-5,5e-5,7e-5
 results-bridges: $(TOOLS)
 	python3 pipelines/threshold_study.py --bin $(BIN) --part part-2 --thresholds catalog --bridges $(RESULTS_BRIDGES) \
 	  --out results/base/bridge-study.md
+results-segments: $(TOOLS)
+	python3 pipelines/segment_drift.py --bin $(BIN)
 results-split-slips: $(TOOLS)
 	python3 pipelines/split_slips.py --bin $(BIN)
 results-omori-confirm: $(TOOLS)

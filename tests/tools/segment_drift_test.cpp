@@ -1,0 +1,77 @@
+// pipelines/segment_drift.py on a made-up tree: one bed of three segments whose force, slider
+// height and tilt are known per segment (the force alternates a ± d, so its mean is a and its
+// standard deviation d), with a power pulse every 50 samples on a floor that is the median.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "run_tool.hpp"
+#include "script_tree.hpp"
+#include "synthetic_series.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kSegment = 1000;  // samples; 0.01 s apart: 10 s a segment
+constexpr int kForce = synthetic::kForce, kY = 3, kAngle = 6, kPower = synthetic::kPower;
+
+class SegmentDrift : public ScratchDir {
+ protected:
+  void SetUp() override {
+    ScratchDir::SetUp();
+    fs::create_directories(path("runs/results/r1"));
+    fs::create_directories(path("results/base/parts"));
+    script_tree::copy_in(path(""), {"pipelines/segment_drift.py", "pipelines/compare_replicas.py"});
+    synthetic::SeriesAttrs attrs;
+    attrs.sample_interval = 0.01;
+    for (int k = 1; k <= 3; ++k) {
+      synthetic::write_series(series(k), k * kSegment, [k](int i, std::vector<double>& row) {
+        row[synthetic::kT] = 0.01 * i;
+        row[kForce] = 0.1 * k + (i % 2 ? 0.02 : -0.02);
+        row[kY] = 0.1 + 0.001 * k;
+        row[kAngle] = 0.002 * k;
+        const int phase = i % 50;  // a pulse of 2 W over phases 11-19, else the 1e-3 W floor
+        row[kPower] = phase > 10 && phase < 20 ? 2.0 - 0.4 * std::abs(phase - 15) : 1e-3;
+      }, attrs, (k - 1) * kSegment);
+    }
+    // The Udot_c the script takes from part-1: 1 W.
+    ASSERT_EQ(run_tool("gs-events", "-q -i " + series(1) + " --threshold 1 -o " + path("results/base/parts/part-1.catalog.h5"),
+                       path("")).exit_code, 0);
+  }
+  std::string series(int k) const { return path("runs/results/r1/seg-00" + std::to_string(k) + ".series.h5"); }
+};
+
+TEST_F(SegmentDrift, ReportsEachSegmentsForceHeightTiltFloorAndRate) {
+  const auto r = script_tree::run_in(path(""), "python3 pipelines/segment_drift.py --bin " + script_tree::bin() + " --beds r1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string table = script_tree::slurp(path("results/base/segment-drift.md"));
+  // Segment k: force 0.1 k ± 0.02 N, y 100 + k mm, angle 2 k mrad; median power 1e-3 W (the
+  // floor: 41 of every 50 samples; gs-events' percentiles sit in 1 % bins); 20 pulses above
+  // 1 W in a span of 9.99 s (1000 samples), none cut by a seam (1000 = 20 x 50).
+  for (int k = 1; k <= 3; ++k) {
+    std::ostringstream want;
+    want << "| " << k << " | " << std::fixed;
+    want.precision(3);
+    want << 0.1 * k << " ± 0.020 | ";
+    want.precision(2);
+    want << 100.0 + k << " | ";
+    want.precision(1);
+    want << 2.0 * k << " | ";
+    const auto at = table.find(want.str());
+    ASSERT_NE(at, std::string::npos) << want.str() << "\n" << table;
+    std::istringstream rest(table.substr(at + want.str().size()));
+    double median = 0, rate = 0;
+    std::string bar;
+    rest >> median >> bar >> rate;
+    EXPECT_NEAR(median, 1e-3, 0.015e-3) << table;
+    EXPECT_NEAR(rate, 2000 / 9.99, 0.05) << table;
+  }
+  const auto none = script_tree::run_in(path(""), "python3 pipelines/segment_drift.py --bin " + script_tree::bin() + " --beds r7");
+  EXPECT_NE(none.exit_code, 0);
+  EXPECT_NE(none.err.find("no series of bed r7"), std::string::npos) << none.err;
+}
+
+}  // namespace
