@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
       ->check(gs::cli::positive())->capture_default_str();
   tool.app().add_option("--bridge-power", bridge_power,
                         "join events across rests whose Udot never falls to this [W] (below Udot_c; "
-                        "lib/seismic/gap_bridge.hpp); 0: off, the paper's definition")
+                        "lib/seismic/events.hpp); 0: off, the paper's definition")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   tool.app().add_option("--chunk", chunk, "samples read per chunk")->check(CLI::Range(1ul, 1ul << 30))->capture_default_str();
   return tool.run(argc, argv, [&] {

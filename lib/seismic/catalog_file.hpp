@@ -24,7 +24,7 @@ struct CatalogSummary {
   std::int64_t replicas = 0, samples = 0, censored_dropped = 0;
   double span = 0, active_time = 0;  // [s]
   double paper_active_fraction = 0;  // above the paper's 1e-6 W [1]
-  double bridge_power = 0;           // @bridge_power [W]: rests above it joined (gap_bridge.hpp); 0: none
+  double bridge_power = 0;           // @bridge_power [W]: rests above it joined (events.hpp); 0: none
   std::vector<double> per_replica;   // /threshold/per_replica [W]: the floor rule per replica; empty for fixed
 
   double active_fraction() const { return span > 0 ? active_time / span : 0; }

@@ -9,7 +9,6 @@
 #include <utility>
 
 #include "core/error.hpp"
-#include "seismic/gap_bridge.hpp"
 
 namespace gs::seismic {
 
@@ -98,24 +97,48 @@ void EventDetector::emit(double end_time, bool right_censored) {
   cur_.right_censored = right_censored;
   open_ = false;
   rest_min_ = std::numeric_limits<double>::infinity();
-  ++emitted_;
-  if (sink_) sink_(cur_);
+  deliver(cur_);
+}
+
+void EventDetector::deliver(const Event& e) {
+  if (opt_.bridge_power <= 0) {
+    ++emitted_;
+    if (sink_) sink_(e);
+    return;
+  }
+  if (holding_ && e.rest_min_power > opt_.bridge_power) {
+    held_.duration = e.onset + e.duration - held_.onset;
+    held_.size += e.size;
+    held_.peak = std::max(held_.peak, e.peak);
+    held_.last_sample = e.last_sample;
+    held_.right_censored = e.right_censored;
+    return;
+  }
+  if (holding_) {
+    ++emitted_;
+    if (sink_) sink_(held_);
+  }
+  held_ = e;
+  holding_ = true;
 }
 
 void EventDetector::finish() {
   if (finished_) return;
   finished_ = true;
   if (open_) emit(prev_t_, true);
+  if (holding_) {
+    holding_ = false;
+    ++emitted_;
+    if (sink_) sink_(held_);
+  }
 }
 
 std::vector<Event> detect_events(const std::vector<double>& t, const std::vector<double>& udot,
                                  const EventOptions& options) {
   std::vector<Event> out;
-  GapBridge bridge(options.bridge_power, [&out](const Event& e) { out.push_back(e); });
-  EventDetector d(options, [&bridge](const Event& e) { bridge.add(e); });
+  EventDetector d(options, [&out](const Event& e) { out.push_back(e); });
   d.feed(t, udot);
   d.finish();
-  bridge.finish();
   return out;
 }
 

@@ -22,10 +22,13 @@
 // with e <= 0 before it (+inf for an event that opens the series). A rest whose minimum stays high is a slip whose power dipped under
 // Udot_c rather than a stop.
 //
-// Bridging (opt-in; not the paper's definition). With options.bridge_power > 0, detect_events
-// and extract_catalog (series_events.hpp) pass the detector's events through a GapBridge
-// (gap_bridge.hpp), which joins an event to the one before it when its rest_min_power is
-// above bridge_power. The detector itself always emits the events as detected.
+// Bridging (opt-in; not the paper's definition). With one threshold, a slip whose power dips
+// under Udot_c for a few samples is two events, a "mainshock" and an instant "aftershock". With
+// options.bridge_power > 0 an event whose rest_min_power is above bridge_power is joined to the
+// one before it: onset, first_sample and left_censored of the first; end, last_sample and
+// right_censored of the last; sizes summed (the rest adds nothing: e <= 0 there); the larger
+// peak. The joined event reaches the sink when the next rest falls to bridge_power or at
+// finish(); with bridge_power 0 every event reaches it as it closes.
 //
 // Censoring. If the first sample is above the threshold the true onset is unknown: the
 // event gets onset t_0 and left_censored = true. If the series ends above the threshold
@@ -91,11 +94,12 @@ class EventDetector {
   void finish();
 
   std::uint64_t samples() const { return count_; }  // samples fed so far
-  std::uint64_t events() const { return emitted_; }  // events emitted so far
+  std::uint64_t events() const { return emitted_; }  // events delivered to the sink so far
   double max_power() const { return max_udot_; }     // largest Udot seen (−inf before any)
 
  private:
   void emit(double end_time, bool right_censored);
+  void deliver(const Event& event);  // to sink_, through the bridge
 
   EventOptions opt_;
   Sink sink_;
@@ -107,6 +111,9 @@ class EventDetector {
   // Open event.
   bool open_ = false;
   Event cur_;
+  // The bridged event waiting for its next rest (bridge_power > 0 only).
+  bool holding_ = false;
+  Event held_;
 };
 
 // Whole series at once: every event, censored ones included, in time order.

@@ -7,7 +7,6 @@
 #include "core/progress.hpp"
 #include "io/hdf5.hpp"
 #include "io/schemas.hpp"
-#include "seismic/gap_bridge.hpp"
 
 namespace gs::seismic {
 
@@ -82,8 +81,7 @@ Catalog extract_catalog(const std::vector<SeriesRun>& runs, const EventOptions& 
   SeriesEventsSummary sum;
   for (std::size_t r = 0; r < runs.size(); ++r) {
     std::vector<Event> events;
-    GapBridge bridge(options.bridge_power, [&](const Event& e) { events.push_back(e); });
-    EventDetector detector(options, [&](const Event& e) { bridge.add(e); });
+    EventDetector detector(options, [&](const Event& e) { events.push_back(e); });
     bool first = true;
     double first_t = 0, last_t = 0;
     for_each_chunk(runs[r], chunk, [&](const std::vector<double>& tb, const std::vector<double>& pb) {
@@ -93,7 +91,6 @@ Catalog extract_catalog(const std::vector<SeriesRun>& runs, const EventOptions& 
       if (!tb.empty()) last_t = tb.back();
     });
     detector.finish();
-    bridge.finish();
     sum.samples += detector.samples();
     sum.events += events.size();
     sum.span += last_t - first_t;

@@ -68,7 +68,7 @@ struct SeriesCatalog {
   double bridge_power = 0;               // W; 0: no bridging
 };
 
-// bridge_power > 0 joins events across rests whose power stays above it (gap_bridge.hpp).
+// bridge_power > 0 joins events across rests whose power stays above it (events.hpp, "Bridging").
 SeriesCatalog catalog_from_series(const std::vector<SeriesRun>& runs, const ThresholdChoice& choice,
                                   std::size_t chunk, double bridge_power = 0);
 

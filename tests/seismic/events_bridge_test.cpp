@@ -1,4 +1,4 @@
-// Bridged events (events.hpp "Bridging", gap_bridge.hpp): hand-built pulses with known
+// Bridged events (events.hpp "Bridging"): hand-built pulses with known
 // answers, and on a long noisy series the bookkeeping that any bridging must keep: the same
 // total size, every bridged event spanning whole detected events, one event fewer for each
 // rest whose samples (counted here from the raw series) all stay above the bridge power.
@@ -11,7 +11,6 @@
 
 #include "core/error.hpp"
 #include "seismic/events.hpp"
-#include "seismic/gap_bridge.hpp"
 #include "seismic/random.hpp"
 
 namespace gs::seismic {
@@ -30,7 +29,7 @@ std::vector<Event> detect(const std::vector<double>& u, double threshold, double
 // samples 5-6 (7, 4), a rest down to 0, C: sample 10 (6).
 const std::vector<double> kPulses = {0, 5, 5, 2.5, 2, 7, 4, 1, 0, 0.5, 6, 0};
 
-TEST(GapBridge, EachEventRecordsTheLowestPowerOfTheRestBeforeIt) {
+TEST(Bridging, EachEventRecordsTheLowestPowerOfTheRestBeforeIt) {
   const auto ev = detect(kPulses, 3, 0);
   ASSERT_EQ(ev.size(), 3u);
   EXPECT_EQ(ev[0].rest_min_power, 0.0);  // the series' start before A
@@ -38,7 +37,7 @@ TEST(GapBridge, EachEventRecordsTheLowestPowerOfTheRestBeforeIt) {
   EXPECT_EQ(ev[2].rest_min_power, 0.0);  // samples 7-9
 }
 
-TEST(GapBridge, JoinsAcrossARestThatStaysAboveTheBridge) {
+TEST(Bridging, JoinsAcrossARestThatStaysAboveTheBridge) {
   const auto plain = detect(kPulses, 3, 0);
   const auto ev = detect(kPulses, 3, 1.5);
   ASSERT_EQ(ev.size(), 2u);
@@ -56,7 +55,7 @@ TEST(GapBridge, JoinsAcrossARestThatStaysAboveTheBridge) {
   EXPECT_EQ(detect(kPulses, 3, 1.999).size(), 2u);
 }
 
-TEST(GapBridge, AnEventJoinedToOneTheSeriesCutIsCensoredToo) {
+TEST(Bridging, AnEventJoinedToOneTheSeriesCutIsCensoredToo) {
   // B runs into the series' end: the bridged A+B is right-censored.
   const std::vector<double> u = {0, 5, 2, 6, 6};
   auto ev = detect(u, 3, 1);
@@ -70,15 +69,15 @@ TEST(GapBridge, AnEventJoinedToOneTheSeriesCutIsCensoredToo) {
   EXPECT_EQ(ev[0].rest_min_power, std::numeric_limits<double>::infinity());
 }
 
-TEST(GapBridge, RefusesANegativeOrNonFiniteBridge) {
-  EXPECT_THROW(GapBridge(-1, nullptr), UsageError);
-  EXPECT_THROW(GapBridge(std::nan(""), nullptr), UsageError);
+TEST(Bridging, RefusesANegativeOrNonFiniteBridge) {
   EventOptions o;
-  o.bridge_power = -1;
-  EXPECT_THROW(EventDetector(o, nullptr), UsageError);
+  for (double bad : {-1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    o.bridge_power = bad;
+    EXPECT_THROW(EventDetector(o, nullptr), UsageError) << bad;
+  }
 }
 
-TEST(GapBridge, KeepsTotalSizeAndRemovesOneEventPerHighRest) {
+TEST(Bridging, KeepsTotalSizeAndRemovesOneEventPerHighRest) {
   Rng rng(3);
   const std::size_t n = 200000;
   std::vector<double> t(n), u(n);
@@ -120,6 +119,21 @@ TEST(GapBridge, KeepsTotalSizeAndRemovesOneEventPerHighRest) {
       ++j;
     }
     EXPECT_EQ(j, plain.size());
+    // Streamed in chunks, a held event crossing a chunk seam: the same bridged events.
+    std::vector<Event> got;
+    EventDetector d(o, [&got](const Event& e) { got.push_back(e); });
+    for (std::size_t at = 0; at < n; at += 997) {
+      const std::size_t m = std::min<std::size_t>(997, n - at);
+      d.feed(t.data() + at, u.data() + at, m);
+    }
+    d.finish();
+    ASSERT_EQ(got.size(), bridged.size()) << bridge;
+    EXPECT_EQ(d.events(), bridged.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(got[i].onset, bridged[i].onset);
+      EXPECT_EQ(got[i].duration, bridged[i].duration);
+      EXPECT_EQ(got[i].size, bridged[i].size);
+    }
   }
 }
 
