@@ -66,13 +66,13 @@ def main():
     for f in (part + ".segments", part + ".catalog.h5"):
         if not os.path.exists(f):
             raise SystemExit(f"threshold_study: {f} is missing (scripts/results-collect.sh writes it)")
-    live = cr.attrs(part + ".catalog.h5")
+    ref = cr.attrs(part + ".catalog.h5")
     runs = a.runs or [ln for ln in open(part + ".segments").read().splitlines() if ln.strip()]
     try:
         parsed = [(name, int(first), int(last)) for name, first, last in (spec.split() for spec in runs)]
     except ValueError:
         raise SystemExit(f"threshold_study: runs must be \"rN FIRST LAST\", not {runs}")
-    thresholds = [live["threshold"] if x == "catalog" else x for x in a.thresholds.split(",")]
+    thresholds = [ref["threshold"] if x == "catalog" else x for x in a.thresholds.split(",")]
     bridges = a.bridges.split(",")
     try:
         if any(float(b) < 0 for b in bridges):
@@ -113,16 +113,16 @@ def main():
             rows = cr.table(ev)  # onset duration size ...
             s["ts_slope"] = log_slope([r[2] for r in rows], [r[1] for r in rows])
             # The part's series at its own Udot_c, unbridged, must give its catalog back.
-            if (not a.runs and float(b) == 0 and abs(float(x) / float(live["threshold"]) - 1) < 1e-9
-                    and got["count"] != live["count"]):
+            if (not a.runs and float(b) == 0 and abs(float(x) / float(ref["threshold"]) - 1) < 1e-9
+                    and got["count"] != ref["count"]):
                 raise SystemExit(f"threshold_study: {got['count']} events at Udot_c = {x} W, but "
-                                 f"{part}.catalog.h5 has {live['count']}: not the part's series")
+                                 f"{part}.catalog.h5 has {ref['count']}: not the part's series")
             cols.append(((float(x), float(b)), s))
     span = sum(float(cr.attrs(f"results/base/{name}/seg-{k:03d}.catalog.h5")["span"])
                for name, first, last in parsed for k in range(first, last + 1))
     lines = [f"The same series cut at several Udot_c (`pipelines/threshold_study.py`): runs {', '.join(runs)} "
              f"({span:.0f} s), each catalog against {a.shuffles} whole-event shuffles (seed 1), gs-stats seed 1. "
-             f"The catalog's Udot_c is {float(live['threshold']):.3g} W; the paper's is 1e-6 W.", "",
+             f"The catalog's Udot_c is {float(ref['threshold']):.3g} W; the paper's is 1e-6 W.", "",
              "| Udot_c [W] | " + " | ".join(f"{x:.3g}" for (x, _), _ in cols) + " |",
              "|---|" + "---|" * len(cols)]
     if any(b > 0 for (_, b), _ in cols):

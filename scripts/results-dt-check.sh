@@ -31,6 +31,8 @@ read -r factor every < <(awk -v s="$DT_SCALE" 'BEGIN {
   e = (n == 2) ? 10 * ab[2] / ab[1] : 10 / f
   if (f <= 0 || e != int(e) || e < 1) exit 1; printf "%.17g %d\n", f, e }') || {
   echo "results-dt-check: 10 / DT_SCALE must be a whole number of steps (DT_SCALE = $DT_SCALE)" >&2; exit 1; }
+[[ -n $DAMPING || $factor != 1 ]] || {
+  echo "results-dt-check: DT_SCALE = 1 without DAMPING is the base run itself: nothing to compare" >&2; exit 1; }
 work=runs/results/dt-check keep=results/dt-check
 mkdir -p "$work" "$keep"
 start=$work/r1-seg011.state.h5

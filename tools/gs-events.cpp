@@ -106,8 +106,9 @@ int main(int argc, char** argv) {
     });
     char line[400];
     std::snprintf(line, sizeof line,
-                  "Udot_c = %.3g W (%s); time above it %.4g s of %.4g s (%.2f %%); above the paper's %.3g W: %.2f %%",
-                  res.threshold, res.rule.c_str(), sum.active_time, sum.span, 100 * sum.active_fraction(),
+                  "Udot_c = %.3g W (%s); time %s %.4g s of %.4g s (%.2f %%); above the paper's %.3g W: %.2f %%",
+                  res.threshold, res.rule.c_str(), res.bridge_power > 0 ? "inside events (bridged rests too)" : "above it",
+                  sum.active_time, sum.span, 100 * sum.active_fraction(),
                   gs::seismic::kPaperThreshold, 100 * res.paper_active_fraction);
     tool.note(line);
     if (res.bridge_power > 0) {

@@ -67,7 +67,7 @@ TEST_F(ResultsDtCheck, ADampingModeKeepsTheStepUnlessToldOtherwise) {
 }
 
 TEST_F(ResultsDtCheck, RefusesBeforeRunningAnything) {
-  for (const char* env : {"DT_SCALE=1.6", "DT_SCALE=abc", "DT_SCALE=0", "DT_SCALE=3", "DAMPING=implicit"}) {
+  for (const char* env : {"DT_SCALE=1.6", "DT_SCALE=abc", "DT_SCALE=0", "DT_SCALE=3", "DAMPING=implicit", "DT_SCALE=1", "DT_SCALE=2/2"}) {
     const auto r = run(env);
     EXPECT_EQ(r.exit_code, 1) << env;
     EXPECT_NE(r.err.find("results-dt-check: "), std::string::npos) << env << ": " << r.err;
