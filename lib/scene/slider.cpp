@@ -171,6 +171,23 @@ double slider_base_depth(const SliderGeometry& g) {
   return 0.5 * g.height;
 }
 
+SliderExtent slider_extent(const SliderGeometry& g) {
+  const double half_l = 0.5 * g.length, half_h = 0.5 * g.height;
+  switch (g.kind) {
+    case SliderKind::walls: return {-half_l, half_l, -half_h, half_h};
+    case SliderKind::lined_grooves: {
+      const SliderDisks d = slider_disks(g);
+      return {-half_l - d.com_x, half_l - d.com_x, -half_h - d.com_y, half_h - d.com_y};
+    }
+    case SliderKind::disk_row: {
+      const SliderDisks d = slider_disks(g);
+      const auto [lo, hi] = std::minmax_element(d.x.begin(), d.x.end());
+      return {*lo - d.radius, *hi + d.radius, -d.radius, d.radius};
+    }
+  }
+  return {-half_l, half_l, -half_h, half_h};
+}
+
 SliderSolid::SliderSolid(const SliderGeometry& g) : g_(g) {
   g.validate();
   if (g.kind == SliderKind::disk_row) {

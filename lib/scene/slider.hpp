@@ -77,6 +77,14 @@ int add_slider(dem::System& sys, const SliderGeometry& g, double x, double y, in
 // Height of the slider's lowest point below its centre of mass [m] (> 0).
 double slider_base_depth(const SliderGeometry& g);
 
+// The slider's bounding rectangle in its body frame (from the centre of mass) [m]: the
+// outline's for walls and lined-grooves (the liners' inner envelope is the outline), the
+// disks' for the disk row. y_min = -slider_base_depth.
+struct SliderExtent {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+};
+SliderExtent slider_extent(const SliderGeometry& g);
+
 // The slider's solid, for the inside check: for the outline kinds (walls, lined-grooves) the
 // rectangle less its grooves; for the disk row the union of its disks. A grain whose centre
 // lies inside has gone through the slider's surface (a wall outline lets a fast grain

@@ -266,9 +266,10 @@ class StateV3 : public ScratchDir {
                      [&](io::File& f) {
                        write_state(f, s);
                        for (const auto& d : drop) ASSERT_GE(H5Ldelete(f.id(), d.c_str(), H5P_DEFAULT), 0) << d;
-                       if (version < 3)
+                       if (version < 3) {
                          for (const char* a : {"kind", "liner_radius", "liner_spacing"})
                            ASSERT_GE(H5Adelete_by_name(f.id(), "/slider", a, H5P_DEFAULT), 0) << a;
+                       }
                      });
   }
 };

@@ -1,0 +1,74 @@
+// gs-bow-wave as a user runs it: on a relaxed bed it reports what the library measures on
+// the same state (the slider's pose from the file), and it refuses a bed without a slider,
+// naming the file.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "run_tool.hpp"
+#include "scene/bow_wave.hpp"
+#include "scene/state_file.hpp"
+
+namespace {
+
+class BowWaveCli : public ScratchDir {};
+
+std::vector<double> only_row(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<double> row;
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    ++rows;
+    std::istringstream s(line);
+    for (double v; s >> v;) row.push_back(v);
+  }
+  EXPECT_EQ(rows, 1);
+  return row;
+}
+
+TEST_F(BowWaveCli, ReportsTheLibrarysMeasureOfTheState) {
+  ASSERT_EQ(run_tool("gs-pack", "-q --grains 40 --length 0.06 --fill-fraction 0.8 --seed 3 -o " + path("p.h5"), path("")).exit_code, 0);
+  ASSERT_EQ(run_tool("gs-relax", "-q --slider-length 0.03 --threads 1 -i " + path("p.h5") + " -o " + path("r.h5"), path("")).exit_code, 0);
+  const auto r = run_tool("gs-bow-wave", "-q -i " + path("r.h5") + " -o " + path("w.txt") + " --window 0.01", path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto row = only_row(path("w.txt"));
+  ASSERT_EQ(row.size(), 11u);
+  const auto scene = gs::scene::load_state(path("r.h5"), 1);
+  gs::scene::BowWaveOptions o;
+  o.window = 0.01;
+  const auto w = gs::scene::measure_bow_wave(scene, o);
+  const auto& body = scene.system.body(scene.info.slider_body);
+  EXPECT_NEAR(row[0], scene.system.time(), 1e-9 * scene.system.time());
+  EXPECT_NEAR(row[1], body.x, 1e-10);
+  EXPECT_NEAR(row[2], body.theta, 1e-12);
+  EXPECT_EQ(row[3], 1);
+  EXPECT_NEAR(row[4], scene.info.slider.height, 1e-12);
+  EXPECT_EQ(row[5], static_cast<double>(w.front_grains));
+  EXPECT_NEAR(row[6], w.front_peak, 1e-12);
+  EXPECT_EQ(row[7], static_cast<double>(w.back_grains));
+  EXPECT_NEAR(row[8], w.back_peak, 1e-12);
+  EXPECT_EQ(row[9], static_cast<double>(w.roof_grains));
+  EXPECT_NEAR(row[10], w.surface_ahead, 1e-12);
+}
+
+TEST_F(BowWaveCli, RefusesABedWithoutASlider) {
+  ASSERT_EQ(run_tool("gs-pack", "-q --grains 40 --length 0.06 --fill-fraction 0.8 --seed 3 -o " + path("p.h5"), path("")).exit_code, 0);
+  const auto r = run_tool("gs-bow-wave", "-i " + path("p.h5") + " -o " + path("w.txt"), path(""));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(path("p.h5")), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no slider"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::ifstream(path("w.txt")).good());
+}
+
+TEST_F(BowWaveCli, RefusesABinWiderThanTheStretch) {
+  ASSERT_EQ(run_tool("gs-pack", "-q --grains 40 --length 0.06 --fill-fraction 0.8 --seed 3 -o " + path("p.h5"), path("")).exit_code, 0);
+  const auto r = run_tool("gs-bow-wave", "-i " + path("p.h5") + " -o " + path("w.txt") + " --bin 0.2", path(""));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("bin must be"), std::string::npos) << r.err;
+}
+
+}  // namespace
