@@ -35,10 +35,13 @@ int main(int argc, char** argv) {
       return gs::io::TableColumn{name, unit, {v}};
     };
     gs::io::TableBlock t;
+    if (w.window < o.window || w.ahead < o.ahead)
+      tool.warn("the box is short for --window/--ahead: measured with window " + std::to_string(w.window) +
+                " m, ahead " + std::to_string(w.ahead) + " m");
     char title[160];
     std::snprintf(title, sizeof title,
                   " (window %g m, ahead %g m, bins %g m; heights above the slider's base, in its body frame)",
-                  o.window, o.ahead, o.bin);
+                  w.window, w.ahead, o.bin);
     t.title = "bow wave of " + in + title;
     t.columns = {col("t", "s", scene.system.time()),
                  col("slider_x", "m", body.x),

@@ -36,7 +36,11 @@ BowWave measure_bow_wave(const Scene& s, const BowWaveOptions& o) {
   // Distance beyond the leading (trailing) face, > 0 outside the slider.
   const double lead = w.direction > 0 ? e.x_max : -e.x_min;
   const double trail = w.direction > 0 ? -e.x_min : e.x_max;
-  const auto nbins = static_cast<std::size_t>(std::ceil(o.ahead / o.bin - 1e-9));
+  // A grain is placed the short way round the seam: each face reaches half the box.
+  const double reach = box.periodic_x ? 0.5 * box.length : std::numeric_limits<double>::infinity();
+  w.window = std::max(0.0, std::min(o.window, reach - std::max(lead, trail)));
+  w.ahead = std::max(0.0, std::min(o.ahead, reach - lead - w.window));
+  const auto nbins = static_cast<std::size_t>(std::ceil(w.ahead / o.bin - 1e-9));
   std::vector<double> surface(nbins, -std::numeric_limits<double>::infinity());
 
   const dem::Particles& p = sys.particles();
@@ -49,17 +53,17 @@ BowWave measure_bow_wave(const Scene& s, const BowWaveOptions& o) {
     const double up = -sn * dx + c * dy - e.y_min;          // above the base
     const double r = p.radius[i];
     const double beyond_lead = along - lead, beyond_trail = -along - trail;
-    if (beyond_lead > 0 && beyond_lead <= o.window && up - r > 0) {
+    if (beyond_lead > 0 && beyond_lead <= w.window && up - r > 0) {
       ++w.front_grains;
       w.front_peak = std::max(w.front_peak, up + r);
-    } else if (beyond_trail > 0 && beyond_trail <= o.window && up - r > 0) {
+    } else if (beyond_trail > 0 && beyond_trail <= w.window && up - r > 0) {
       ++w.back_grains;
       w.back_peak = std::max(w.back_peak, up + r);
     } else if (beyond_lead <= 0 && beyond_trail <= 0 && up > w.face_height) {
       ++w.roof_grains;
     }
-    const double into_ahead = beyond_lead - o.window;
-    if (into_ahead > 0 && into_ahead <= o.ahead) {
+    const double into_ahead = beyond_lead - w.window;
+    if (nbins > 0 && into_ahead > 0 && into_ahead <= w.ahead) {
       const auto k = std::min(nbins - 1, static_cast<std::size_t>(into_ahead / o.bin));
       surface[k] = std::max(surface[k], up + r);
     }
@@ -67,7 +71,8 @@ BowWave measure_bow_wave(const Scene& s, const BowWaveOptions& o) {
   double sum = 0;
   for (double h : surface)
     if (std::isfinite(h)) { sum += h; ++w.surface_bins; }
-  w.surface_ahead = w.surface_bins > 0 ? sum / static_cast<double>(w.surface_bins) : 0;
+  w.surface_ahead = w.surface_bins > 0 ? sum / static_cast<double>(w.surface_bins)
+                                       : std::numeric_limits<double>::quiet_NaN();
   return w;
 }
 

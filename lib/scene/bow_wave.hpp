@@ -16,6 +16,8 @@
 //   surface ahead the mean over bins of width `bin`, from `window` to `window + ahead` beyond
 //                 the leading face, of the highest grain top in each bin, above the base: how
 //                 much bed stands in the slider's way (< 0: the slider stands above it)
+// Each face sees half the periodic box's free length: in a box too short for the options the
+// window, then the stretch ahead, are cut to it (BowWave records what was used).
 #pragma once
 
 #include <cstddef>
@@ -41,8 +43,9 @@ struct BowWave {
   std::size_t back_grains = 0;    // the heap against the trailing face
   double back_peak = 0;           // [m]
   std::size_t roof_grains = 0;    // grains riding on the roof
-  double surface_ahead = 0;       // [m], see above
+  double surface_ahead = 0;       // [m], see above; NaN when no bin held a grain
   std::size_t surface_bins = 0;   // bins that held a grain (the mean is over these)
+  double window = 0, ahead = 0;   // what was used [m] (the options', or cut to the box)
 };
 
 // InputError when the scene has no slider.

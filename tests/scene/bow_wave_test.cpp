@@ -31,12 +31,12 @@ const std::vector<std::pair<double, double>> kGrains = {
     {0.0, -0.02},      // under the slider
 };
 
-Scene make(double theta, double shift, double speed) {
-  Scene s{dem::System(dem::Box{0, kBox, -0.1, 1.0, true}, dem::SystemConfig{}), {}};
+Scene make(double theta, double shift, double speed, double box = kBox) {
+  Scene s{dem::System(dem::Box{0, box, -0.1, 1.0, true}, dem::SystemConfig{}), {}};
   s.info.slider.length = 0.1;
   s.info.slider.height = 0.02;
   s.info.has_slider = true;
-  auto wrap = [](double x) { return x - kBox * std::floor(x / kBox); };
+  auto wrap = [box](double x) { return x - box * std::floor(x / box); };
   s.info.slider_body = add_slider(s.system, s.info.slider, wrap(kCx + shift), kCy, 0);
   s.system.body(s.info.slider_body).theta = theta;
   s.info.spring.speed = speed;
@@ -53,7 +53,11 @@ void expect_same(const BowWave& a, const BowWave& b) {
   EXPECT_EQ(a.surface_bins, b.surface_bins);
   EXPECT_NEAR(a.front_peak, b.front_peak, 1e-14);
   EXPECT_NEAR(a.back_peak, b.back_peak, 1e-14);
-  EXPECT_NEAR(a.surface_ahead, b.surface_ahead, 1e-14);
+  if (a.surface_bins > 0) {
+    EXPECT_NEAR(a.surface_ahead, b.surface_ahead, 1e-14);
+  }
+  EXPECT_DOUBLE_EQ(a.window, b.window);
+  EXPECT_DOUBLE_EQ(a.ahead, b.ahead);
 }
 
 TEST(BowWave, CountsTheGrainsPlacedAroundASlider) {
@@ -67,6 +71,22 @@ TEST(BowWave, CountsTheGrainsPlacedAroundASlider) {
   EXPECT_EQ(w.roof_grains, 1u);
   EXPECT_EQ(w.surface_bins, 2u);
   EXPECT_NEAR(w.surface_ahead, 0.5 * (0.005 - 0.003), 1e-15);
+  EXPECT_DOUBLE_EQ(w.window, 0.04);
+  EXPECT_DOUBLE_EQ(w.ahead, 0.10);
+}
+
+// In a 0.22 m box each face sees 0.06 m of free bed: the 0.04 m window stays, the stretch
+// ahead is cut to the 0.02 m left, which holds the grain placed 0.10 m ahead (top 5 mm); the
+// one placed 0.15 m ahead is now 0.07 m behind: beyond the trailing face, below the base.
+TEST(BowWave, AShortBoxCutsTheStretchAhead) {
+  const BowWave w = measure_bow_wave(make(0, 0, 1e-4, 0.22));
+  EXPECT_DOUBLE_EQ(w.window, 0.04);
+  EXPECT_NEAR(w.ahead, 0.02, 1e-15);
+  EXPECT_EQ(w.front_grains, 2u);
+  EXPECT_EQ(w.back_grains, 1u);
+  EXPECT_EQ(w.roof_grains, 1u);
+  EXPECT_EQ(w.surface_bins, 1u);
+  EXPECT_NEAR(w.surface_ahead, 0.005, 1e-15);
 }
 
 TEST(BowWave, ATiltedSliderMeasuresInItsOwnFrame) {
@@ -90,6 +110,7 @@ TEST(BowWave, PulledTowardMinusXTheOtherFaceLeads) {
   EXPECT_NEAR(w.back_peak, 0.012, 1e-15);
   EXPECT_EQ(w.roof_grains, 1u);
   EXPECT_EQ(w.surface_bins, 0u);  // nothing placed beyond x = -0.09
+  EXPECT_TRUE(std::isnan(w.surface_ahead));
 }
 
 TEST(BowWave, RefusesASceneWithoutASliderAndBadOptions) {

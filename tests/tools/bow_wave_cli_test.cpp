@@ -3,6 +3,7 @@
 // naming the file.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -24,7 +25,7 @@ std::vector<double> only_row(const std::string& path) {
     if (line.empty() || line[0] == '#') continue;
     ++rows;
     std::istringstream s(line);
-    for (double v; s >> v;) row.push_back(v);
+    for (std::string v; s >> v;) row.push_back(v == "nan" ? std::nan("") : std::stod(v));
   }
   EXPECT_EQ(rows, 1);
   return row;
@@ -52,7 +53,14 @@ TEST_F(BowWaveCli, ReportsTheLibrarysMeasureOfTheState) {
   EXPECT_EQ(row[7], static_cast<double>(w.back_grains));
   EXPECT_NEAR(row[8], w.back_peak, 1e-12);
   EXPECT_EQ(row[9], static_cast<double>(w.roof_grains));
-  EXPECT_NEAR(row[10], w.surface_ahead, 1e-12);
+  // The 6 cm box leaves 1.5 cm beyond each face: the 1 cm window and 0.5 cm of the stretch.
+  EXPECT_DOUBLE_EQ(w.window, 0.01);
+  EXPECT_NEAR(w.ahead, 0.005, 1e-12);
+  if (w.surface_bins > 0) {
+    EXPECT_NEAR(row[10], w.surface_ahead, 1e-12);
+  } else {
+    EXPECT_TRUE(std::isnan(row[10]));
+  }
 }
 
 TEST_F(BowWaveCli, RefusesABedWithoutASlider) {

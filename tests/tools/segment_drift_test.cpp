@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
@@ -37,6 +38,10 @@ class SegmentDrift : public ScratchDir {
         row[kPower] = phase > 10 && phase < 20 ? 2.0 - 0.4 * std::abs(phase - 15) : 1e-3;
       }, attrs, (k - 1) * kSegment);
     }
+    // A relaxed bed as segment 2's final state (its bow wave is what gs-bow-wave measures).
+    ASSERT_EQ(run_tool("gs-pack", "-q --grains 40 --length 0.06 --fill-fraction 0.8 --seed 3 -o " + path("p.h5"), path("")).exit_code, 0);
+    ASSERT_EQ(run_tool("gs-relax", "-q --slider-length 0.03 --threads 1 -i " + path("p.h5") + " -o " +
+                       path("runs/results/r1/seg-002.state.h5"), path("")).exit_code, 0);
     // The Udot_c the script takes from part-1: 1 W.
     ASSERT_EQ(run_tool("gs-events", "-q -i " + series(1) + " --threshold 1 -o " + path("results/base/parts/part-1.catalog.h5"),
                        path("")).exit_code, 0);
@@ -44,10 +49,30 @@ class SegmentDrift : public ScratchDir {
   std::string series(int k) const { return path("runs/results/r1/seg-00" + std::to_string(k) + ".series.h5"); }
 };
 
-TEST_F(SegmentDrift, ReportsEachSegmentsForceHeightTiltFloorAndRate) {
+TEST_F(SegmentDrift, ReportsEachSegmentsForceHeightTiltFloorRateAndBowWave) {
   const auto r = script_tree::run_in(path(""), "python3 pipelines/segment_drift.py --bin " + script_tree::bin() + " --beds r1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string table = script_tree::slurp(path("results/base/segment-drift.md"));
+  ASSERT_EQ(run_tool("gs-bow-wave", "-q -i " + path("runs/results/r1/seg-002.state.h5") + " -o " + path("w.txt"), path("")).exit_code, 0);
+  std::istringstream w(script_tree::slurp(path("w.txt")));
+  for (std::string header; w.peek() == '#';) std::getline(w, header);
+  std::vector<double> bw(11);
+  for (double& v : bw) {
+    std::string cell;
+    w >> cell;
+    v = cell == "nan" ? std::nan("") : std::stod(cell);
+  }
+  ASSERT_TRUE(w) << script_tree::slurp(path("w.txt"));
+  char cells[120];
+  // (The 6 cm box leaves no stretch ahead of the heap's window: no bed ahead, a dash.)
+  ASSERT_TRUE(std::isnan(bw[10]));
+  std::snprintf(cells, sizeof cells, " | %.0f | %.1f | — |\n", bw[5], 1e3 * bw[6]);
+  const auto at2 = table.find("| 2 | ");
+  ASSERT_NE(at2, std::string::npos) << table;
+  EXPECT_EQ(table.find(cells, at2), table.find('\n', at2) + 1 - std::string(cells).size()) << cells << table;
+  char face[80];
+  std::snprintf(face, sizeof face, "face stands %.1f mm above", 1e3 * bw[4]);
+  EXPECT_NE(table.find(face), std::string::npos) << table;
   // Segment k: force 0.1 k ± 0.02 N, y 100 + k mm, angle 2 k mrad; median power 1e-3 W (the
   // floor: 41 of every 50 samples; gs-events' percentiles sit in 1 % bins); 20 pulses above
   // 1 W in a span of 9.99 s (1000 samples), none cut by a seam (1000 = 20 x 50).
@@ -69,6 +94,9 @@ TEST_F(SegmentDrift, ReportsEachSegmentsForceHeightTiltFloorAndRate) {
     EXPECT_NEAR(median, 1e-3, 0.015e-3) << table;
     EXPECT_NEAR(rate, 2000 / 9.99, 0.05) << table;
   }
+  // Only segment 2 has its final state here: its row ends with gs-bow-wave's numbers, the
+  // others with dashes.
+  EXPECT_NE(table.find("| 200.2 | — | — | — |"), std::string::npos) << table;
   const auto none = script_tree::run_in(path(""), "python3 pipelines/segment_drift.py --bin " + script_tree::bin() + " --beds r7");
   EXPECT_NE(none.exit_code, 0);
   EXPECT_NE(none.err.find("no series of bed r7"), std::string::npos) << none.err;
