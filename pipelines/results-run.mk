@@ -12,7 +12,8 @@
 #                                       across rests that stay above 2e-5 ... 7e-5 W: what the
 #                                       splitting of slips by Udot_c does (results/base/bridge-study.md)
 #   make results-segments               each bed segment by segment: force, slider height and
-#                                       tilt, creep floor, event rate (results/base/segment-drift.md)
+#                                       tilt, creep floor, event rate, the slider's heap
+#                                       (results/base/segment-drift.md)
 #   make results-split-slips            the power inside the gaps after large slips
 #                                       (results/base/split-slips.md; pipelines/split_slips.py)
 #   make results-omori-confirm          the Omori excess's one confirmatory look, on the data run
@@ -39,8 +40,15 @@ RESULTS_BRIDGES ?= 0,2e-5,3e-5,5e-5,7e-5
 results-bridges: $(TOOLS)
 	python3 pipelines/threshold_study.py --bin $(BIN) --part part-2 --thresholds catalog --bridges $(RESULTS_BRIDGES) \
 	  --out results/base/bridge-study.md
-results-segments: $(TOOLS)
+results-segments: $(TOOLS) docs/results/bow-wave.png
 	python3 pipelines/segment_drift.py --bin $(BIN)
+# Each bed's slider and its heap at the latest committed state (docs/scene.md "The bow wave").
+docs/results/bow-wave.png: results/base/r1/latest.state.h5 results/base/r2/latest.state.h5 figures/bow-wave.gp figures/common.gp $(BIN)/gs-export $(BIN)/gs-bow-wave
+	@mkdir -p build/results/bow-wave $(@D)
+	for r in 1 2; do $(BIN)/gs-export state -q -i results/base/r$$r/latest.state.h5 -o build/results/bow-wave/r$$r.txt && \
+	  $(BIN)/gs-bow-wave -q -i results/base/r$$r/latest.state.h5 -o build/results/bow-wave/r$$r-heap.txt; done
+	gnuplot -e "out='build/results/bow-wave/bow-wave'; dir='build/results/bow-wave'" figures/bow-wave.gp
+	cp build/results/bow-wave/bow-wave.png $@
 results-split-slips: $(TOOLS)
 	python3 pipelines/split_slips.py --bin $(BIN)
 results-omori-confirm: $(TOOLS)

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   tool.add_output(out, "granseis.state file to write");
   tool.add_threads(threads);
   app.add_option("--slider-length", o.slider.length, "slider length [m]")->check(gs::cli::positive())->capture_default_str();
-  app.add_option("--slider-height", o.slider.height, "slider height (inertia only) [m]")->check(gs::cli::positive())->capture_default_str();
+  app.add_option("--slider-height", o.slider.height, "slider height h_s: its end faces and roof (what a heap of grains leans on) and its inertia [m]")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--slider-mass", o.slider.mass, "slider mass [kg]")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--groove-radius", o.slider.groove_radius, "groove radius r_i [m]")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--groove-depth-ratio", o.slider.groove_depth_ratio, "groove depth h_r/r_i in (0, 1]")->check(gs::cli::finite_range(1e-6, 1))->capture_default_str();

@@ -2,9 +2,10 @@
 // "Slider-substrate setup"; appendix, groove depth h_r/r_i).
 //
 // Body frame: origin at the rectangle's centre (the centre of mass and the spring's anchor),
-// x along the base. The rectangle is length L_s x height h_s; h_s only enters the moment of
-// inertia of a uniform rectangle, I = M (L_s^2 + h_s^2) / 12 (the paper gives no height; the
-// default 2 cm is recorded in every state file).
+// x along the base. The rectangle is length L_s x height h_s (the paper gives no height; the
+// default 2 cm is recorded in every state file): h_s places the end faces and the roof, which
+// the heap a moving slider pushes leans on (bow_wave.hpp), and enters the wall slider's moment
+// of inertia, that of a uniform rectangle, I = M (L_s^2 + h_s^2) / 12.
 //
 // Base line y_b = -h_s/2. Groove k (k = 0 .. n-1) is a circle of radius r_i centred at
 //   x_k = (k - (n-1)/2) · pitch,  y_c = y_b + h_r - r_i,
@@ -45,7 +46,7 @@ SliderKind slider_kind_from_string(const std::string& s);  // throws UsageError
 struct SliderGeometry {
   SliderKind kind = SliderKind::walls;
   double length = 0.25;         // L_s [m]
-  double height = 0.02;         // h_s [m] (inertia only)
+  double height = 0.02;         // h_s [m]: faces, roof, wall slider's inertia
   double mass = 8.5e-2;         // M [kg]
   double groove_radius = 2.5e-3;  // r_i [m]
   double groove_depth_ratio = 1.0;  // h_r / r_i in (0, 1]
