@@ -11,7 +11,7 @@
 int main(int argc, char** argv) {
   gs::cli::Tool tool("gs-synth",
                      "Synthetic catalogs: 'independent' (power-law sizes, renewal rest times: "
-                     "exponential or Pareto) or 'etas' (branching with an Omori kernel and "
+                     "exponential or Pareto, optionally at a rate that drifts from block to block) or 'etas' (branching with an Omori kernel and "
                      "productivity K (S/S_min)^alpha; /truth holds each event's parent).");
   std::string out, model = "independent", rest = "exponential";
   std::uint64_t seed = 1;
@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
   app.add_option("--rest-mean", ind.rest.mean, "exponential: mean rest time [s]")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--rest-exponent", ind.rest.exponent, "pareto: a in P ~ tau_w^-(1+a)")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--rest-min", ind.rest.x_min, "pareto: lower cutoff [s]")->check(gs::cli::positive())->capture_default_str();
+  app.add_option("--drift-block", ind.drift.block, "independent: the rate drifts from block to block of this length [s] (0: steady)")->check(gs::cli::finite_range(0, 1e12))->capture_default_str();
+  app.add_option("--drift-sigma", ind.drift.sigma, "independent: sd of the log rate between blocks")->check(gs::cli::finite_range(0, 10))->capture_default_str();
   app.add_option("--mu", etas.mu, "etas: background rate [1/s]")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--t-end", etas.t_end, "etas: catalog length [s]")->check(gs::cli::positive())->capture_default_str();
   app.add_option("--K", etas.K, "etas: productivity prefactor")->check(gs::cli::finite_range(0, 1e6))->capture_default_str();
@@ -74,6 +76,10 @@ int main(int argc, char** argv) {
       gs::seismic::write_catalog(f, "/events", all);
       f.set_attr("/events", "replicas", static_cast<std::int64_t>(replicas), "1");
       f.set_attr("/events", "synthetic_model", model);
+      if (model == "independent" && ind.drift.block > 0 && ind.drift.sigma > 0) {
+        f.set_attr("/events", "synthetic_drift_block", ind.drift.block, "s");
+        f.set_attr("/events", "synthetic_drift_sigma", ind.drift.sigma, "1");
+      }
       if (model == "etas") {
         f.write("/truth/parent", parent, "1");
         f.write("/truth/generation", generation, "1");

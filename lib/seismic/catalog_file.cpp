@@ -112,6 +112,7 @@ void write_shuffles(io::File& file, const Ensemble& shuffles) {
   });
   file.set_attr("/shuffles", "count", static_cast<std::int64_t>(K), "1");
   file.set_attr("/shuffles", "model", null_model_name(shuffles.model()));
+  file.set_attr("/shuffles", "block", shuffles.block(), "s");
 }
 
 NullModel shuffles_model(const io::File& file) {

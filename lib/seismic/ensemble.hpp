@@ -43,6 +43,8 @@ class Ensemble {
     for_each([&visit](std::size_t k, const Catalog& member) { visit(k, Catalog(member)); });
   }
   virtual NullModel model() const { return NullModel::paper; }
+  // The shuffles' block [s] (shuffle.hpp; 0: whole replicas).
+  virtual double block() const { return 0; }
 };
 
 class EnsembleView : public Ensemble {

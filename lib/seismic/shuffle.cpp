@@ -22,11 +22,11 @@ NullModel parse_null_model(const std::string& name) {
 
 namespace {
 
-Catalog shuffle_whole_events(const Catalog& catalog, Rng& rng) {
+Catalog shuffle_whole_events(const Catalog& catalog, Rng& rng, double block) {
   Catalog out = catalog;
   std::vector<std::size_t> perm;
   std::vector<double> rest;
-  for (const auto& [b, e] : catalog.replica_ranges()) {
+  for (const auto& [b, e] : shuffle_ranges(catalog, block)) {
     const std::size_t m = e - b;
     if (m < 2) continue;
     rest.resize(m - 1);
@@ -58,13 +58,31 @@ Catalog shuffle_whole_events(const Catalog& catalog, Rng& rng) {
 
 }  // namespace
 
-Catalog shuffle_catalog(const Catalog& catalog, std::uint64_t seed, NullModel model) {
+std::vector<std::pair<std::size_t, std::size_t>> shuffle_ranges(const Catalog& catalog, double block) {
+  if (!(std::isfinite(block) && block >= 0))
+    throw UsageError("shuffle block must be finite and >= 0 [s], not " + std::to_string(block));
+  const auto replicas = catalog.replica_ranges();
+  if (block == 0) return replicas;
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (const auto& [b, e] : replicas) {
+    std::size_t start = b;
+    for (std::size_t i = b + 1; i < e; ++i)
+      if (std::floor(catalog.onset[i] / block) != std::floor(catalog.onset[i - 1] / block)) {
+        out.emplace_back(start, i);
+        start = i;
+      }
+    out.emplace_back(start, e);
+  }
+  return out;
+}
+
+Catalog shuffle_catalog(const Catalog& catalog, std::uint64_t seed, NullModel model, double block) {
   catalog.validate();
   Rng rng(seed);
-  if (model == NullModel::whole_event) return shuffle_whole_events(catalog, rng);
+  if (model == NullModel::whole_event) return shuffle_whole_events(catalog, rng, block);
   Catalog out = catalog;
   std::vector<std::size_t> perm;
-  for (const auto& [b, e] : catalog.replica_ranges()) {
+  for (const auto& [b, e] : shuffle_ranges(catalog, block)) {
     const std::size_t m = e - b;
     if (m < 2) continue;
     perm.resize(m);
@@ -90,20 +108,21 @@ Catalog shuffle_catalog(const Catalog& catalog, std::uint64_t seed, NullModel mo
 }
 
 void shuffle_ensemble(const Catalog& catalog, std::uint64_t master_seed, std::size_t K,
-                      const std::function<void(std::size_t, const Catalog&)>& visit, NullModel model) {
-  for (std::size_t k = 0; k < K; ++k) visit(k, shuffle_catalog(catalog, derive_seed(master_seed, k), model));
+                      const std::function<void(std::size_t, const Catalog&)>& visit, NullModel model,
+                      double block) {
+  for (std::size_t k = 0; k < K; ++k) visit(k, shuffle_catalog(catalog, derive_seed(master_seed, k), model, block));
 }
 
 void ShuffledEnsemble::for_each_owned(const OwningVisitor& visit) const {
-  for (std::size_t k = 0; k < k_; ++k) visit(k, shuffle_catalog(catalog_, derive_seed(seed_, k), model_));
+  for (std::size_t k = 0; k < k_; ++k) visit(k, shuffle_catalog(catalog_, derive_seed(seed_, k), model_, block_));
 }
 
 std::vector<Catalog> shuffle_ensemble(const Catalog& catalog, std::uint64_t master_seed,
-                                      std::size_t K, NullModel model) {
+                                      std::size_t K, NullModel model, double block) {
   std::vector<Catalog> out;
   out.reserve(K);
   shuffle_ensemble(
-      catalog, master_seed, K, [&out](std::size_t, const Catalog& c) { out.push_back(c); }, model);
+      catalog, master_seed, K, [&out](std::size_t, const Catalog& c) { out.push_back(c); }, model, block);
   return out;
 }
 

@@ -29,6 +29,16 @@
 //   It needs non-overlapping events: a rest time below −1e−9 (|t| + T) throws gs::InputError
 //   naming the event; smaller negative ones (rounding of abutting events) count as 0.
 //
+// Blocks (block > 0 [s], both models): the permutations stay within each block of a replica,
+// the events whose onsets fall in [k·block, (k+1)·block) (k = floor(onset/block), on the
+// catalog's own clock): each block is shuffled as the models above shuffle a replica, so it
+// keeps its first onset, its events and (up to rounding) its end, and the rest time that leads
+// into it stays. The shuffles then keep the event rate on every scale above the block: the null
+// hypothesis "independent events at a rate that may drift slowly". A rate that drifts is no
+// triggering, but against whole replicas it looks like it — the actual catalog's events crowd
+// where the rate is high and its shuffles spread them evenly (tests/seismic/null_calibration_test.cpp).
+// block = 0: whole replicas, the same bits as before blocks existed.
+//
 // Randomness: one gs::seismic::Rng(seed) per shuffle, consumed replica by replica in catalog
 // order, the first permutation's Fisher–Yates first (sizes, resp. events), then the second's
 // (pairs, resp. rest times). Same catalog, seed and model, same bits.
@@ -47,31 +57,38 @@
 
 namespace gs::seismic {
 
-Catalog shuffle_catalog(const Catalog& catalog, std::uint64_t seed, NullModel model = NullModel::paper);
+// block: see Blocks above (0: whole replicas; UsageError if negative or not finite).
+Catalog shuffle_catalog(const Catalog& catalog, std::uint64_t seed, NullModel model = NullModel::paper,
+                        double block = 0);
+
+// The [begin, end) ranges that are shuffled: the replicas, each cut into its blocks.
+std::vector<std::pair<std::size_t, std::size_t>> shuffle_ranges(const Catalog& catalog, double block);
 
 // Calls visit(k, shuffled) for k = 0..K−1, one shuffled catalog in memory at a time.
 void shuffle_ensemble(const Catalog& catalog, std::uint64_t master_seed, std::size_t K,
                       const std::function<void(std::size_t, const Catalog&)>& visit,
-                      NullModel model = NullModel::paper);
+                      NullModel model = NullModel::paper, double block = 0);
 std::vector<Catalog> shuffle_ensemble(const Catalog& catalog, std::uint64_t master_seed,
-                                      std::size_t K, NullModel model = NullModel::paper);
+                                      std::size_t K, NullModel model = NullModel::paper, double block = 0);
 
 // The same K members as an Ensemble, regenerated in each pass (never more than one held).
 class ShuffledEnsemble : public Ensemble {
  public:
   ShuffledEnsemble(const Catalog& catalog, std::uint64_t master_seed, std::size_t K,
-                   NullModel model = NullModel::paper)
-      : catalog_(catalog), seed_(master_seed), k_(K), model_(model) {}
+                   NullModel model = NullModel::paper, double block = 0)
+      : catalog_(catalog), seed_(master_seed), k_(K), model_(model), block_(block) {}
   std::size_t size() const override { return k_; }
-  void for_each(const Visitor& visit) const override { shuffle_ensemble(catalog_, seed_, k_, visit, model_); }
+  void for_each(const Visitor& visit) const override { shuffle_ensemble(catalog_, seed_, k_, visit, model_, block_); }
   void for_each_owned(const OwningVisitor& visit) const override;
   NullModel model() const override { return model_; }
+  double block() const override { return block_; }
 
  private:
   const Catalog& catalog_;
   std::uint64_t seed_;
   std::size_t k_;
   NullModel model_;
+  double block_;
 };
 
 }  // namespace gs::seismic

@@ -104,11 +104,19 @@ Catalog synth_independent(const IndependentParams& params, std::uint64_t seed,
   check(params.size);
   check(params.duration);
   check(params.rest);
+  const RateDrift& drift = params.drift;
+  require(std::isfinite(drift.block) && drift.block >= 0, "drift block must be finite and >= 0");
+  require(std::isfinite(drift.sigma) && drift.sigma >= 0, "drift sigma must be finite and >= 0");
+  const bool drifts = drift.block > 0 && drift.sigma > 0;
   Rng rng(seed);
   Catalog c;
-  double t = 0;
+  double t = 0, slowdown = 1, block = -1;  // slowdown = 1/m_k of the current block
   for (std::size_t i = 0; i < params.n_events; ++i) {
-    if (i > 0) t += c.duration.back() + draw_rest(rng, params.rest);
+    if (drifts && std::floor(t / drift.block) != block) {
+      block = std::floor(t / drift.block);
+      slowdown = std::exp(-drift.sigma * rng.normal());
+    }
+    if (i > 0) t += c.duration.back() + slowdown * draw_rest(rng, params.rest);
     const double S = draw_size(rng, params.size);
     const double T = draw_duration(rng, params.duration, S, params.size.s_min);
     c.push_back(t, T, S, 0.0, replica);

@@ -16,6 +16,13 @@
 //   form a renewal process with inter-event times tau_i = T_{i−1} + tau_w,i (with t0 = 0,
 //   tau = tau_w exactly). Every correlation is absent by construction, so the shuffled
 //   catalog is statistically identical to the original.
+//   A drifting rate (drift.block > 0, drift.sigma > 0): time is cut into blocks [k B, (k+1) B)
+//   and in block k every rest time is divided by m_k = exp(sigma · z_k), z_k iid standard
+//   normal drawn as the catalog enters the block (a rest is scaled by the block of the event
+//   it follows). Events stay independent of each other — no triggering — but the rate wanders
+//   by a factor e^sigma from block to block, as the full bed's does from segment to segment
+//   (docs/results-runs.md, "Is each bed stationary?"): a whole-replica shuffle does not keep
+//   that, a block shuffle does (shuffle.hpp).
 //
 // (b) synth_etas: a temporal ETAS branching process (Ogata 1988) with genuine triggering.
 //   Background events: homogeneous Poisson, rate mu [1/s], on [0, t_end). Every event of size
@@ -74,11 +81,17 @@ struct RestLaw {
   double x_min = 1e-3;    // pareto: lower cutoff x_m [s]
 };
 
+struct RateDrift {
+  double block = 0;  // [s]; 0: a steady rate
+  double sigma = 0;  // standard deviation of the log rate from block to block
+};
+
 struct IndependentParams {
   std::size_t n_events = 1000;
   SizeLaw size;
   DurationLaw duration;
   RestLaw rest;
+  RateDrift drift;
 };
 
 struct EtasParams {

@@ -98,6 +98,47 @@ TEST(NullCalibration, WholeEventTestsHaveTheirNominalFalsePositiveRate) {
   }
 }
 
+// Independent events at a rate that drifts from one 100 s block to the next by a factor ~e
+// (sigma = 1: strong, to show the effect plainly; the full bed's segment rates drift by about
+// e^0.3, where it is small — docs/results-runs.md): no triggering. Shuffled whole within each
+// replica, the actual catalog's events crowd where the rate is high and the shuffles spread
+// them evenly, so the Omori test reports triggering far more often than 5 %; shuffled within
+// the drift's blocks it is back at its nominal rate.
+Catalog drifting_catalog(std::uint64_t seed) {
+  IndependentParams p;
+  p.n_events = 2000;
+  p.size = {1.5, 1e-6, std::numeric_limits<double>::infinity()};
+  p.duration = {0.02, 1.2, 0.0};
+  p.rest.mean = 1.0;
+  p.drift = {100.0, 1.0};
+  return synth_independent(p, seed);
+}
+
+Rate omori_all_classes(double block) {
+  Rate all;
+  for (int i = 0; i < kCatalogs; ++i) {
+    const Catalog c = drifting_catalog(2000 + i);
+    const OmoriComparison oc = omori_vs_shuffled(c, 1e-6, shuffle_ensemble(c, 91 + i, kMembers, NullModel::whole_event, block));
+    if (oc.classes_tested == 0) continue;
+    ++all.tests;
+    if (oc.p_rank_all < 0.05) ++all.below;
+  }
+  return all;
+}
+
+TEST(NullCalibration, ADriftingRateLooksLikeTriggeringUnlessTheShufflesKeepIt) {
+  const double q = 5.0 / (kMembers + 1);
+  const Rate whole = omori_all_classes(0), blocks = omori_all_classes(100.0);
+  RecordProperty("whole replicas", std::to_string(whole.below) + " of " + std::to_string(whole.tests));
+  RecordProperty("100 s blocks", std::to_string(blocks.below) + " of " + std::to_string(blocks.tests));
+  ASSERT_EQ(whole.tests, kCatalogs);
+  ASSERT_EQ(blocks.tests, kCatalogs);
+  int hi = blocks.tests;
+  while (hi > 0 && 1 - binomial_cdf(hi - 1, blocks.tests, q) < 1e-3) --hi;
+  EXPECT_GT(whole.below, hi) << whole.below << " of " << whole.tests << " against whole replicas";
+  EXPECT_LE(blocks.below, hi) << blocks.below << " of " << blocks.tests << " against 100 s blocks";
+}
+
 TEST(NullCalibration, PaperShuffleCriesWolfOnIidCatalogsWithDurations) {
   Rate all;
   const Rate r = false_positives(NullModel::paper, true, &all);
@@ -148,6 +189,10 @@ TEST(NullCalibration, EtasIsStillFlaggedAgainstWholeEvents) {
   EXPECT_LT(p_rank, 1e-3);
   EXPECT_LT(p_chi2, 1e-3);
   EXPECT_LT(oc.p_rank_all, 1e-3);
+  // Shuffles that keep the rate on scales above 100 s still see the triggering (its delays
+  // are mostly far shorter than the blocks).
+  const OmoriComparison blocks = omori_vs_shuffled(c, 1e-6, shuffle_ensemble(c, 5, K, NullModel::whole_event, 100.0));
+  EXPECT_LT(blocks.p_rank_all, 1e-3);
 }
 
 }  // namespace

@@ -162,6 +162,48 @@ TEST(ShuffleWholeEvent, ModelNames) {
   EXPECT_THROW(parse_null_model("sizes"), UsageError);
 }
 
+// Blocks: each 10 s block of each replica is a replica of its own to the shuffle — its events
+// (whole events, or sizes and pairs) stay in it, its first onset stays exactly, every onset of
+// it stays before the next block's first — and block 0 is the whole replica, bit for bit.
+TEST(ShuffleBlocks, EachBlockKeepsItsEventsItsStartAndItsPlace) {
+  const Catalog c = sample_catalog();
+  const auto ranges = shuffle_ranges(c, 10.0);
+  ASSERT_GT(ranges.size(), 3u * 3);  // 3 replicas of 27-50 s: several blocks each
+  for (const auto& [b, e] : ranges) {
+    EXPECT_EQ(c.replica[b], c.replica[e - 1]);
+    EXPECT_EQ(std::floor(c.onset[b] / 10.0), std::floor(c.onset[e - 1] / 10.0));
+    if (e < c.count() && c.replica[e] == c.replica[b]) {
+      EXPECT_NE(std::floor(c.onset[e] / 10.0), std::floor(c.onset[b] / 10.0));
+    }
+  }
+  for (NullModel model : {NullModel::whole_event, NullModel::paper}) {
+    SCOPED_TRACE(null_model_name(model));
+    const Catalog s = shuffle_catalog(c, 11, model, 10.0);
+    bool moved = false;
+    for (std::size_t k = 0; k < ranges.size(); ++k) {
+      const auto [b, e] = ranges[k];
+      auto slice = [&](const std::vector<double>& v) { return sorted({v.begin() + b, v.begin() + e}); };
+      EXPECT_EQ(slice(s.size), slice(c.size)) << "block " << k;
+      EXPECT_EQ(slice(s.duration), slice(c.duration)) << "block " << k;
+      EXPECT_EQ(s.onset[b], c.onset[b]) << "block " << k;
+      const bool last = k + 1 == ranges.size() || c.replica[ranges[k + 1].first] != c.replica[b];
+      for (std::size_t i = b; i < e; ++i) {
+        if (!last) {
+          EXPECT_LT(s.onset[i], c.onset[e]) << "block " << k << " event " << i;
+        }
+        moved = moved || s.size[i] != c.size[i];
+      }
+    }
+    EXPECT_TRUE(moved);
+    const Catalog whole = shuffle_catalog(c, 11, model), zero = shuffle_catalog(c, 11, model, 0.0);
+    EXPECT_EQ(zero.onset, whole.onset);
+    EXPECT_EQ(zero.size, whole.size);
+    EXPECT_EQ(zero.duration, whole.duration);
+  }
+  EXPECT_THROW(shuffle_catalog(c, 1, NullModel::whole_event, -1.0), UsageError);
+  EXPECT_THROW(shuffle_catalog(c, 1, NullModel::whole_event, std::nan("")), UsageError);
+}
+
 TEST(Rng, KnownStreamsAndUnbiasedBelow) {
   std::uint64_t sm = 0;  // SplitMix64 reference value for state 0
   EXPECT_EQ(splitmix64(sm), 0xE220A8397B1DCDAFULL);

@@ -190,6 +190,8 @@ const BadCase kBadCatalogs[] = {
     {"inf_threshold", "gs-events", "-i {f}/good.h5 -o {d}/out.h5 --threshold inf", 1, "must be finite and > 0"},
     {"zero_chunk", "gs-events", "-i {f}/good.h5 -o {d}/out.h5 --chunk 0", 1, "--chunk"},
     {"negative_shuffles", "gs-shuffle", "-i {f}/good.h5 -o {d}/out.h5 -k -1", 1, "--count"},
+    {"negative_block", "gs-shuffle", "-i {f}/good.h5 -o {d}/out.h5 --block -1", 1, "--block"},
+    {"negative_drift_sigma", "gs-synth", "-o {d}/out.h5 --drift-block 100 --drift-sigma -1", 1, "--drift-sigma"},
     {"zero_s_min", "gs-synth", "-o {d}/out.h5 --s-min 0", 1, "--s-min"},
     {"negative_rest_mean", "gs-synth", "-o {d}/out.h5 --rest-mean -2", 1, "--rest-mean"},
     {"zero_events", "gs-synth", "-o {d}/out.h5 --events 0", 1, "--events"},

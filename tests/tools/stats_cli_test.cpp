@@ -14,6 +14,9 @@
 
 #include "io/hdf5.hpp"
 #include "run_tool.hpp"
+#include "seismic/catalog_file.hpp"
+#include "seismic/random.hpp"
+#include "seismic/shuffle.hpp"
 
 namespace {
 
@@ -198,6 +201,31 @@ TEST_F(StatsCli, NoFinishedLookingStatsBesideMissingTables) {
   EXPECT_FALSE(std::filesystem::exists(path("st.h5")));
   for (const auto& e : std::filesystem::directory_iterator(path("")))
     EXPECT_EQ(e.path().string().find(".partial"), std::string::npos) << e.path();
+}
+
+// gs-shuffle --block: the file records the block and its members are the library's block
+// shuffles of the same seeds (a drifting gs-synth catalog, so that blocks matter).
+TEST_F(StatsCli, BlockShufflesAreRecordedAndStayInTheirBlocks) {
+  ASSERT_EQ(run_tool("gs-synth", "-q --events 800 --t0 0.02 --gamma 1.2 --rest-mean 1 --drift-block 100 --drift-sigma 1 "
+                                 "--seed 4 -o " + path("c.h5"), path("")).exit_code, 0);
+  const auto made = gs::io::File::open(path("c.h5"), gs::io::Mode::read);
+  EXPECT_EQ(made.attr_double("/events", "synthetic_drift_block"), 100.0);
+  EXPECT_EQ(made.attr_double("/events", "synthetic_drift_sigma"), 1.0);
+  ASSERT_EQ(run_tool("gs-shuffle", "-q -k 3 --seed 3 --model whole-event --block 50 -i " + path("c.h5") + " -o " +
+                     path("b.h5"), path("")).exit_code, 0);
+  EXPECT_EQ(gs::io::File::open(path("b.h5"), gs::io::Mode::read).attr_double("/shuffles", "block"), 50.0);
+  const auto catalog = gs::seismic::load_catalog(path("c.h5"));
+  const gs::seismic::ShufflesFile file(path("b.h5"));
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto want = gs::seismic::shuffle_catalog(catalog, gs::seismic::derive_seed(3, k),
+                                                   gs::seismic::NullModel::whole_event, 50.0);
+    const auto got = file.member(k);
+    EXPECT_EQ(got.onset, want.onset) << k;
+    EXPECT_EQ(got.size, want.size) << k;
+  }
+  ASSERT_EQ(run_tool("gs-shuffle", "-q -k 1 --seed 3 --model whole-event -i " + path("c.h5") + " -o " + path("w.h5"),
+                     path("")).exit_code, 0);
+  EXPECT_EQ(gs::io::File::open(path("w.h5"), gs::io::Mode::read).attr_double("/shuffles", "block"), 0.0);
 }
 
 // Issue 14, point 1, as a user runs it: an iid catalog whose durations grow with size. The
