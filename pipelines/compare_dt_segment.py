@@ -5,9 +5,10 @@ the same state at another time step or damping mode (scripts/results-dt-check.sh
 sampled at the same times and cut at one Udot_c (results/base/catalog.h5's).
 
   pipelines/compare_dt_segment.py --series BASE1.h5,BASE2.h5 OTHER1.h5,OTHER2.h5 \\
-      --catalogs BASE.h5 OTHER.h5 [--names dt dt/2] [--out FILE]
+      --catalogs BASE.h5 OTHER.h5 [--names dt dt/2] [--title TEXT] [--out FILE]
 
-Each --series is one column's series (comma-separated segments), each --catalog its catalog.
+--title says what the columns are when they are not one stretch run two ways (e.g. two
+stretches of one bed). Each --series is one column's series (comma-separated segments), each --catalog its catalog.
 --spread SEG13.h5 SEG14.h5 ... adds a column of other segments of the base run, each cut alone
 at the same Udot_c: every row's mean ± standard deviation over them, the segment-to-segment
 spread that a one-segment difference must exceed to mean anything (the KS row: the range of p
@@ -130,6 +131,12 @@ def spread_columns(series, threshold, tmp):
     return cols
 
 
+def caption(title, names, span, threshold):
+    """The table's first line: what the columns are (--title, else the time-step check's)."""
+    what = title or f"The same stretch of replica 1 ({span:.0f} s) run two ways ({names[0]}; {names[1]})"
+    return f"{what}, at one Udot_c = {threshold:.4g} W; `pipelines/compare_dt_segment.py`."
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
                          epilog="Exit codes: 0 ok; 1 a refusal or a failed tool (one line saying why); 2 bad arguments.")
@@ -140,6 +147,7 @@ def main():
                     help="more segments of the base run, one series each: a last column, mean ± sd over them")
     ap.add_argument("--bin", default="bin")
     ap.add_argument("--out")
+    ap.add_argument("--title", help="what the columns are (the caption's start; default: the time-step check's)")
     a = ap.parse_args()
     cr.BIN = a.bin
     names = a.names or [os.path.basename(s) for s in a.series]
@@ -169,9 +177,7 @@ def main():
             cells.append(f"p from {ps[0]:.2g} to {ps[-1]:.2g}")
         table.append((f"KS vs {names[0]}: {name}", cells))
     heads = names + ([f"{len(spread)} other base segments, mean ± sd"] if spread else [])
-    lines = [f"The same stretch of replica 1 ({cols[0]['span']:.0f} s) run two ways ({names[0]}; {names[1]}), "
-             f"at one Udot_c = {cols[0]['threshold']:.4g} W; "
-             "`pipelines/compare_dt_segment.py`.", "",
+    lines = [caption(a.title, names, cols[0]["span"], cols[0]["threshold"]), "",
              "| | " + " | ".join(heads) + " |", "|---|" + "---|" * len(heads)]
     lines += [f"| {label} | " + " | ".join(cells) + " |" for label, cells in table]
     cr.write_table(a.out, lines)

@@ -14,6 +14,10 @@
 #   make results-segments               each bed segment by segment: force, slider height and
 #                                       tilt, creep floor, event rate, the slider's heap
 #                                       (results/base/segment-drift.md)
+#   make results-heap-split             bed 1 before/after its heap grew, beside bed 2
+#                                       (results/base/heap-split.md)
+#   make results-block-null             part-2's tests against shuffles that keep the rate
+#                                       (results/base/block-null.md)
 #   make results-split-slips            the power inside the gaps after large slips
 #                                       (results/base/split-slips.md; pipelines/split_slips.py)
 #   make results-omori-confirm          the Omori excess's one confirmatory look, on the data run
@@ -29,7 +33,7 @@ results-run-2: $(TOOLS)
 	scripts/results-run.sh 2 $(RESULTS_SEGMENTS) fast
 results-collect: $(TOOLS)
 	scripts/results-collect.sh
-.PHONY: results-thresholds results-threshold-grid results-bridges results-segments results-split-slips results-omori-confirm
+.PHONY: results-thresholds results-threshold-grid results-bridges results-segments results-heap-split results-block-null results-split-slips results-omori-confirm
 results-thresholds: $(TOOLS)
 	python3 pipelines/threshold_study.py --bin $(BIN)
 RESULTS_THRESHOLD_GRID ?= 3e-5,4e-5,5e-5,6e-5,7e-5,8.5e-5,catalog,1.2e-4,1.4e-4,1.7e-4,2e-4,2.5e-4,3e-4,4e-4
@@ -49,6 +53,32 @@ docs/results/bow-wave.png: results/base/r1/latest.state.h5 results/base/r2/lates
 	  $(BIN)/gs-bow-wave -q -i results/base/r$$r/latest.state.h5 -o build/results/bow-wave/r$$r-heap.txt; done
 	gnuplot -e "out='build/results/bow-wave/bow-wave'; dir='build/results/bow-wave'" figures/bow-wave.gp
 	cp build/results/bow-wave/bow-wave.png $@
+# Bed 1 before and after its force rose (segment 23, where its heap had outgrown the face;
+# docs/results-runs.md "Is each bed stationary?") beside bed 2, each cut at the catalog's
+# Udot_c (segments as separate runs): does the heap change the statistics or only the levels?
+HEAP_SPLIT_BEFORE ?= 12 22
+HEAP_SPLIT_AFTER ?= 23 33
+HEAP_SPLIT_BED2 ?= 11 28
+results-heap-split: $(TOOLS)
+	@mkdir -p build/results/heap-split
+	thr=$$($(BIN)/gs-info results/base/parts/part-1.catalog.h5 | awk '$$2 == "@threshold" { print $$4 }'); \
+	set -e; for g in "1 $(HEAP_SPLIT_BEFORE) before" "1 $(HEAP_SPLIT_AFTER) after" "2 $(HEAP_SPLIT_BED2) bed2"; do \
+	  set -- $$g; segs=$$(for k in $$(seq $$2 $$3); do printf 'runs/results/r%s/seg-%03d.series.h5 ' $$1 $$k; done); \
+	  $(BIN)/gs-events -q -i $$segs --segments $$(( $$3 - $$2 + 1 )) --threshold $$thr -o build/results/heap-split/$$4.h5; \
+	  echo "$$segs" | tr -s ' ' ',' | sed -e 's/,$$//' > build/results/heap-split/$$4.list; done; \
+	python3 pipelines/compare_dt_segment.py --bin $(BIN) \
+	  --series $$(cat build/results/heap-split/before.list) $$(cat build/results/heap-split/after.list) $$(cat build/results/heap-split/bed2.list) \
+	  --catalogs build/results/heap-split/before.h5 build/results/heap-split/after.h5 build/results/heap-split/bed2.h5 \
+	  --names "bed 1, segs $(word 1,$(HEAP_SPLIT_BEFORE))–$(word 2,$(HEAP_SPLIT_BEFORE))" \
+	    "bed 1, segs $(word 1,$(HEAP_SPLIT_AFTER))–$(word 2,$(HEAP_SPLIT_AFTER))" "bed 2, segs $(word 1,$(HEAP_SPLIT_BED2))–$(word 2,$(HEAP_SPLIT_BED2))" \
+	  --title "Bed 1 before and after its force rose (its heap outgrew the slider's face) beside bed 2; each stretch one run" \
+	  --out results/base/heap-split.md
+# The Omori and productivity tests on part-2 (looked-at data) against shuffles that keep the
+# rate on scales above each block (docs/null-models.md, "A rate that drifts").
+RESULTS_SHUFFLE_BLOCKS ?= 0,100,200,400,700
+results-block-null: $(TOOLS)
+	python3 pipelines/threshold_study.py --bin $(BIN) --part part-2 --thresholds catalog --shuffles 1000 \
+	  --shuffle-blocks $(RESULTS_SHUFFLE_BLOCKS) --out results/base/block-null.md
 results-split-slips: $(TOOLS)
 	python3 pipelines/split_slips.py --bin $(BIN)
 results-omori-confirm: $(TOOLS)

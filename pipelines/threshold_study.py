@@ -4,7 +4,7 @@ puts Udot_c 100x above the paper's 1e-6 W; a referee asks which of our differenc
 paper are that choice).
 
   pipelines/threshold_study.py [--part live | --runs "r1 12 16" "r2 11 17"] [--thresholds 3e-5,catalog,...]
-                               [--bridges 0,3e-5,...] [--shuffles 200] [--out results/base/threshold-study.md]
+                               [--bridges 0,3e-5,...] [--shuffles 200] [--shuffle-blocks 0,100,...] [--out results/base/threshold-study.md]
 
 Cuts the same series (runs/results/rN/seg-NNN.series.h5, each run's consecutive segments one
 run; default: --part's, results/base/parts/PART.segments, PART = live) at each Udot_c with
@@ -20,8 +20,10 @@ count what results/base/parts/PART.catalog.h5 holds, or the study refuses. While
 confirmation waits (pipelines/omori_confirm.py), runs that reach into its sample print "held
 back" in the Omori row. --bridges adds, for each Udot_c, columns cut with gs-events
 --bridge-power (events joined across rests whose power stays above it; 0: the paper's cut);
-their "time above" row is then the time inside events. Standard library only; the tools do
-the work.
+their "time above" row is then the time inside events. --shuffle-blocks adds, for each of them, columns
+whose shuffles permute only within B-second blocks of each run (gs-shuffle --block B; 0: whole
+runs), keeping the event rate on longer scales: a null model for a rate that drifts
+(docs/null-models.md, "A rate that drifts"). Standard library only; the tools do the work.
 """
 
 import argparse
@@ -58,10 +60,18 @@ def main():
                     help="Udot_c values [W]; catalog: the part's")
     ap.add_argument("--bridges", default="0", help="bridge powers [W] per Udot_c (gs-events --bridge-power); 0: none")
     ap.add_argument("--shuffles", type=int, default=200)
+    ap.add_argument("--shuffle-blocks", default="0",
+                    help="shuffle blocks [s] per column (gs-shuffle --block; 0: whole runs)")
     ap.add_argument("--bin", default="bin")
     ap.add_argument("--out", default="results/base/threshold-study.md")
     a = ap.parse_args()
     cr.BIN = a.bin
+    try:
+        blocks = [float(v) for v in a.shuffle_blocks.split(",")]
+        if not all(0 <= v < float("inf") for v in blocks):
+            raise ValueError
+    except ValueError:
+        raise SystemExit(f"threshold_study: --shuffle-blocks must be lengths >= 0 [s], not {a.shuffle_blocks}")
     part = f"{PARTS}/{a.part}"
     for f in (part + ".segments", part + ".catalog.h5"):
         if not os.path.exists(f):
@@ -89,13 +99,13 @@ def main():
         counts.append(str(len(segs)))
     cols = []
     with tempfile.TemporaryDirectory() as tmp:
-        for x, b in ((x, b) for x in thresholds for b in bridges):
-            cat, sh, st = (os.path.join(tmp, f"{x}-{b}.{s}.h5") for s in ("catalog", "shuffles", "stats"))
-            tables = os.path.join(tmp, f"{x}-{b}.tables")
+        for x, b, blk in ((x, b, blk) for x in thresholds for b in bridges for blk in blocks):
+            cat, sh, st = (os.path.join(tmp, f"{x}-{b}-{blk:g}.{s}.h5") for s in ("catalog", "shuffles", "stats"))
+            tables = os.path.join(tmp, f"{x}-{b}-{blk:g}.tables")
             cr.run(f"{a.bin}/gs-events", "-i", *files, "--segments", ",".join(counts), "--threshold", x,
                    "--bridge-power", b, "-o", cat, "-q")
             cr.run(f"{a.bin}/gs-shuffle", "--model", "whole-event", "--count", str(a.shuffles), "--seed", "1",
-                   "-i", cat, "-o", sh, "-q")
+                   "--block", f"{blk:g}", "-i", cat, "-o", sh, "-q")
             r = subprocess.run([f"{a.bin}/gs-stats", "--seed", "1", "-i", cat, "--shuffles", sh, "-o", st,
                                 "--tables", tables, "-q"], capture_output=True, text=True)
             if r.returncode != 0 and "need at least" not in r.stderr:
@@ -117,16 +127,20 @@ def main():
                     and got["count"] != ref["count"]):
                 raise SystemExit(f"threshold_study: {got['count']} events at Udot_c = {x} W, but "
                                  f"{part}.catalog.h5 has {ref['count']}: not the part's series")
-            cols.append(((float(x), float(b)), s))
+            cols.append(((float(x), float(b), blk), s))
     span = sum(float(cr.attrs(f"results/base/{name}/seg-{k:03d}.catalog.h5")["span"])
                for name, first, last in parsed for k in range(first, last + 1))
     lines = [f"The same series cut at several Udot_c (`pipelines/threshold_study.py`): runs {', '.join(runs)} "
-             f"({span:.0f} s), each catalog against {a.shuffles} whole-event shuffles (seed 1), gs-stats seed 1. "
+             f"({span:.0f} s), "
+             + f"each catalog against {a.shuffles} whole-event shuffles (seed 1), gs-stats seed 1. "
              f"The catalog's Udot_c is {float(ref['threshold']):.3g} W; the paper's is 1e-6 W.", "",
-             "| Udot_c [W] | " + " | ".join(f"{x:.3g}" for (x, _), _ in cols) + " |",
+             "| Udot_c [W] | " + " | ".join(f"{x:.3g}" for (x, _, _), _ in cols) + " |",
              "|---|" + "---|" * len(cols)]
-    if any(b > 0 for (_, b), _ in cols):
-        lines += ["| rests bridged above [W] | " + " | ".join(f"{b:.3g}" if b > 0 else "none" for (_, b), _ in cols) + " |",
+    if any(blk > 0 for (_, _, blk), _ in cols):
+        lines.append("| shuffled within blocks of [s] (rate kept above) | "
+                     + " | ".join(f"{blk:g}" if blk > 0 else "whole runs" for (_, _, blk), _ in cols) + " |")
+    if any(b > 0 for (_, b, _), _ in cols):
+        lines += ["| rests bridged above [W] | " + " | ".join(f"{b:.3g}" if b > 0 else "none" for (_, b, _), _ in cols) + " |",
                   "| time inside events [%] | " + " | ".join(f"{s['active'][0]:.1f}" for _, s in cols) + " |"]
     else:
         lines.append("| time above Udot_c [%] | " + " | ".join(f"{s['active'][0]:.1f}" for _, s in cols) + " |")

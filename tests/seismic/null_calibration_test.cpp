@@ -100,7 +100,7 @@ TEST(NullCalibration, WholeEventTestsHaveTheirNominalFalsePositiveRate) {
 
 // Independent events at a rate that drifts from one 100 s block to the next by a factor ~e
 // (sigma = 1: strong, to show the effect plainly; the full bed's segment rates drift by about
-// e^0.3, where it is small — docs/results-runs.md): no triggering. Shuffled whole within each
+// e^0.26-0.40, where it is small — docs/results-runs.md): no triggering. Shuffled whole within each
 // replica, the actual catalog's events crowd where the rate is high and the shuffles spread
 // them evenly, so the Omori test reports triggering far more often than 5 %; shuffled within
 // the drift's blocks it is back at its nominal rate.

@@ -51,4 +51,20 @@ TEST_F(CompareDtSegment, DurationAtFixedSizeIsTheMeanOfTheShiftedLogs) {
   EXPECT_NEAR(se, std::sqrt(ss / 3 / 4), 1e-12);
 }
 
+// The caption says what the columns are: the time-step check's by default, a given title else,
+// with the common Udot_c either way.
+TEST_F(CompareDtSegment, CaptionNamesTheColumnsAndTheThreshold) {
+  const auto run = [&](const std::string& title) {
+    const std::string py = "import sys; sys.path.insert(0, 'pipelines'); import compare_dt_segment as c; "
+                           "print(c.caption(" + title + ", ['dt', 'dt/2'], 400.2, 1.0234e-4))";
+    const ToolResult r = script_tree::run_in(path(""), "python3 -c \"" + py + "\"");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return r.out;
+  };
+  EXPECT_EQ(run("None"), "The same stretch of replica 1 (400 s) run two ways (dt; dt/2), at one Udot_c = "
+                         "0.0001023 W; `pipelines/compare_dt_segment.py`.\n");
+  EXPECT_EQ(run("'Bed 1 before and after'"),
+            "Bed 1 before and after, at one Udot_c = 0.0001023 W; `pipelines/compare_dt_segment.py`.\n");
+}
+
 }  // namespace

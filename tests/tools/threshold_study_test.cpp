@@ -160,6 +160,31 @@ TEST_F(ThresholdStudy, CountsTheEventsAndTimeAboveEachThresholdThatThePulsesGive
   EXPECT_GT(counted[0], counted[2] + 100) << "the thresholds must cut different catalogs for the test to mean anything";
 }
 
+// --shuffle-blocks adds a column per block for each Udot_c: the same events, the block named
+// in its own row (whole runs for 0); a negative block is refused before any work.
+TEST_F(ThresholdStudy, ShuffleBlocksAreColumnsOfTheirOwn) {
+  const std::string all = series(1, 1) + " " + series(1, 2) + " " + series(2, 1) + " " + series(2, 2);
+  ASSERT_EQ(events("-i " + all + " --segments 2,2 --threshold 3e-5 -o " + path("results/base/parts/live.catalog.h5")), 0);
+  const auto run = [&](const std::string& flag, const std::string& out) {
+    return script_tree::run_in(path(""), "python3 pipelines/threshold_study.py --bin " + script_tree::bin() +
+                                             " --thresholds 1.5e-5,3e-5 --shuffles 20 --out " + out + " " + flag);
+  };
+  ASSERT_EQ(run("", "whole.md").exit_code, 0);
+  const ToolResult r = run("--shuffle-blocks 0,50", "blocks.md");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string whole = slurp(path("whole.md")), blocks = slurp(path("blocks.md"));
+  const auto n = row(whole, "events"), nb = row(blocks, "events");
+  ASSERT_EQ(n.size(), 2u) << whole;
+  EXPECT_EQ(nb, (std::vector<double>{n[0], n[0], n[1], n[1]})) << blocks;
+  EXPECT_NE(blocks.find("| shuffled within blocks of [s] (rate kept above) | whole runs | 50 | whole runs | 50 |"),
+            std::string::npos) << blocks;
+  EXPECT_EQ(whole.find("shuffled within blocks"), std::string::npos) << whole;
+  const ToolResult bad = run("--shuffle-blocks 0,-5", "bad.md");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--shuffle-blocks must be lengths >= 0"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(path("bad.md")));
+}
+
 TEST_F(ThresholdStudy, RefusesSeriesThatAreNotTheLivePartsOwn) {
   // The live catalog made from bed 1 alone: at its Udot_c the study counts both beds.
   ASSERT_EQ(events("-i " + series(1, 1) + " " + series(1, 2) + " --segments 2 --threshold 3e-5 -o " +
