@@ -13,7 +13,11 @@ before, it refuses and says how far it is; after, it refuses again, because its 
                              [--out results/base/omori-confirmation.md]
 
 The table: which runs, span, events, the rank p over all classes (the one number tested, at
-5 %) and per class. Standard library only; the tools do the work.
+5 %) and per class; beside it, not tested, the same rank p against whole-event shuffles
+within 100 s blocks (gs-shuffle --block 100, seed 2), which keep a drifting rate (docs/null-
+models.md, "A rate that drifts"; this secondary reading was added on 2026-12-24 with 20 of the
+sample's 28 segments run and none of them looked at; the test itself is unchanged). Standard
+library only; the tools do the work.
 """
 
 import argparse
@@ -27,6 +31,7 @@ from results_page import read_summary  # noqa: E402
 
 PARTS = "results/base/parts"
 ALPHA = 0.05
+BLOCK = 100.0  # [s] the secondary reading's shuffle block
 
 
 def held_back(runs, after=2, out="results/base/omori-confirmation.md"):
@@ -89,6 +94,13 @@ def main():
         cr.run(f"{a.bin}/gs-stats", "--config", "configs/analysis/stats.toml", "--seed", "1", "-i", cat,
                "--shuffles", sh, "-o", st, "--tables", tables, "-q")
         s, _ = read_summary(os.path.join(tables, "summary.txt"))
+        # The secondary reading: shuffles that keep the rate above 100 s.
+        bsh, bst, btables = (os.path.join(tmp, n) for n in ("block-shuffles.h5", "block-stats.h5", "block-tables"))
+        cr.run(f"{a.bin}/gs-shuffle", "--config", "configs/analysis/shuffle.toml", "--count", "1000",
+               "--model", "whole-event", "--seed", "2", "--block", f"{BLOCK:g}", "-i", cat, "-o", bsh, "-q")
+        cr.run(f"{a.bin}/gs-stats", "--config", "configs/analysis/stats.toml", "--seed", "1", "-i", cat,
+               "--shuffles", bsh, "-o", bst, "--tables", btables, "-q")
+        b, _ = read_summary(os.path.join(btables, "summary.txt"))
     p_all = s["omori_vs_shuffled_rank_p_all_classes"][0]
     verdict = "confirmed" if p_all <= ALPHA else "not confirmed"
     classes = sorted(k for k in s if k.startswith("omori_vs_shuffled_rank_p_class"))
@@ -101,6 +113,8 @@ def main():
              f"| events | {got['count']} |",
              f"| **Omori rates, all classes: rank p** (tested at {ALPHA:g}) | **{p_all:.3g}: {verdict}** |"]
     lines += [f"| {k.replace('omori_vs_shuffled_rank_p_', 'rank p, ')} | {s[k][0]:.3g} |" for k in classes]
+    lines.append(f"| not tested: all classes against shuffles within {BLOCK:g} s blocks (a drifting rate kept) | "
+                 f"{b['omori_vs_shuffled_rank_p_all_classes'][0]:.3g} |")
     cr.write_table(a.out, lines)
 
 

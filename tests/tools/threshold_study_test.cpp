@@ -266,6 +266,11 @@ TEST_F(ThresholdStudy, TheOmoriConfirmationLooksOnceAtTheDataAfterPartTwo) {
   EXPECT_NE(look.find("| events | " + std::to_string(bed2) + " |"), std::string::npos) << "bed 2's events alone\n" << look;
   EXPECT_NE(look.find("| runs | r2 1 2 |"), std::string::npos) << look;
   EXPECT_NE(look.find("**Omori rates, all classes: rank p** (tested at 0.05) | **"), std::string::npos) << look;
+  // Beside it, untested, the block shuffles' reading (the live part's 200 s are two 100 s blocks).
+  const auto secondary = row(look, "not tested: all classes against shuffles within 100 s blocks (a drifting rate kept)");
+  ASSERT_EQ(secondary.size(), 1u) << look;
+  EXPECT_GT(secondary[0], 0.0) << look;
+  EXPECT_LE(secondary[0], 1.0) << look;
 
   r = confirm("--min-span 150");
   EXPECT_NE(r.exit_code, 0);
