@@ -15,7 +15,7 @@ before, it refuses and says how far it is; after, it refuses again, because its 
 The table: which runs, span, events, the rank p over all classes (the one number tested, at
 5 %) and per class; beside it, not tested, the same rank p against whole-event shuffles
 within 100 s blocks (gs-shuffle --block 100, seed 2), which keep a drifting rate (docs/null-
-models.md, "A rate that drifts"; this secondary reading was added on 2026-12-24 with 20 of the
+models.md, "A rate that drifts"; this secondary reading was added on 2026-12-24 with 14 of the
 sample's 28 segments run and none of them looked at; the test itself is unchanged). Standard
 library only; the tools do the work.
 """
