@@ -1,5 +1,7 @@
 #include "seismic/catalog_file.hpp"
 
+#include <cmath>
+
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "io/schemas.hpp"
@@ -168,6 +170,11 @@ io::File open_shuffles(const std::string& path) {
 ShufflesFile::ShufflesFile(const std::string& path) : path_(path), file_(open_shuffles(path)) {
   replica_ = file_.read_int32("/shuffles/replica");
   model_ = shuffles_model(file_);
+  if (file_.has_attr("/shuffles", "block")) {
+    block_ = file_.attr_double("/shuffles", "block");
+    if (!(std::isfinite(block_) && block_ >= 0))
+      throw InputError(path + ": /shuffles@block = " + std::to_string(block_) + " is not a length >= 0 [s]");
+  }
   const auto n = static_cast<long long>(replica_.size());
   std::size_t rows = 0;
   bool first = true;

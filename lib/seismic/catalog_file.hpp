@@ -69,6 +69,7 @@ class ShufflesFile : public Ensemble {
   // Member k alone (one row of each dataset); UsageError if k >= size().
   Catalog member(std::size_t k) const;
   NullModel model() const override { return model_; }
+  double block() const override { return block_; }  // @block (absent: 0)
 
  private:
   std::string path_;
@@ -76,6 +77,7 @@ class ShufflesFile : public Ensemble {
   std::size_t k_ = 0;
   std::vector<std::int32_t> replica_;
   NullModel model_ = NullModel::paper;
+  double block_ = 0;
 };
 
 }  // namespace gs::seismic

@@ -472,6 +472,7 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
   r.events = catalog.count();
   r.replicas = catalog.replica_ranges().size();
   r.shuffles = K;
+  r.whole_event_block = shuffles.block();
   r.s_c = o.s_c.front();
   r.sizes = size_statistics(catalog, r.s_c, o.powerlaw, o.bins_per_decade, o.c0, o.c1);
   std::map<std::string, std::string> failed;
@@ -676,7 +677,8 @@ StatsReport compute_stats(const Catalog& catalog, const Ensemble& shuffles, cons
         for (long i = 0; i < static_cast<long>(nb); ++i) {
           const auto u = static_cast<std::size_t>(i);
           try {
-            const Catalog member = shuffle_catalog(catalog, derive_seed(r.whole_event_seed, k0 + u), NullModel::whole_event);
+            const Catalog member = shuffle_catalog(catalog, derive_seed(r.whole_event_seed, k0 + u),
+                                                   NullModel::whole_event, r.whole_event_block);
             const MemberSelection m = select_member(member, r.s_c);
             if (!m.ok) {
               unselected[u] = m.error;
@@ -931,6 +933,7 @@ void write_stats(io::File& f, const StatsReport& r) {
     f.set_attr(g, "members", static_cast<std::int64_t>(r.whole_event_members), "1");
     f.set_attr(g, "generated", static_cast<std::int64_t>(r.whole_event_generated), "1");
     f.set_attr(g, "seed", static_cast<std::int64_t>(r.whole_event_seed), "1");
+    f.set_attr(g, "block", r.whole_event_block, "s");
     write_significance(f, g, r.productivity_whole_event, r.omori_whole_event);
   }
 }

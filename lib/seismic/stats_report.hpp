@@ -16,7 +16,8 @@
 // when the shuffles are the paper's, against K' = whole_event_members (0: K) whole-event
 // shuffles generated here from whole_event_seed — the members `gs-shuffle --model
 // whole-event --seed whole_event_seed -k K'` writes, never all held (one per thread at a
-// time); when they are whole events already, the same results are reported under both names.
+// time), within the given shuffles' blocks (Ensemble::block(), gs-shuffle --block); when they
+// are whole events already, the same results are reported under both names.
 #pragma once
 
 #include <cstdint>
@@ -85,6 +86,7 @@ struct StatsReport {
   bool whole_event_generated = false;
   std::size_t whole_event_members = 0;
   std::uint64_t whole_event_seed = 0;
+  double whole_event_block = 0;  // [s] the whole-event members' shuffle block (0: whole replicas)
   std::vector<std::pair<std::string, std::string>> skipped;  // statistic, reason
   // Inter-event times tau_i = t_i − t_{i−1} that are exactly 0 (equal onsets: onsets beyond
   // float64 resolution, or duplicated rows); any makes a warning — the rescaled P(tau), the

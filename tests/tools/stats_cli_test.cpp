@@ -223,9 +223,18 @@ TEST_F(StatsCli, BlockShufflesAreRecordedAndStayInTheirBlocks) {
     EXPECT_EQ(got.onset, want.onset) << k;
     EXPECT_EQ(got.size, want.size) << k;
   }
+  EXPECT_EQ(file.block(), 50.0);
   ASSERT_EQ(run_tool("gs-shuffle", "-q -k 1 --seed 3 --model whole-event -i " + path("c.h5") + " -o " + path("w.h5"),
                      path("")).exit_code, 0);
   EXPECT_EQ(gs::io::File::open(path("w.h5"), gs::io::Mode::read).attr_double("/shuffles", "block"), 0.0);
+  // The paper's shuffles in blocks: gs-stats makes its whole-event members within the same blocks.
+  ASSERT_EQ(run_tool("gs-shuffle", "-q -k 5 --seed 3 --block 50 -i " + path("c.h5") + " -o " + path("p.h5"), path("")).exit_code, 0);
+  const auto r = run_tool("gs-stats", "-q --bootstrap 5 --s-c 1e-6 -i " + path("c.h5") + " --shuffles " + path("p.h5") +
+                                          " -o " + path("st.h5"), path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto st = gs::io::File::open(path("st.h5"), gs::io::Mode::read);
+  EXPECT_EQ(st.attr_int("/significance_whole_event", "generated"), 1);
+  EXPECT_EQ(st.attr_double("/significance_whole_event", "block"), 50.0);
 }
 
 // Issue 14, point 1, as a user runs it: an iid catalog whose durations grow with size. The
