@@ -18,6 +18,7 @@
 #                                       (results/base/heap-split.md)
 #   make results-block-null             part-2's tests against shuffles that keep the rate
 #                                       (results/base/block-null.md)
+#   make results-studies                all of the studies above (not the Omori look)
 #   make results-split-slips            the power inside the gaps after large slips
 #                                       (results/base/split-slips.md; pipelines/split_slips.py)
 #   make results-omori-confirm          the Omori excess's one confirmatory look, on the data run
@@ -33,7 +34,11 @@ results-run-2: $(TOOLS)
 	scripts/results-run.sh 2 $(RESULTS_SEGMENTS) fast
 results-collect: $(TOOLS)
 	scripts/results-collect.sh
-.PHONY: results-thresholds results-threshold-grid results-bridges results-segments results-heap-split results-block-null results-split-slips results-omori-confirm
+.PHONY: results-thresholds results-threshold-grid results-bridges results-segments results-heap-split results-block-null results-split-slips results-omori-confirm results-studies
+# Every study of results/base/*.md that reads this machine's series, after a collect (the
+# Omori confirmation apart: its one look is taken by hand, make results-omori-confirm).
+results-studies: results-thresholds results-threshold-grid results-bridges results-split-slips results-segments \
+  results-heap-split results-block-null
 results-thresholds: $(TOOLS)
 	python3 pipelines/threshold_study.py --bin $(BIN)
 RESULTS_THRESHOLD_GRID ?= 3e-5,4e-5,5e-5,6e-5,7e-5,8.5e-5,catalog,1.2e-4,1.4e-4,1.7e-4,2e-4,2.5e-4,3e-4,4e-4
