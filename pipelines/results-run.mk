@@ -77,7 +77,14 @@ results-heap-split: $(TOOLS)
 	  --names "bed 1, segs $(word 1,$(HEAP_SPLIT_BEFORE))–$(word 2,$(HEAP_SPLIT_BEFORE))" \
 	    "bed 1, segs $(word 1,$(HEAP_SPLIT_AFTER))–$(word 2,$(HEAP_SPLIT_AFTER))" "bed 2, segs $(word 1,$(HEAP_SPLIT_BED2))–$(word 2,$(HEAP_SPLIT_BED2))" \
 	  --title "Bed 1 before and after its force rose (its heap outgrew the slider's face) beside bed 2; each stretch one run" \
-	  --out results/base/heap-split.md
+	  --out build/results/heap-split/levels.md
+	set -e; for g in "1 $(HEAP_SPLIT_BEFORE)" "1 $(HEAP_SPLIT_AFTER)" "2 $(HEAP_SPLIT_BED2)"; do set -- $$g; \
+	  python3 pipelines/threshold_study.py --bin $(BIN) --runs "r$$1 $$2 $$3" --thresholds catalog --shuffles 200 \
+	    --out build/results/heap-split/fits-r$$1-$$2.md; done
+	{ cat build/results/heap-split/levels.md; echo; echo "The exponents and tests of each stretch alone (\`pipelines/threshold_study.py --runs\`):"; \
+	  for f in build/results/heap-split/fits-r1-$(word 1,$(HEAP_SPLIT_BEFORE)).md build/results/heap-split/fits-r1-$(word 1,$(HEAP_SPLIT_AFTER)).md \
+	    build/results/heap-split/fits-r2-$(word 1,$(HEAP_SPLIT_BED2)).md; do echo; cat $$f; done; } > results/base/heap-split.md.partial
+	mv results/base/heap-split.md.partial results/base/heap-split.md
 # The Omori and productivity tests on part-2 (looked-at data) against shuffles that keep the
 # rate on scales above each block (docs/null-models.md, "A rate that drifts").
 RESULTS_SHUFFLE_BLOCKS ?= 0,100,200,400,700
