@@ -63,6 +63,32 @@ TEST_F(BowWaveCli, ReportsTheLibrarysMeasureOfTheState) {
   }
 }
 
+// Several states: one row each, in the order given.
+TEST_F(BowWaveCli, OneRowPerStateInTheOrderGiven) {
+  for (const char* seed : {"3", "4"}) {
+    ASSERT_EQ(run_tool("gs-pack", std::string("-q --grains 40 --length 0.06 --fill-fraction 0.8 --seed ") + seed + " -o " +
+                                      path(std::string("p") + seed + ".h5"), path("")).exit_code, 0);
+    ASSERT_EQ(run_tool("gs-relax", std::string("-q --slider-length 0.03 --threads 1 -i ") + path(std::string("p") + seed + ".h5") +
+                                       " -o " + path(std::string("r") + seed + ".h5"), path("")).exit_code, 0);
+  }
+  const auto r = run_tool("gs-bow-wave", "-q -i " + path("r4.h5") + " " + path("r3.h5") + " -o " + path("w.txt"), path(""));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(path("w.txt"));
+  std::vector<double> xs;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    double t = 0, x = 0;
+    row >> t >> x;
+    xs.push_back(x);
+  }
+  ASSERT_EQ(xs.size(), 2u);
+  const auto slider_x = [](const gs::scene::Scene& s) { return s.system.body(s.info.slider_body).x; };
+  EXPECT_NEAR(xs[0], slider_x(gs::scene::load_state(path("r4.h5"), 1)), 1e-10);
+  EXPECT_NEAR(xs[1], slider_x(gs::scene::load_state(path("r3.h5"), 1)), 1e-10);
+  EXPECT_NE(xs[0], xs[1]) << "two beds, two slider positions: the order is seen";
+}
+
 TEST_F(BowWaveCli, RefusesABedWithoutASlider) {
   ASSERT_EQ(run_tool("gs-pack", "-q --grains 40 --length 0.06 --fill-fraction 0.8 --seed 3 -o " + path("p.h5"), path("")).exit_code, 0);
   const auto r = run_tool("gs-bow-wave", "-i " + path("p.h5") + " -o " + path("w.txt"), path(""));
