@@ -51,6 +51,9 @@ results-bridges: $(TOOLS)
 	  --out results/base/bridge-study.md
 results-segments: $(TOOLS) docs/results/bow-wave.png
 	python3 pipelines/segment_drift.py --bin $(BIN)
+	@mkdir -p build/results/segment-drift
+	gnuplot -e "out='build/results/segment-drift/segment-drift'; table='results/base/segment-drift.txt'" figures/segment-drift.gp
+	cp build/results/segment-drift/segment-drift.png docs/results/segment-drift.png
 # Each bed's slider and its heap at the latest committed state (docs/scene.md "The bow wave").
 docs/results/bow-wave.png: results/base/r1/latest.state.h5 results/base/r2/latest.state.h5 figures/bow-wave.gp figures/common.gp $(BIN)/gs-export $(BIN)/gs-bow-wave
 	@mkdir -p build/results/bow-wave $(@D)

@@ -3,6 +3,7 @@
 only sound while the scene does not drift.)
 
   pipelines/segment_drift.py [--bin bin] [--beds r1 r2] [--out results/base/segment-drift.md]
+                             [--table results/base/segment-drift.txt]
 
 One row per segment of each bed whose series is on this machine (runs/results/rN/seg-NNN.series.h5):
 the spring force's mean and standard deviation, the slider's mean height y and tilt angle, the
@@ -11,7 +12,8 @@ Udot_c (results/base/parts/part-1.catalog.h5's @threshold, kept for every part).
 and angle are means over every k-th sample (gs-export --decimation stride, at most 20 000 rows a
 segment). Where the segment's final state (seg-NNN.state.h5) is here too, its bow wave
 (gs-bow-wave: the grains heaped against the slider's leading face, the heap's top and the bed
-ahead, above the slider's base) closes the row; else "—". Standard library only; gs-events,
+ahead, above the slider's base) closes the row; else "—". --table writes the same numbers as
+a plain text table (SI units, one block per bed; NaN for a dash) for figures/segment-drift.gp. Standard library only; gs-events,
 gs-export and gs-bow-wave do the reading.
 """
 
@@ -45,16 +47,23 @@ def segment_row(bin_dir, series, threshold, tmp):
                 floor=float(got["power_median"]), rate=100 * float(got["count"]) / float(got["span"]))
 
 
-def bow_wave_cells(bin_dir, state, tmp):
-    """The heap at the segment's end: grains, its top and the bed ahead above the base [mm]."""
+def bow_wave(bin_dir, state, tmp):
+    """The heap at the segment's end: face height, grains, top and bed ahead [m] (NaN: no state)."""
     if not os.path.exists(state):
-        return "— | — | —", None
+        return dict(face=math.nan, grains=math.nan, top=math.nan, ahead=math.nan)
     txt = os.path.join(tmp, "bow-wave.txt")
     cr.run(f"{bin_dir}/gs-bow-wave", "-i", state, "-o", txt, "-q")
     (row,) = cr.table(txt)
-    face, grains, peak, ahead = row[4], row[5], row[6], row[10]
-    ahead_cell = "—" if math.isnan(ahead) else f"{1e3 * ahead:.1f}"  # no grain ahead in a short box
-    return f"{grains:.0f} | {1e3 * peak:.1f} | {ahead_cell}", face
+    return dict(face=row[4], grains=row[5], top=row[6], ahead=row[10])
+
+
+def mm(v):
+    return "—" if math.isnan(v) else f"{1e3 * v:.1f}"  # no state, or no grain ahead in a short box
+
+
+# The plain table beside the markdown (gnuplot: one block per bed, `index`).
+TABLE_COLUMNS = ("segment [1] force_mean [N] force_sd [N] slider_y [m] angle [rad] power_median [W] "
+                 "events_per_100s [1] heap_grains [1] heap_top [m] bed_ahead [m]")
 
 
 def main():
@@ -63,6 +72,8 @@ def main():
     ap.add_argument("--bin", default="bin")
     ap.add_argument("--beds", nargs="+", default=["r1", "r2"])
     ap.add_argument("--out", default="results/base/segment-drift.md")
+    ap.add_argument("--table", default="results/base/segment-drift.txt",
+                    help="the same numbers as a plain text table, a block per bed (SI units)")
     a = ap.parse_args()
     cr.BIN = a.bin
     if not os.path.exists(THRESHOLD_FROM):
@@ -73,6 +84,7 @@ def main():
              "evenly strided samples per segment; the last three columns are the segment's final state's bow "
              "wave (`gs-bow-wave`: grains heaped within 4 cm of the slider's leading face, the heap's top and "
              "the mean bed surface over the 10 cm beyond it, heights above the slider's base).", ""]
+    plain = []
     with tempfile.TemporaryDirectory() as tmp:
         for bed in a.beds:
             found = sorted(glob.glob(f"runs/results/{bed}/seg-[0-9][0-9][0-9].series.h5"))
@@ -83,18 +95,28 @@ def main():
                       "events per 100 s | heap at the end [grains] | its top [mm] | bed ahead [mm] |",
                       "|---|---|---|---|---|---|---|---|---|"]
             faces = set()
+            plain.append(f"# {bed}: each segment (pipelines/segment_drift.py; {a.out})\n# columns: {TABLE_COLUMNS}")
             for series in found:
                 k = int(os.path.basename(series)[4:7])
                 r = segment_row(a.bin, series, threshold, tmp)
-                heap, face = bow_wave_cells(a.bin, series.replace(".series.h5", ".state.h5"), tmp)
-                if face is not None:
-                    faces.add(f"{1e3 * face:.1f}")
+                h = bow_wave(a.bin, series.replace(".series.h5", ".state.h5"), tmp)
+                if not math.isnan(h["face"]):
+                    faces.add(f"{1e3 * h['face']:.1f}")
+                grains = "—" if math.isnan(h["grains"]) else f"{h['grains']:.0f}"
                 lines.append(f"| {k} | {r['force']:.3f} ± {r['force_sd']:.3f} | {1e3 * r['y']:.2f} | "
-                             f"{1e3 * r['angle']:.1f} | {r['floor']:.2g} | {r['rate']:.1f} | {heap} |")
+                             f"{1e3 * r['angle']:.1f} | {r['floor']:.2g} | {r['rate']:.1f} | "
+                             f"{grains} | {mm(h['top'])} | {mm(h['ahead'])} |")
+                plain.append(" ".join("nan" if math.isnan(v) else f"{v:.10g}" for v in (
+                    k, r["force"], r["force_sd"], r["y"], r["angle"], r["floor"], r["rate"],
+                    h["grains"], h["top"], h["ahead"])))
+            plain.append("\n")
             if faces:
                 lines += ["", f"(The slider's leading face stands {' / '.join(sorted(faces))} mm above its base.)"]
             lines.append("")
     cr.write_table(a.out, lines[:-1])
+    with open(a.table + ".partial", "w") as f:
+        f.write("\n".join(plain).rstrip("\n") + "\n")
+    os.replace(a.table + ".partial", a.table)
 
 
 if __name__ == "__main__":

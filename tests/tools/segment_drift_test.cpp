@@ -97,6 +97,30 @@ TEST_F(SegmentDrift, ReportsEachSegmentsForceHeightTiltFloorRateAndBowWave) {
   // Only segment 2 has its final state here: its row ends with gs-bow-wave's numbers, the
   // others with dashes.
   EXPECT_NE(table.find("| 200.2 | — | — | — |"), std::string::npos) << table;
+  // The plain table: the same numbers in SI units, NaN where the markdown has a dash.
+  std::istringstream plain(script_tree::slurp(path("results/base/segment-drift.txt")));
+  std::vector<std::vector<double>> rows;
+  for (std::string line; std::getline(plain, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream words(line);
+    std::vector<double> v;
+    for (std::string c; words >> c;) v.push_back(c == "nan" ? std::nan("") : std::stod(c));
+    rows.push_back(v);
+  }
+  ASSERT_EQ(rows.size(), 3u) << script_tree::slurp(path("results/base/segment-drift.txt"));
+  for (int k = 1; k <= 3; ++k) {
+    const auto& v = rows[k - 1];
+    ASSERT_EQ(v.size(), 10u);
+    EXPECT_EQ(v[0], k);
+    EXPECT_NEAR(v[1], 0.1 * k, 1e-9);
+    EXPECT_NEAR(v[2], 0.02, 1e-9);
+    EXPECT_NEAR(v[3], 0.1 + 0.001 * k, 1e-9);
+    EXPECT_NEAR(v[4], 0.002 * k, 1e-12);
+    EXPECT_EQ(std::isnan(v[7]), k != 2) << "the heap only where the state is";
+  }
+  EXPECT_EQ(rows[1][7], bw[5]);
+  EXPECT_NEAR(rows[1][8], bw[6], 1e-12);
+  EXPECT_TRUE(std::isnan(rows[1][9])) << "no bed ahead in the 6 cm box";
   const auto none = script_tree::run_in(path(""), "python3 pipelines/segment_drift.py --bin " + script_tree::bin() + " --beds r7");
   EXPECT_NE(none.exit_code, 0);
   EXPECT_NE(none.err.find("no series of bed r7"), std::string::npos) << none.err;
