@@ -185,6 +185,7 @@ const BadCase kBadCatalogs[] = {
     {"foreign_hdf5", "gs-shuffle", "-i {f}/foreign.h5 -o {d}/out.h5", 2, "not a granseis file (no schema attribute)"},
     {"catalog_to_gs_events", "gs-events", "-i {f}/good.h5 -o {d}/out.h5", 2, "is a granseis.catalog file, expected granseis.series"},
     {"catalog_to_gs_spectrum", "gs-spectrum", "-i {f}/good.h5 -o {d}/out.h5", 2, "is a granseis.catalog file, expected granseis.series"},
+    {"catalog_to_gs_bow_wave", "gs-bow-wave", "-i {f}/good.h5 -o {d}/out.txt", 2, "is a granseis.catalog file, expected granseis.state"},
     // Zero and negative thresholds and counts.
     {"zero_threshold", "gs-events", "-i {f}/good.h5 -o {d}/out.h5 --threshold 0", 1, "must be finite and > 0"},
     {"inf_threshold", "gs-events", "-i {f}/good.h5 -o {d}/out.h5 --threshold inf", 1, "must be finite and > 0"},

@@ -40,6 +40,7 @@ const Collision kCollisions[] = {
     {"ExportLammpsIsOutput", "gs-export", "state -i {d}/c.h5 -o {d}/t.txt --lammps {d}/t.txt", "are the same file"},
     {"ExponentsTableIsSpectrum", "gs-exponents", "-i {d}/c.h5 --spectrum {d}/other.h5 -o {d}/e.h5 --table {d}/other.h5", "must not overwrite an input"},
     {"RelaxOutputIsInput", "gs-relax", "-i {d}/c.h5 -o {d}/link.h5", "must not overwrite an input"},
+    {"BowWaveOutputIsSecondInput", "gs-bow-wave", "-i {d}/other.h5 {d}/c.h5 -o {d}/c.h5", "must not overwrite an input"},
 };
 
 std::string expand(std::string s, const std::string& dir) {
