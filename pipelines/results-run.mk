@@ -63,13 +63,14 @@ docs/results/bow-wave.png: results/base/r1/latest.state.h5 results/base/r2/lates
 	cp build/results/bow-wave/bow-wave.png $@
 # Bed 1 before and after its force rose (segment 23, where its heap had outgrown the face;
 # docs/results-runs.md "Is each bed stationary?") beside bed 2, each cut at the catalog's
-# Udot_c (segments as separate runs): does the heap change the statistics or only the levels?
+# Udot_c (each stretch's segments one run): does the heap change the statistics or only the levels?
 HEAP_SPLIT_BEFORE ?= 12 22
 HEAP_SPLIT_AFTER ?= 23 33
 HEAP_SPLIT_BED2 ?= 11 28
 results-heap-split: $(TOOLS)
 	@mkdir -p build/results/heap-split
 	thr=$$($(BIN)/gs-info results/base/parts/part-1.catalog.h5 | awk '$$2 == "@threshold" { print $$4 }'); \
+	[ -n "$$thr" ] || { echo "results-heap-split: no @threshold in results/base/parts/part-1.catalog.h5" >&2; exit 2; }; \
 	set -e; for g in "1 $(HEAP_SPLIT_BEFORE) before" "1 $(HEAP_SPLIT_AFTER) after" "2 $(HEAP_SPLIT_BED2) bed2"; do \
 	  set -- $$g; segs=$$(for k in $$(seq $$2 $$3); do printf 'runs/results/r%s/seg-%03d.series.h5 ' $$1 $$k; done); \
 	  $(BIN)/gs-events -q -i $$segs --segments $$(( $$3 - $$2 + 1 )) --threshold $$thr -o build/results/heap-split/$$4.h5; \
