@@ -130,7 +130,9 @@ def main():
             cols.append(((float(x), float(b), blk), s))
     span = sum(float(cr.attrs(f"results/base/{name}/seg-{k:03d}.catalog.h5")["span"])
                for name, first, last in parsed for k in range(first, last + 1))
-    lines = [f"The same series cut at several Udot_c (`pipelines/threshold_study.py`): runs {', '.join(runs)} "
+    varied = ", ".join(w for w, on in (("Udot_c", len(thresholds) > 1), ("bridge", len(bridges) > 1),
+                                        ("shuffle block", len(blocks) > 1)) if on) or "Udot_c"
+    lines = [f"The same series, a column per {varied} (`pipelines/threshold_study.py`): runs {', '.join(runs)} "
              f"({span:.0f} s), "
              + f"each catalog against {a.shuffles} whole-event shuffles (seed 1), gs-stats seed 1. "
              f"The catalog's Udot_c is {float(ref['threshold']):.3g} W; the paper's is 1e-6 W.", "",
