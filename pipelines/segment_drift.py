@@ -47,14 +47,20 @@ def segment_row(bin_dir, series, threshold, tmp):
                 floor=float(got["power_median"]), rate=100 * float(got["count"]) / float(got["span"]))
 
 
-def bow_wave(bin_dir, state, tmp):
-    """The heap at the segment's end: face height, grains, top and bed ahead [m] (NaN: no state)."""
-    if not os.path.exists(state):
-        return dict(face=math.nan, grains=math.nan, top=math.nan, ahead=math.nan)
-    txt = os.path.join(tmp, "bow-wave.txt")
-    cr.run(f"{bin_dir}/gs-bow-wave", "-i", state, "-o", txt, "-q")
-    (row,) = cr.table(txt)
-    return dict(face=row[4], grains=row[5], top=row[6], ahead=row[10])
+def bow_waves(bin_dir, states, tmp):
+    """Each state's heap: face height, grains, top and bed ahead [m] (NaN: no such state here).
+    One gs-bow-wave call for all of a bed's states (a row each, in the order given)."""
+    missing = dict(face=math.nan, grains=math.nan, top=math.nan, ahead=math.nan)
+    present = [s for s in states if os.path.exists(s)]
+    rows = {}
+    if present:
+        txt = os.path.join(tmp, "bow-wave.txt")
+        cr.run(f"{bin_dir}/gs-bow-wave", "-i", *present, "-o", txt, "-q")
+        got = cr.table(txt)
+        if len(got) != len(present):
+            raise SystemExit(f"segment_drift: gs-bow-wave gave {len(got)} rows for {len(present)} states")
+        rows = {s: dict(face=r[4], grains=r[5], top=r[6], ahead=r[10]) for s, r in zip(present, got)}
+    return [rows.get(s, missing) for s in states]
 
 
 def mm(v):
@@ -96,10 +102,10 @@ def main():
                       "|---|---|---|---|---|---|---|---|---|"]
             faces = set()
             plain.append(f"# {bed}: each segment (pipelines/segment_drift.py; {a.out})\n# columns: {TABLE_COLUMNS}")
-            for series in found:
+            heaps = bow_waves(a.bin, [s.replace(".series.h5", ".state.h5") for s in found], tmp)
+            for series, h in zip(found, heaps):
                 k = int(os.path.basename(series)[4:7])
                 r = segment_row(a.bin, series, threshold, tmp)
-                h = bow_wave(a.bin, series.replace(".series.h5", ".state.h5"), tmp)
                 if not math.isnan(h["face"]):
                     faces.add(f"{1e3 * h['face']:.1f}")
                 grains = "—" if math.isnan(h["grains"]) else f"{h['grains']:.0f}"
