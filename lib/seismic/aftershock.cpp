@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "core/error.hpp"
+#include "seismic/float_bits.hpp"
 
 namespace gs::seismic {
 
@@ -414,25 +414,18 @@ OmoriRates omori_rates(const AftershockSequences& seq, const OmoriOptions& o) {
 
 // --- exact order statistics ----------------------------------------------------------------
 
-namespace {
-std::uint64_t bits_of(double v) {
-  std::uint64_t u;
-  std::memcpy(&u, &v, sizeof u);
-  return u;
-}
-}  // namespace
 
 RankSelector::RankSelector(double lo, double hi, std::size_t buckets) {
   // For non-negative doubles the IEEE bit pattern is ordered like the value.
-  base_ = bits_of(std::max(lo, 0.0));
-  const std::uint64_t top = bits_of(std::max(hi, lo));
+  base_ = float_bits(std::max(lo, 0.0));
+  const std::uint64_t top = float_bits(std::max(hi, lo));
   const std::uint64_t range = top > base_ ? top - base_ : 0;
   while ((range >> shift_) >= buckets) ++shift_;
   count_.assign(static_cast<std::size_t>(range >> shift_) + 1, 0);
 }
 
 std::size_t RankSelector::key(double v) const {
-  const std::uint64_t b = v > 0 ? bits_of(v) : 0;  // clamping keeps the key monotone
+  const std::uint64_t b = v > 0 ? float_bits(v) : 0;  // clamping keeps the key monotone
   if (b <= base_) return 0;
   return std::min<std::size_t>(count_.size() - 1, static_cast<std::size_t>((b - base_) >> shift_));
 }

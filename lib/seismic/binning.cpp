@@ -3,19 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <string>
 
 #include "core/error.hpp"
+#include "seismic/float_bits.hpp"
 
 namespace gs::seismic {
-namespace {
-std::uint64_t bits_of(double v) {
-  std::uint64_t b;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
-}
-}  // namespace
 
 LogBins::LogBins(double lo, double hi, std::size_t n) {
   if (!(lo > 0) || !(hi > lo) || !std::isfinite(hi) || n == 0)
@@ -29,14 +22,14 @@ LogBins::LogBins(double lo, double hi, std::size_t n) {
   edges_.back() = hi;
   // index(): positive doubles order like their IEEE bit patterns; kBucketsPerBin buckets per
   // bin over [lo, hi] by the top bits, first_[b] = the first edge whose bucket is >= b.
-  base_ = bits_of(lo);
-  const std::uint64_t range = bits_of(hi) - base_;
+  base_ = float_bits(lo);
+  const std::uint64_t range = float_bits(hi) - base_;
   const std::uint64_t buckets = kBucketsPerBin * n;
   while ((range >> shift_) >= buckets) ++shift_;
   first_.assign(static_cast<std::size_t>(range >> shift_) + 2, static_cast<std::uint32_t>(n + 1));
   std::size_t b = 0;
   for (std::size_t k = 0; k <= n; ++k) {
-    const std::size_t bk = static_cast<std::size_t>((bits_of(edges_[k]) - base_) >> shift_);
+    const std::size_t bk = static_cast<std::size_t>((float_bits(edges_[k]) - base_) >> shift_);
     while (b <= bk) first_[b++] = static_cast<std::uint32_t>(k);
   }
 }
@@ -63,7 +56,7 @@ std::size_t LogBins::index(double v) const {
   // The edges decide: the last edge ≤ v. Edges of a lower bucket than v's are < v, those of
   // a higher one > v, so it is found from the first edge of v's bucket (no log(), never off
   // by one; usually zero or one step).
-  std::size_t k = first_[static_cast<std::size_t>((bits_of(v) - base_) >> shift_)];
+  std::size_t k = first_[static_cast<std::size_t>((float_bits(v) - base_) >> shift_)];
   while (k <= n && edges_[k] <= v) ++k;
   return k - 1;
 }

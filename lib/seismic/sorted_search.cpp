@@ -1,5 +1,6 @@
 // Bucket-indexed lower_bound; see sorted_search.hpp.
 #include "seismic/sorted_search.hpp"
+#include "seismic/float_bits.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,16 +9,32 @@
 
 namespace gs::seismic {
 namespace {
-std::uint64_t bits_of(double v) {
-  std::uint64_t b;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
-}
 constexpr std::size_t kMaxBuckets = std::size_t{1} << 18;
 constexpr unsigned kRadixBits = 11;  // 6 passes cover 64 bits; 2^11 counters stay in L1
 constexpr std::size_t kRadix = std::size_t{1} << kRadixBits;
 constexpr std::size_t kRadixPasses = (64 + kRadixBits - 1) / kRadixBits;
 constexpr std::size_t kRadixMin = 4096;  // below this std::sort is as fast
+
+// Every pass's digit counts, pass after pass (kRadix counters each), in one sweep of the keys.
+std::vector<std::size_t> digit_counts(const std::vector<std::uint64_t>& keys) {
+  std::vector<std::size_t> count(kRadixPasses * kRadix, 0);
+  for (const std::uint64_t u : keys)
+    for (std::size_t p = 0; p < kRadixPasses; ++p) ++count[p * kRadix + ((u >> (p * kRadixBits)) & (kRadix - 1))];
+  return count;
+}
+
+// One pass's counts become each digit's first position in the pass's output. False where
+// one digit holds all n keys: that pass would keep the order, so it is skipped.
+bool to_offsets(std::size_t* c, std::size_t n) {
+  if (std::any_of(c, c + kRadix, [n](std::size_t x) { return x == n; })) return false;
+  std::size_t sum = 0;
+  for (std::size_t d = 0; d < kRadix; ++d) {
+    const std::size_t here = c[d];
+    c[d] = sum;
+    sum += here;
+  }
+  return true;
+}
 }  // namespace
 
 void sort_ascending(std::vector<double>& v) {
@@ -29,18 +46,10 @@ void sort_ascending(std::vector<double>& v) {
   }
   std::vector<std::uint64_t> a(n), b(n);
   std::memcpy(a.data(), v.data(), n * sizeof(double));
-  std::vector<std::size_t> count(kRadixPasses * kRadix, 0);
-  for (const std::uint64_t u : a)
-    for (std::size_t p = 0; p < kRadixPasses; ++p) ++count[p * kRadix + ((u >> (p * kRadixBits)) & (kRadix - 1))];
+  std::vector<std::size_t> count = digit_counts(a);
   for (std::size_t p = 0; p < kRadixPasses; ++p) {
     std::size_t* c = count.data() + p * kRadix;
-    if (std::any_of(c, c + kRadix, [n](std::size_t x) { return x == n; })) continue;  // one digit: order kept
-    std::size_t sum = 0;
-    for (std::size_t d = 0; d < kRadix; ++d) {
-      const std::size_t here = c[d];
-      c[d] = sum;
-      sum += here;
-    }
+    if (!to_offsets(c, n)) continue;
     const unsigned shift = static_cast<unsigned>(p * kRadixBits);
     for (const std::uint64_t u : a) b[c[(u >> shift) & (kRadix - 1)]++] = u;
     a.swap(b);
@@ -52,8 +61,8 @@ SortedSearch::SortedSearch(const std::vector<double>& sorted) {
   if (sorted.size() < 16 || std::signbit(sorted.front()) || !(sorted.back() > sorted.front())) return;
   std::size_t buckets = 1;
   while (buckets < sorted.size() && buckets < kMaxBuckets) buckets *= 2;
-  base_ = bits_of(sorted.front());
-  const std::uint64_t range = bits_of(sorted.back()) - base_;
+  base_ = float_bits(sorted.front());
+  const std::uint64_t range = float_bits(sorted.back()) - base_;
   while ((range >> shift_) >= buckets) ++shift_;
   const std::size_t n_keys = static_cast<std::size_t>(range >> shift_) + 1;
   start_.assign(n_keys + 1, sorted.size());
@@ -64,7 +73,7 @@ SortedSearch::SortedSearch(const std::vector<double>& sorted) {
   }
 }
 
-std::size_t SortedSearch::key(double v) const { return static_cast<std::size_t>((bits_of(v) - base_) >> shift_); }
+std::size_t SortedSearch::key(double v) const { return static_cast<std::size_t>((float_bits(v) - base_) >> shift_); }
 
 namespace {
 bool radix_sortable(const std::vector<double>& v) {
@@ -82,18 +91,10 @@ void radix_argsort(const std::vector<double>& v, std::vector<std::uint64_t>& key
   std::vector<std::uint32_t> idx2(n);
   std::memcpy(key.data(), v.data(), n * sizeof(double));
   for (std::size_t i = 0; i < n; ++i) idx[i] = static_cast<std::uint32_t>(i);
-  std::vector<std::size_t> count(kRadixPasses * kRadix, 0);
-  for (const std::uint64_t u : key)
-    for (std::size_t p = 0; p < kRadixPasses; ++p) ++count[p * kRadix + ((u >> (p * kRadixBits)) & (kRadix - 1))];
+  std::vector<std::size_t> count = digit_counts(key);
   for (std::size_t p = 0; p < kRadixPasses; ++p) {
     std::size_t* c = count.data() + p * kRadix;
-    if (std::any_of(c, c + kRadix, [n](std::size_t x) { return x == n; })) continue;
-    std::size_t sum = 0;
-    for (std::size_t d = 0; d < kRadix; ++d) {
-      const std::size_t here = c[d];
-      c[d] = sum;
-      sum += here;
-    }
+    if (!to_offsets(c, n)) continue;
     const unsigned shift = static_cast<unsigned>(p * kRadixBits);
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t at = c[(key[i] >> shift) & (kRadix - 1)]++;
@@ -121,8 +122,7 @@ std::vector<std::size_t> bulk_lower_bounds(const SortedSearch& s, const std::vec
   // Ascending values: std::lower_bound's position only moves up.
   std::size_t j = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    double x;
-    std::memcpy(&x, &key[i], sizeof x);
+    const double x = from_float_bits(key[i]);
     while (j < a.size() && a[j] < x) ++j;
     out[idx[i]] = map(j);
   }
