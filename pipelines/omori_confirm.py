@@ -86,7 +86,9 @@ def main():
         cr.run(f"{a.bin}/gs-join", "-i", *(p + ".catalog.h5" for p in parts), "-o", cat, "-q")
         got = cr.attrs(cat)
         span = float(got["span"])
-        if span < a.min_span:
+        # To the second: a segment's span falls short of its nominal 100 s by round-off
+        # (part-2's 28 segments span 2 799.9997 s), and the size fixed in advance is 28 segments.
+        if round(span) < a.min_span:
             raise SystemExit(f"omori_confirm: {span:.0f} of {a.min_span:.0f} s run after part-{a.after} "
                              f"({'; '.join(runs)}): the look waits")
         cr.run(f"{a.bin}/gs-shuffle", "--config", "configs/analysis/shuffle.toml", "--count", "1000",

@@ -258,7 +258,11 @@ TEST_F(ThresholdStudy, TheOmoriConfirmationLooksOnceAtTheDataAfterPartTwo) {
   EXPECT_NE(r.err.find("200 of 1000 s run after part-2 (r2 1 2): the look waits"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(path("results/base/omori-confirmation.md")));
 
-  r = confirm("--min-span 150");
+  r = confirm("--min-span 201");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("200 of 201 s run after part-2"), std::string::npos) << r.err;
+  // Two segments' 199.99 s are their nominal 200 s (part-2's 28 segments span 2 799.9997 s).
+  r = confirm("--min-span 200");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string look = slurp(path("results/base/omori-confirmation.md"));
   int bed2 = 0;
