@@ -61,34 +61,13 @@ docs/results/bow-wave.png: results/base/r1/latest.state.h5 results/base/r2/lates
 	  $(BIN)/gs-bow-wave -q -i results/base/r$$r/latest.state.h5 -o build/results/bow-wave/r$$r-heap.txt; done
 	gnuplot -e "out='build/results/bow-wave/bow-wave'; dir='build/results/bow-wave'" figures/bow-wave.gp
 	cp build/results/bow-wave/bow-wave.png $@
-# Bed 1 before and after its force rose (segment 23, where its heap had outgrown the face;
-# docs/results-runs.md "Is each bed stationary?") beside bed 2, each cut at the catalog's
-# Udot_c (each stretch's segments one run): does the heap change the statistics or only the levels?
+# Bed 1 before and after its force rose (segment 23, where its heap had outgrown the face)
+# beside bed 2: does the heap change the statistics or only the levels? (pipelines/heap-split.sh)
 HEAP_SPLIT_BEFORE ?= 12 22
 HEAP_SPLIT_AFTER ?= 23 33
 HEAP_SPLIT_BED2 ?= 11 28
 results-heap-split: $(TOOLS)
-	@mkdir -p build/results/heap-split
-	thr=$$($(BIN)/gs-info results/base/parts/part-1.catalog.h5 | awk '$$2 == "@threshold" { print $$4 }'); \
-	[ -n "$$thr" ] || { echo "results-heap-split: no @threshold in results/base/parts/part-1.catalog.h5" >&2; exit 2; }; \
-	set -e; for g in "1 $(HEAP_SPLIT_BEFORE) before" "1 $(HEAP_SPLIT_AFTER) after" "2 $(HEAP_SPLIT_BED2) bed2"; do \
-	  set -- $$g; segs=$$(for k in $$(seq $$2 $$3); do printf 'runs/results/r%s/seg-%03d.series.h5 ' $$1 $$k; done); \
-	  $(BIN)/gs-events -q -i $$segs --segments $$(( $$3 - $$2 + 1 )) --threshold $$thr -o build/results/heap-split/$$4.h5; \
-	  echo "$$segs" | tr -s ' ' ',' | sed -e 's/,$$//' > build/results/heap-split/$$4.list; done; \
-	python3 pipelines/compare_dt_segment.py --bin $(BIN) \
-	  --series $$(cat build/results/heap-split/before.list) $$(cat build/results/heap-split/after.list) $$(cat build/results/heap-split/bed2.list) \
-	  --catalogs build/results/heap-split/before.h5 build/results/heap-split/after.h5 build/results/heap-split/bed2.h5 \
-	  --names "bed 1, segs $(word 1,$(HEAP_SPLIT_BEFORE))–$(word 2,$(HEAP_SPLIT_BEFORE))" \
-	    "bed 1, segs $(word 1,$(HEAP_SPLIT_AFTER))–$(word 2,$(HEAP_SPLIT_AFTER))" "bed 2, segs $(word 1,$(HEAP_SPLIT_BED2))–$(word 2,$(HEAP_SPLIT_BED2))" \
-	  --title "Bed 1 before and after its force rose (its heap outgrew the slider's face) beside bed 2; each stretch one run" \
-	  --out build/results/heap-split/levels.md
-	set -e; for g in "1 $(HEAP_SPLIT_BEFORE)" "1 $(HEAP_SPLIT_AFTER)" "2 $(HEAP_SPLIT_BED2)"; do set -- $$g; \
-	  python3 pipelines/threshold_study.py --bin $(BIN) --runs "r$$1 $$2 $$3" --thresholds catalog --shuffles 200 \
-	    --out build/results/heap-split/fits-r$$1-$$2.md; done
-	{ cat build/results/heap-split/levels.md; echo; echo "The exponents and tests of each stretch alone (\`pipelines/threshold_study.py --runs\`):"; \
-	  for f in build/results/heap-split/fits-r1-$(word 1,$(HEAP_SPLIT_BEFORE)).md build/results/heap-split/fits-r1-$(word 1,$(HEAP_SPLIT_AFTER)).md \
-	    build/results/heap-split/fits-r2-$(word 1,$(HEAP_SPLIT_BED2)).md; do echo; cat $$f; done; } > results/base/heap-split.md.partial
-	mv results/base/heap-split.md.partial results/base/heap-split.md
+	pipelines/heap-split.sh $(BIN) "1 $(HEAP_SPLIT_BEFORE)" "1 $(HEAP_SPLIT_AFTER)" "2 $(HEAP_SPLIT_BED2)" results/base/heap-split.md
 # The Omori and productivity tests on part-2 (looked-at data) against shuffles that keep the
 # rate on scales above each block (docs/null-models.md, "A rate that drifts").
 RESULTS_SHUFFLE_BLOCKS ?= 0,100,200,400,700
