@@ -4,7 +4,8 @@
 #   make results-run RESULTS_SEGMENTS=30  continue further (each segment is 100 s simulated)
 #   make results-fast                   the fast case (1 m/s) from replica 1's bed
 #   make results-collect                join the finished segments into results/base/catalog.h5 & co.
-#   make results-thresholds             the live part's series cut at several Udot_c
+#   make results-thresholds             part-3's series (RESULTS_STUDY_PART: the Omori look's
+#                                       sample) cut at several Udot_c
 #                                       (results/base/threshold-study.md; pipelines/threshold_study.py)
 #   make results-threshold-grid         the same on 14 Udot_c, 20 shuffles each: how c(0) and
 #                                       the fits wander from cut to cut (results/base/threshold-grid.md)
@@ -18,8 +19,10 @@
 #                                       (results/base/heap-split.md)
 #   make results-block-null             part-2's tests against shuffles that keep the rate
 #                                       (results/base/block-null.md)
+#   make results-bridges-sample, results-block-null-sample   the same two on part-3
+#                                       (results/base/{bridge-study,block-null}-sample.md)
 #   make results-studies                all of the studies above (not the Omori look)
-#   make results-split-slips            the power inside the gaps after large slips
+#   make results-split-slips            the power inside part-3's gaps after large slips
 #                                       (results/base/split-slips.md; pipelines/split_slips.py)
 #   make results-omori-confirm          the Omori excess's one confirmatory look, on the data run
 #                                       after part-2 once they span 2 800 s (pipelines/omori_confirm.py)
@@ -34,21 +37,31 @@ results-run-2: $(TOOLS)
 	scripts/results-run.sh 2 $(RESULTS_SEGMENTS) fast
 results-collect: $(TOOLS)
 	scripts/results-collect.sh
-.PHONY: results-thresholds results-threshold-grid results-bridges results-segments results-heap-split results-block-null results-split-slips results-omori-confirm results-studies
+.PHONY: results-thresholds results-threshold-grid results-bridges results-bridges-sample results-block-null-sample results-segments results-heap-split results-block-null results-split-slips results-omori-confirm results-studies
 # Every study of results/base/*.md that reads this machine's series, after a collect (the
 # Omori confirmation apart: its one look is taken by hand, make results-omori-confirm).
 results-studies: results-thresholds results-threshold-grid results-bridges results-split-slips results-segments \
-  results-heap-split results-block-null
+  results-heap-split results-block-null results-bridges-sample results-block-null-sample
+# The part the threshold studies and the split-slip count read: part-3 is the Omori
+# confirmation's sample (r1 26-41, r2 25-36, run after part-2; frozen after its one look).
+RESULTS_STUDY_PART ?= part-3
 results-thresholds: $(TOOLS)
-	python3 pipelines/threshold_study.py --bin $(BIN)
+	python3 pipelines/threshold_study.py --bin $(BIN) --part $(RESULTS_STUDY_PART)
 RESULTS_THRESHOLD_GRID ?= 3e-5,4e-5,5e-5,6e-5,7e-5,8.5e-5,catalog,1.2e-4,1.4e-4,1.7e-4,2e-4,2.5e-4,3e-4,4e-4
 results-threshold-grid: $(TOOLS)
-	python3 pipelines/threshold_study.py --bin $(BIN) --thresholds $(RESULTS_THRESHOLD_GRID) --shuffles 20 \
-	  --out results/base/threshold-grid.md
+	python3 pipelines/threshold_study.py --bin $(BIN) --part $(RESULTS_STUDY_PART) --thresholds $(RESULTS_THRESHOLD_GRID) \
+	  --shuffles 20 --out results/base/threshold-grid.md
 RESULTS_BRIDGES ?= 0,2e-5,3e-5,5e-5,7e-5
 results-bridges: $(TOOLS)
 	python3 pipelines/threshold_study.py --bin $(BIN) --part part-2 --thresholds catalog --bridges $(RESULTS_BRIDGES) \
 	  --out results/base/bridge-study.md
+# The same two studies on the Omori confirmation's sample, after its look (descriptive).
+results-bridges-sample: $(TOOLS)
+	python3 pipelines/threshold_study.py --bin $(BIN) --part $(RESULTS_STUDY_PART) --thresholds catalog --bridges $(RESULTS_BRIDGES) \
+	  --out results/base/bridge-study-sample.md
+results-block-null-sample: $(TOOLS)
+	python3 pipelines/threshold_study.py --bin $(BIN) --part $(RESULTS_STUDY_PART) --thresholds catalog --shuffles 1000 \
+	  --shuffle-blocks $(RESULTS_SHUFFLE_BLOCKS) --out results/base/block-null-sample.md
 results-segments: $(TOOLS) docs/results/bow-wave.png
 	python3 pipelines/segment_drift.py --bin $(BIN)
 	@mkdir -p build/results/segment-drift
@@ -75,7 +88,7 @@ results-block-null: $(TOOLS)
 	python3 pipelines/threshold_study.py --bin $(BIN) --part part-2 --thresholds catalog --shuffles 1000 \
 	  --shuffle-blocks $(RESULTS_SHUFFLE_BLOCKS) --out results/base/block-null.md
 results-split-slips: $(TOOLS)
-	python3 pipelines/split_slips.py --bin $(BIN)
+	python3 pipelines/split_slips.py --bin $(BIN) --part $(RESULTS_STUDY_PART)
 results-omori-confirm: $(TOOLS)
 	python3 pipelines/omori_confirm.py --bin $(BIN)
 

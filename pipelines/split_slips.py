@@ -3,10 +3,10 @@
 models": after mainshocks of S >= 1e-5 J the next events come sooner than the whole-event
 shuffles give, after rests of ~0.1 s.)
 
-  pipelines/split_slips.py [--bin bin] [--out results/base/split-slips.md]
+  pipelines/split_slips.py [--bin bin] [--part live] [--out results/base/split-slips.md]
 
-For every run of the live part (results/base/parts/live.segments; its series under
-runs/results/rN/, its catalog results/base/parts/live.catalog.h5) it reads the power between
+For every run of a part (results/base/parts/PART.segments; its series under runs/results/rN/,
+its catalog results/base/parts/PART.catalog.h5; default the live part) it reads the power between
 each event's end and the next event's onset, and reports, for the gaps that follow a
 mainshock of S >= S_MS and end within WINDOW_S of its onset, and for all other gaps: how many,
 their median rest, the median of the power's minimum inside the gap, and the fractions of gaps
@@ -33,16 +33,18 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
                          epilog="Exit codes: 0 ok; 1 a refusal or a failed tool (one line saying why); 2 bad arguments.")
     ap.add_argument("--bin", default="bin")
+    ap.add_argument("--part", default="live", help="results/base/parts/PART.{segments,catalog.h5} (default live)")
     ap.add_argument("--out", default="results/base/split-slips.md")
     a = ap.parse_args()
-    for f in ("results/base/parts/live.segments", "results/base/parts/live.catalog.h5"):
+    segments, catalog = (f"results/base/parts/{a.part}.{x}" for x in ("segments", "catalog.h5"))
+    for f in (segments, catalog):
         if not os.path.exists(f):
             raise SystemExit(f"split_slips: {f} is missing (scripts/results-collect.sh writes it)")
-    runs = [ln.split() for ln in open("results/base/parts/live.segments") if ln.strip()]
+    runs = [ln.split() for ln in open(segments) if ln.strip()]
     after, other, floors = [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         ev_txt = os.path.join(tmp, "events.txt")
-        cr.run(f"{a.bin}/gs-export", "catalog", "-i", "results/base/parts/live.catalog.h5", "-o", ev_txt, "--s-c", "0", "-q")
+        cr.run(f"{a.bin}/gs-export", "catalog", "-i", catalog, "-o", ev_txt, "--s-c", "0", "-q")
         events = cr.table(ev_txt)  # onset duration size peak replica ...
         for k, (name, first, last) in enumerate(runs):
             t, power = [], []
@@ -75,7 +77,7 @@ def main():
         return [str(len(gaps)), f"{statistics.median(rest):.3f}", f"{statistics.median(low):.1f}",
                 f"{sum(x > 3 for x in low) / len(low):.2f}", f"{sum(x < 1 for x in low) / len(low):.2f}"]
 
-    lines = [f"Gaps between consecutive events of the live part ({', '.join(' '.join(r) for r in runs)}; "
+    lines = [f"Gaps between consecutive events of {'the live part' if a.part == 'live' else a.part} ({', '.join(' '.join(r) for r in runs)}; "
              f"`pipelines/split_slips.py`): the power's minimum inside each gap, in units of its run's median "
              f"power (the creep floor: {', '.join(f'{f:.2g}' for f in floors)} W).", "",
              "| gaps | count | median rest [s] | median of the gap's minimum / floor | minimum > 3 floor | minimum < floor |",

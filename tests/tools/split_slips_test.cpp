@@ -67,6 +67,19 @@ TEST_F(SplitSlips, TellsGapsThatStayAboveTheFloorFromStops) {
   EXPECT_NE(table.find("| all others | 39 | "), std::string::npos) << table;
   EXPECT_NE(table.find(" | 1.0 | 0.00 | 0.00 |"), std::string::npos) << table;
   EXPECT_NE(table.find("creep floor: 1e-05 W"), std::string::npos) << table;
+
+  // --part reads a frozen part the same way (its segments and catalog), and says which.
+  for (const char* x : {"segments", "catalog.h5"})
+    fs::rename(path(std::string("results/base/parts/live.") + x), path(std::string("results/base/parts/part-3.") + x));
+  const ToolResult live = script_tree::run_in(path(""), "python3 pipelines/split_slips.py --bin " + script_tree::bin());
+  EXPECT_NE(live.exit_code, 0);
+  EXPECT_NE(live.err.find("results/base/parts/live.segments is missing"), std::string::npos) << live.err;
+  const ToolResult part = script_tree::run_in(path(""), "python3 pipelines/split_slips.py --bin " + script_tree::bin() +
+                                                            " --part part-3 --out p3.md");
+  ASSERT_EQ(part.exit_code, 0) << part.err;
+  const std::string p3 = slurp(path("p3.md"));
+  EXPECT_NE(p3.find("Gaps between consecutive events of part-3 (r1 1 2;"), std::string::npos) << p3;
+  EXPECT_EQ(p3.substr(p3.find("| gaps |")), table.substr(table.find("| gaps |"))) << p3;
 }
 
 }  // namespace
