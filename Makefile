@@ -33,8 +33,10 @@ endif
 HDF5_CFLAGS := -I/usr/include/hdf5/serial
 HDF5_LIBS := -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lhdf5
 WARN := -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter
-CPPFLAGS := -Ilib -isystem /usr/include/eigen3 -isystem /usr/include/hdf5/serial \
-            -DGRANSEIS_VERSION='"$(shell git describe --always --dirty --tags 2>/dev/null || echo unknown)"'
+CPPFLAGS := -Ilib -isystem /usr/include/eigen3 -isystem /usr/include/hdf5/serial
+# The version every tool records (scripts/code-version.sh: the last commit of lib/, tools/ and
+# this file). Only provenance.o holds it, rebuilt whenever it changes.
+GRANSEIS_VERSION := $(shell scripts/code-version.sh)
 CXXSTD := -std=c++17
 OPENMP := -fopenmp
 
@@ -91,14 +93,21 @@ deps:
 	@mkdir -p build && touch $(DEPS_STAMP)
 
 # --- library --------------------------------------------------------------------------------
-# Objects depend on the compiler flags (not on the version define, which changes with every
-# commit): `make ARCH=x86-64-v2` after a native build rebuilds everything, as it must.
+# Objects depend on the compiler flags: `make ARCH=x86-64-v2` after a native build rebuilds
+# everything, as it must. provenance.o alone depends on the version, so a commit of code
+# relinks every tool (each records it) and a commit of anything else relinks none.
 # The stamp is rewritten when the flags differ, at parse time rather than by a FORCE rule, so
 # that `make -q` and `make -n` see it unchanged (a FORCE prerequisite makes every object, tool
 # and pipeline output look out of date to them: pipelines/check-incremental.sh).
 FLAGS_STAMP := $(BUILD)/compile-flags.txt
 COMPILE_FLAGS := $(CXX) $(CXXFLAGS)
 $(shell mkdir -p $(BUILD) && { echo '$(COMPILE_FLAGS)' | cmp -s - $(FLAGS_STAMP) || echo '$(COMPILE_FLAGS)' > $(FLAGS_STAMP); })
+
+# The version's stamp, rewritten at parse time like the flags'.
+VERSION_STAMP := $(BUILD)/version.txt
+$(shell mkdir -p $(BUILD) && { echo '$(GRANSEIS_VERSION)' | cmp -s - $(VERSION_STAMP) || echo '$(GRANSEIS_VERSION)' > $(VERSION_STAMP); })
+$(BUILD)/lib/io/provenance.o: $(VERSION_STAMP)
+$(BUILD)/lib/io/provenance.o: CPPFLAGS += -DGRANSEIS_VERSION='"$(GRANSEIS_VERSION)"'
 
 $(BUILD)/%.o: %.cpp $(FLAGS_STAMP) | $(DEPS_STAMP)
 	@mkdir -p $(@D)

@@ -1,7 +1,7 @@
 // Provenance: where a file came from, recorded in every granseis output.
 //
 // Group /provenance holds string attributes tool, granseis_version, binary_sha256 (of the
-// executable: the version string is stamped at compile time and can lag a rebuild),
+// executable; the version is that of the code it was built from: scripts/code-version.sh),
 // command_line, started_utc, finished_utc, host, integer attribute seed (with has_seed = 1 when the tool
 // is random), and string datasets config (the effective config, as TOML text) and inputs
 // (one line per input file: "<sha256>  <path>", sha256sum's format, so
@@ -53,6 +53,6 @@ Provenance read_provenance(const File& file);
 
 std::string sha256_file(const std::string& path);  // hex digest; throws InputError
 std::string utc_now();                             // ISO 8601, e.g. 2026-12-14T23:10:05Z
-std::string granseis_version();                    // `git describe` at build time
+std::string granseis_version();                    // scripts/code-version.sh at build time
 
 }  // namespace gs::io
