@@ -51,17 +51,15 @@ RESULTS_THRESHOLD_GRID ?= 3e-5,4e-5,5e-5,6e-5,7e-5,8.5e-5,catalog,1.2e-4,1.4e-4,
 results-threshold-grid: $(TOOLS)
 	python3 pipelines/threshold_study.py --bin $(BIN) --part $(RESULTS_STUDY_PART) --thresholds $(RESULTS_THRESHOLD_GRID) \
 	  --shuffles 20 --out results/base/threshold-grid.md
+# Each of the two studies below on a part ($(1)), written to results/base/$(2).md: on part-2
+# (looked-at data) and, after its look, on the Omori confirmation's sample (descriptive).
 RESULTS_BRIDGES ?= 0,2e-5,3e-5,5e-5,7e-5
+bridge_study = python3 pipelines/threshold_study.py --bin $(BIN) --part $(1) --thresholds catalog \
+  --bridges $(RESULTS_BRIDGES) --out results/base/$(2).md
 results-bridges: $(TOOLS)
-	python3 pipelines/threshold_study.py --bin $(BIN) --part part-2 --thresholds catalog --bridges $(RESULTS_BRIDGES) \
-	  --out results/base/bridge-study.md
-# The same two studies on the Omori confirmation's sample, after its look (descriptive).
+	$(call bridge_study,part-2,bridge-study)
 results-bridges-sample: $(TOOLS)
-	python3 pipelines/threshold_study.py --bin $(BIN) --part $(RESULTS_STUDY_PART) --thresholds catalog --bridges $(RESULTS_BRIDGES) \
-	  --out results/base/bridge-study-sample.md
-results-block-null-sample: $(TOOLS)
-	python3 pipelines/threshold_study.py --bin $(BIN) --part $(RESULTS_STUDY_PART) --thresholds catalog --shuffles 1000 \
-	  --shuffle-blocks $(RESULTS_SHUFFLE_BLOCKS) --out results/base/block-null-sample.md
+	$(call bridge_study,$(RESULTS_STUDY_PART),bridge-study-sample)
 results-segments: $(TOOLS) docs/results/bow-wave.png
 	python3 pipelines/segment_drift.py --bin $(BIN)
 	@mkdir -p build/results/segment-drift
@@ -84,9 +82,12 @@ results-heap-split: $(TOOLS)
 # The Omori and productivity tests on part-2 (looked-at data) against shuffles that keep the
 # rate on scales above each block (docs/null-models.md, "A rate that drifts").
 RESULTS_SHUFFLE_BLOCKS ?= 0,100,200,400,700
+block_null = python3 pipelines/threshold_study.py --bin $(BIN) --part $(1) --thresholds catalog --shuffles 1000 \
+  --shuffle-blocks $(RESULTS_SHUFFLE_BLOCKS) --out results/base/$(2).md
 results-block-null: $(TOOLS)
-	python3 pipelines/threshold_study.py --bin $(BIN) --part part-2 --thresholds catalog --shuffles 1000 \
-	  --shuffle-blocks $(RESULTS_SHUFFLE_BLOCKS) --out results/base/block-null.md
+	$(call block_null,part-2,block-null)
+results-block-null-sample: $(TOOLS)
+	$(call block_null,$(RESULTS_STUDY_PART),block-null-sample)
 results-split-slips: $(TOOLS)
 	python3 pipelines/split_slips.py --bin $(BIN) --part $(RESULTS_STUDY_PART)
 results-omori-confirm: $(TOOLS)
