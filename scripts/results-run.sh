@@ -9,7 +9,8 @@
 # what is needed to continue and to analyse goes to results/base/rREPLICA/ (in git): the
 # latest segment's state, each segment's catalog at the paper's Udot_c, and run.log.
 # Running it again continues after the last finished segment (a segment killed mid-way
-# resumes from its checkpoint when the work folder still has it, else starts again).
+# resumes from its checkpoint when the work folder still has it, else starts again). After
+# each base segment, results-collect.sh --parts-only refreshes results/base/parts/live.*.
 #
 # Loading protocols (docs/results.md, "Cheaper loading"):
 #   standard  the paper's: pull at c from rest (~150 s of elastic loading before slips)
@@ -99,5 +100,12 @@ for ((k = 1; k <= segments; k++)); do
   $BIN/gs-events -i "$work/$seg.series.h5" -o "$keep/$seg.catalog.h5" -q   # marks the segment done
   rm -rf "$keep/resume"
   say "r$replica $seg done"
+  # Cut the base replicas' finished segments into results/base/parts/live.* at once, not only
+  # at the session's end: a machine lost mid-session (its work folder with it) then loses no
+  # finished segment's events at the catalog's Udot_c. The lock keeps two replicas apart.
+  if [[ -z $SLIDER_KIND ]]; then
+    flock runs/results/.collect.lock scripts/results-collect.sh --parts-only 2>>"$log" ||
+      say "r$replica $seg: warning: results-collect.sh --parts-only failed (run it by hand)"
+  fi
   start=$work/$seg.state.h5
 done
