@@ -9,6 +9,7 @@
 # under runs/results/rR/, writes OUT (results/base/heap-split.md): the levels and KS tests of
 # pipelines/compare_dt_segment.py, then each stretch's own exponents and tests
 # (pipelines/threshold_study.py --runs). Work files under build/results/heap-split/.
+# HEAP_SPLIT_TITLE titles the table (default: the stretches, named from the arguments).
 set -euo pipefail
 [[ $# == 5 ]] || { echo "usage: $0 BIN 'R FIRST LAST' 'R FIRST LAST' 'R FIRST LAST' OUT" >&2; exit 2; }
 bin=$1 out=$5
@@ -37,7 +38,7 @@ for s in "${stretches[@]}"; do
 done
 python3 pipelines/compare_dt_segment.py --bin "$bin" --series "${series[@]}" --catalogs "${catalogs[@]}" \
   --names "${names[@]}" \
-  --title "Bed 1 before and after its force rose (its heap outgrew the slider's face) beside bed 2; each stretch one run" \
+  --title "${HEAP_SPLIT_TITLE:-$(printf '%s; ' "${names[@]}")each stretch one run}" \
   --out "$work/levels.md"
 { cat "$work/levels.md"; echo
   echo "The exponents and tests of each stretch alone (\`pipelines/threshold_study.py --runs\`):"

@@ -78,7 +78,8 @@ HEAP_SPLIT_BEFORE ?= 12 22
 HEAP_SPLIT_AFTER ?= 23 33
 HEAP_SPLIT_BED2 ?= 11 28
 results-heap-split: $(TOOLS)
-	pipelines/heap-split.sh $(BIN) "1 $(HEAP_SPLIT_BEFORE)" "1 $(HEAP_SPLIT_AFTER)" "2 $(HEAP_SPLIT_BED2)" results/base/heap-split.md
+	HEAP_SPLIT_TITLE="Bed 1 before and after its force rose (its heap outgrew the slider's face) beside bed 2; each stretch one run" \
+	  pipelines/heap-split.sh $(BIN) "1 $(HEAP_SPLIT_BEFORE)" "1 $(HEAP_SPLIT_AFTER)" "2 $(HEAP_SPLIT_BED2)" results/base/heap-split.md
 # The Omori and productivity tests on part-2 (looked-at data) against shuffles that keep the
 # rate on scales above each block (docs/null-models.md, "A rate that drifts").
 RESULTS_SHUFFLE_BLOCKS ?= 0,100,200,400,700
