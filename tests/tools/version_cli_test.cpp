@@ -21,7 +21,8 @@ std::string trimmed(std::string s) {
 class Version : public ScratchDir {};
 
 TEST_F(Version, EveryToolPrintsTheCheckoutsCodeVersion) {
-  const ToolResult script = script_tree::run_in(fs::current_path().string(), "scripts/code-version.sh");
+  // Run in the checkout (the tests' working directory), its output kept in the scratch dir.
+  const ToolResult script = script_tree::run_in(path(""), "cd " + fs::current_path().string() + " && scripts/code-version.sh");
   ASSERT_EQ(script.exit_code, 0) << script.err;
   const std::string version = trimmed(script.out);
   if (version == "unknown") GTEST_SKIP() << "not a git checkout: the tools record 'unknown'";
