@@ -51,6 +51,9 @@ inline void spring(V& hx, V& hy, V vx, V vy, double k, V eta, V crit, V nx, V ny
   fy = -k * hy - eta * vy;
   const V f2 = fx * fx + fy * fy;
   const auto capped = f2 > crit * crit;
+  // No lane at its cap (most batches in a resting bed): F and xi stand, and the rescale's
+  // square root and division, which every lane would compute only to discard, are skipped.
+  if (_mm512_test_epi64_mask(reinterpret_cast<I>(capped), reinterpret_cast<I>(capped)) == 0) return;
   const auto has_history = hx * hx + hy * hy != splat(0.0);
   const V scale = crit / vsqrt(f2);
   const V fxs = fx * scale, fys = fy * scale;
@@ -62,6 +65,37 @@ inline void spring(V& hx, V& hy, V vx, V vy, double k, V eta, V crit, V nx, V ny
   hy = reset ? hyc : hy;
   fx = capped ? (has_history ? fxs : splat(0.0)) : fx;
   fy = capped ? (has_history ? fys : splat(0.0)) : fy;
+}
+
+// A ContactHistory is four doubles {xt, yt, xr, yr}: the eight pairs' histories are loaded as
+// eight rows and transposed into four columns of eight lanes (and back for the store), where
+// four gathers and four scatters of one double per lane cost more (scatters most).
+static_assert(sizeof(ContactHistory) == 4 * sizeof(double), "ContactHistory is {xt, yt, xr, yr}");
+inline void load_history(const ContactHistory* h, const std::int64_t* k, V& xt, V& yt, V& xr, V& yr) {
+  auto rows = [&](int a, int b) {  // row a in the low half, row b in the high half
+    return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_loadu_pd(&h[k[a]].xt)), _mm256_loadu_pd(&h[k[b]].xt), 1);
+  };
+  const V z0 = rows(0, 4), z1 = rows(1, 5), z2 = rows(2, 6), z3 = rows(3, 7);
+  const V t0 = _mm512_unpacklo_pd(z0, z1), t1 = _mm512_unpackhi_pd(z0, z1);  // {xt0 xt1 xr0 xr1 | xt4 xt5 xr4 xr5}, ..
+  const V t2 = _mm512_unpacklo_pd(z2, z3), t3 = _mm512_unpackhi_pd(z2, z3);
+  const I even = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), odd = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  xt = _mm512_permutex2var_pd(t0, even, t2);
+  yt = _mm512_permutex2var_pd(t1, even, t3);
+  xr = _mm512_permutex2var_pd(t0, odd, t2);
+  yr = _mm512_permutex2var_pd(t1, odd, t3);
+}
+// The inverse: lane l of the four columns back into row k[l], for the first `live` lanes.
+inline void store_history(ContactHistory* h, const std::int64_t* k, int live, V xt, V yt, V xr, V yr) {
+  const V u0 = _mm512_unpacklo_pd(xt, yt), u1 = _mm512_unpackhi_pd(xt, yt);  // {x0 y0 x2 y2 x4 y4 x6 y6}, ..
+  const V u2 = _mm512_unpacklo_pd(xr, yr), u3 = _mm512_unpackhi_pd(xr, yr);
+  const I low = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11), high = _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15);
+  const V w[4] = {_mm512_permutex2var_pd(u0, low, u2), _mm512_permutex2var_pd(u1, low, u3),    // rows 0|2, 1|3
+                  _mm512_permutex2var_pd(u0, high, u2), _mm512_permutex2var_pd(u1, high, u3)};  // rows 4|6, 5|7
+  for (int l = 0; l < live; ++l) {
+    const V& pair = w[(l & 1) + 2 * (l >> 2)];
+    const __m256d row = (l & 2) ? _mm512_extractf64x4_pd(pair, 1) : _mm512_castpd512_pd256(pair);
+    _mm256_storeu_pd(&h[k[l]].xt, row);
+  }
 }
 
 }  // namespace
@@ -100,8 +134,8 @@ void evaluate_pair_batch(const PairBatchInput& in, const PairMaterial& mat, cons
                          PairBatchResult& out) {
   const ContactStep& cs = in.step;
   const I vk = iload(q.k), vi = iload(q.i), vj = iload(q.j);
-  const I k_coef = vk * 48, k_hist = vk * 32;  // byte offsets (sizeof PairConstants, ContactHistory)
-  static_assert(sizeof(PairConstants) == 48 && sizeof(ContactHistory) == 32, "layout");
+  const I k_coef = vk * 48;  // byte offsets (sizeof PairConstants)
+  static_assert(sizeof(PairConstants) == 48, "layout");
 
   // Geometry (System::compute_forces' pair branch).
   const V delx = vload(q.delx), dely = vload(q.dely), rsq = vload(q.rsq), radsum = vload(q.radsum);
@@ -135,9 +169,8 @@ void evaluate_pair_batch(const PairBatchInput& in, const PairMaterial& mat, cons
   const V gamma_r = gather_bytes(reinterpret_cast<const char*>(in.constants) + 32, k_coef);
 
   // The law (evaluate_contact).
-  const char* hb = reinterpret_cast<const char*>(in.history);
-  V xt = gather_bytes(hb, k_hist), yt = gather_bytes(hb + 8, k_hist);
-  V xr = gather_bytes(hb + 16, k_hist), yr = gather_bytes(hb + 24, k_hist);
+  V xt, yt, xr, yr;
+  load_history(in.history, q.k, xt, yt, xr, yr);
   const V vnn = vx * nx + vy * ny;
   const V fne = mat.k_n * delta * a;
   const V fntot = fne + (-eta_n * vnn);
@@ -163,11 +196,7 @@ void evaluate_pair_batch(const PairBatchInput& in, const PairMaterial& mat, cons
 
   const int lanes = q.count < kPairBatch ? q.count : kPairBatch;
   const __mmask8 live = static_cast<__mmask8>((1u << lanes) - 1u);
-  char* hw = reinterpret_cast<char*>(in.history);
-  _mm512_mask_i64scatter_pd(hw, live, k_hist, xt, 1);
-  _mm512_mask_i64scatter_pd(hw + 8, live, k_hist, yt, 1);
-  _mm512_mask_i64scatter_pd(hw + 16, live, k_hist, xr, 1);
-  _mm512_mask_i64scatter_pd(hw + 24, live, k_hist, yr, 1);
+  store_history(in.history, q.k, lanes, xt, yt, xr, yr);
   _mm512_store_pd(out.fx, fx);
   _mm512_store_pd(out.fy, fy);
   _mm512_store_pd(out.ti, tsi + troll);

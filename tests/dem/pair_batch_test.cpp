@@ -15,7 +15,14 @@ namespace {
 // velocities and fast spins (so that many contacts slide and roll at their caps), two grain
 // types whose cross pairs use a second material, a frozen bottom row, gravity, a floor, and x
 // periodic with grains across the seam. 2 760 disks: above kParallelMin, so 2 threads split.
-System shaken_bed(DampingMode mode, bool batched, int threads) {
+// With two materials most batches of eight mix them and take the scalar fallback; with one,
+// nearly every batch is eight pairs of one material, the eight-wide law's own case. `shake`
+// scales the velocities and spins.
+struct Shaking {
+  double shake;
+  bool two_materials;
+};
+System shaken_bed(DampingMode mode, bool batched, int threads, Shaking how) {
   Box box;
   box.x0 = 0;
   box.length = 60 * 4.6e-3;
@@ -39,7 +46,7 @@ System shaken_bed(DampingMode mode, bool batched, int threads) {
   const int ma = sys.add_material(a), mb = sys.add_material(b);
   sys.set_pair_material(0, 0, ma);
   sys.set_pair_material(1, 1, ma);
-  sys.set_pair_material(0, 1, mb);
+  sys.set_pair_material(0, 1, how.two_materials ? mb : ma);
   sys.walls().add_line(0, 0, 0, 1, ma);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -52,8 +59,8 @@ System shaken_bed(DampingMode mode, bool batched, int threads) {
       const bool frozen = row == 0;
       const int type = (col + row) % 3 == 0 ? 1 : 0;
       const std::size_t i = sys.add_particle(std::fmod(x, box.length), y, r, 2.5e4, type,
-                                             frozen ? 0 : 0.05 * u(rng), frozen ? 0 : 0.05 * u(rng),
-                                             frozen ? 0 : 80 * u(rng));
+                                             frozen ? 0 : 0.05 * how.shake * u(rng), frozen ? 0 : 0.05 * how.shake * u(rng),
+                                             frozen ? 0 : 80 * how.shake * u(rng));
       sys.particles().frozen[i] = frozen ? 1 : 0;
     }
   return sys;
@@ -86,18 +93,23 @@ void expect_same_bits(const System& s, const System& v) {
 
 TEST(PairBatch, SameBitsAsTheScalarLaw) {
   if (!kPairBatchAvailable) GTEST_SKIP() << "this build targets neither AVX-512 nor AVX2 (ARCH)";
+  // Shaken hard, nearly every contact slides at its cap, whose reset makes the history a
+  // function of that step's velocities alone; shaken gently, most stick, so a history that
+  // went to the wrong pair (lanes swapped in the batch's load or store) shows too.
+  for (const Shaking how : {Shaking{1.0, true}, Shaking{1.0, false}, Shaking{0.02, false}})
   for (DampingMode mode : {DampingMode::stable, DampingMode::exact}) {
-    System scalar = shaken_bed(mode, false, 1);
+    System scalar = shaken_bed(mode, false, 1, how);
     scalar.setup();
     scalar.run(200);
     // The set-up is lively enough to mean something: many contacts, and slipping ones (a
     // history at its Coulomb limit is reset, so some tangential histories are large).
     ASSERT_GT(scalar.contact_count(), 4000u);
     for (int threads : {1, 2}) {
-      System batched = shaken_bed(mode, true, threads);
+      System batched = shaken_bed(mode, true, threads, how);
       batched.setup();
       batched.run(200);
-      SCOPED_TRACE(testing::Message() << to_string(mode) << ", " << threads << " thread(s)");
+      SCOPED_TRACE(testing::Message() << to_string(mode) << ", " << threads << " thread(s), shake " << how.shake
+                   << (how.two_materials ? ", two materials" : ", one material"));
       expect_same_bits(scalar, batched);
     }
   }
