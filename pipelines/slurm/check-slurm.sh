@@ -120,8 +120,11 @@ finished() { case $(jobstate JobState) in COMPLETED|FAILED|CANCELLED|TIMEOUT|NOD
 if poll "job $job: the first checkpoint" - test -s "$d/series.h5.checkpoint.h5"; then
   scancel -b --signal=TERM "$job"
   if poll "job $job: requeued" - running_again; then
-    # Slurm holds a requeued job for ~2 min (its begin time); release it now.
-    [ "$(jobstate JobState)" != PENDING ] || scontrol update jobid="$job" StartTime=now || true
+    # Slurm holds a requeued job for ~2 min (its begin time); release it in 2 s, not now:
+    # slurmd refuses a batch job whose credential is no newer, to the second, than the
+    # revocation of its last run's ("Killing non-startable batch job: Job credential
+    # revoked"), which a requeue in the same second as that run's end met once.
+    [ "$(jobstate JobState)" != PENDING ] || scontrol update jobid="$job" StartTime=now+2 || true
     if poll "job $job: finished" - finished; then
       state=$(jobstate JobState)
       [ "$state" = COMPLETED ] || bad "job $job ended $state ($work/sbatch-job.log)"
