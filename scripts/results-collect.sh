@@ -25,6 +25,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=${BIN:-bin}
+# One collect at a time: the replicas' results-run.sh call it after each segment, and a user
+# may run make results-collect beside them; two would write the same parts.
+mkdir -p runs/results
+exec 9> runs/results/.collect.lock
+flock 9
 
 parts_only=0 freeze=0
 if [[ ${1:-} == --parts-only ]]; then parts_only=1; shift; fi

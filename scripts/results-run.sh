@@ -102,9 +102,9 @@ for ((k = 1; k <= segments; k++)); do
   say "r$replica $seg done"
   # Cut the base replicas' finished segments into results/base/parts/live.* at once, not only
   # at the session's end: a machine lost mid-session (its work folder with it) then loses no
-  # finished segment's events at the catalog's Udot_c. The lock keeps two replicas apart.
+  # finished segment's events at the catalog's Udot_c (the script takes its own lock).
   if [[ -z $SLIDER_KIND ]]; then
-    flock runs/results/.collect.lock scripts/results-collect.sh --parts-only 2>>"$log" ||
+    scripts/results-collect.sh --parts-only 2>>"$log" ||
       say "r$replica $seg: warning: results-collect.sh --parts-only failed (run it by hand)"
   fi
   start=$work/$seg.state.h5
