@@ -96,21 +96,21 @@ TEST(PairBatch, SameBitsAsTheScalarLaw) {
   // Shaken hard, nearly every contact slides at its cap, whose reset makes the history a
   // function of that step's velocities alone; shaken gently, most stick, so a history that
   // went to the wrong pair (lanes swapped in the batch's load or store) shows too.
-  for (const Shaking how : {Shaking{1.0, true}, Shaking{1.0, false}, Shaking{0.02, false}})
-  for (DampingMode mode : {DampingMode::stable, DampingMode::exact}) {
-    System scalar = shaken_bed(mode, false, 1, how);
-    scalar.setup();
-    scalar.run(200);
-    // The set-up is lively enough to mean something: many contacts, and slipping ones (a
-    // history at its Coulomb limit is reset, so some tangential histories are large).
-    ASSERT_GT(scalar.contact_count(), 4000u);
-    for (int threads : {1, 2}) {
-      System batched = shaken_bed(mode, true, threads, how);
-      batched.setup();
-      batched.run(200);
-      SCOPED_TRACE(testing::Message() << to_string(mode) << ", " << threads << " thread(s), shake " << how.shake
-                   << (how.two_materials ? ", two materials" : ", one material"));
-      expect_same_bits(scalar, batched);
+  for (const Shaking how : {Shaking{1.0, true}, Shaking{1.0, false}, Shaking{0.02, false}}) {
+    for (DampingMode mode : {DampingMode::stable, DampingMode::exact}) {
+      System scalar = shaken_bed(mode, false, 1, how);
+      scalar.setup();
+      scalar.run(200);
+      // Enough contacts to fill hundreds of batches every step.
+      ASSERT_GT(scalar.contact_count(), 4000u);
+      for (int threads : {1, 2}) {
+        System batched = shaken_bed(mode, true, threads, how);
+        batched.setup();
+        batched.run(200);
+        SCOPED_TRACE(testing::Message() << to_string(mode) << ", " << threads << " thread(s), shake " << how.shake
+                     << (how.two_materials ? ", two materials" : ", one material"));
+        expect_same_bits(scalar, batched);
+      }
     }
   }
 }

@@ -46,7 +46,10 @@ class CodeVersionScript : public ScratchDir {
     root_ = dir_.string();
     script_tree::copy_in(root_, {"scripts/code-version.sh"});
   }
-  ToolResult sh(const std::string& command) const { return script_tree::run_in(root_, command); }
+  // git stops at the scratch dir: a TMPDIR inside some checkout must not make it "a repository".
+  ToolResult sh(const std::string& command) const {
+    return script_tree::run_in(root_, "GIT_CEILING_DIRECTORIES=" + fs::path(root_).parent_path().string() + " " + command);
+  }
   std::string version() const {
     const ToolResult r = sh("scripts/code-version.sh");
     EXPECT_EQ(r.exit_code, 0) << r.err;
