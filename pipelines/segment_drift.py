@@ -5,7 +5,10 @@ only sound while the scene does not drift.)
   pipelines/segment_drift.py [--bin bin] [--beds r1 r2] [--out results/base/segment-drift.md]
                              [--table results/base/segment-drift.txt]
 
-One row per segment of each bed whose series is on this machine (runs/results/rN/seg-NNN.series.h5):
+One row per segment of each bed whose series is on this machine (runs/results/rN/seg-NNN.series.h5),
+and, for a segment whose series is not here (a run on another machine, a lost work folder), the row
+the existing --table file holds for it, kept as it was: the table only grows, a new machine never
+drops what an old one measured. Each row:
 the spring force's mean and standard deviation, the slider's mean height y and tilt angle, the
 median power (the creep floor, over every sample), and the events per 100 s at the catalog's
 Udot_c (results/base/parts/part-1.catalog.h5's @threshold, kept for every part). The force, y
@@ -72,6 +75,23 @@ TABLE_COLUMNS = ("segment [1] force_mean [N] force_sd [N] slider_y [m] angle [ra
                  "events_per_100s [1] heap_grains [1] heap_top [m] bed_ahead [m]")
 
 
+def read_table(path):
+    """The --table file's rows: {bed: {segment: the nine numbers after it}} (its '# rN:' lines
+    open each bed's block)."""
+    beds, bed = {}, None
+    with open(path) as f:
+        for n, line in enumerate(f, 1):
+            if line.startswith("# ") and ":" in line and not line.startswith("# columns"):
+                bed = line[2:].split(":")[0]
+                beds.setdefault(bed, {})
+            elif line.strip() and not line.startswith("#"):
+                cells = line.split()
+                if bed is None or len(cells) != 10:
+                    raise SystemExit(f"segment_drift: {path}:{n}: not a row of the segment table")
+                beds[bed][int(cells[0])] = tuple(float(c) for c in cells[1:])
+    return beds
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
                                  epilog="Exit codes: 0 ok; 1 a refusal or a failed tool (one line saying why); 2 bad arguments.")
@@ -85,36 +105,44 @@ def main():
     if not os.path.exists(THRESHOLD_FROM):
         raise SystemExit(f"segment_drift: {THRESHOLD_FROM} is missing (scripts/results-collect.sh writes it)")
     threshold = cr.attrs(THRESHOLD_FROM)["threshold"]
-    lines = [f"Each bed segment by segment (`pipelines/segment_drift.py`): the series on this machine, "
-             f"events at Udot_c = {float(threshold):.4g} W; force, y and angle are means over up to 20 000 "
-             "evenly strided samples per segment; the last three columns are the segment's final state's bow "
-             "wave (`gs-bow-wave`: grains heaped within 4 cm of the slider's leading face, the heap's top and "
-             "the mean bed surface over the 10 cm beyond it, heights above the slider's base).", ""]
+    committed = read_table(a.table) if os.path.exists(a.table) else {}
+    lines = [f"Each bed segment by segment (`pipelines/segment_drift.py`): events at Udot_c = "
+             f"{float(threshold):.4g} W; force, y and angle are means over up to 20 000 evenly strided "
+             "samples per segment; the last three columns are the segment's final state's bow wave "
+             "(`gs-bow-wave`: grains heaped within 4 cm of the slider's leading face, the heap's top and "
+             "the mean bed surface over the 10 cm beyond it, heights above the slider's base). Rows are "
+             "measured from the series on the machine that last ran the script, or kept from the "
+             "committed table where that series is gone.", ""]
     plain = []
     with tempfile.TemporaryDirectory() as tmp:
         for bed in a.beds:
             found = sorted(glob.glob(f"runs/results/{bed}/seg-[0-9][0-9][0-9].series.h5"))
-            if not found:
-                raise SystemExit(f"segment_drift: no series of bed {bed} under runs/results/{bed}/")
+            rows = dict(committed.get(bed, {}))
+            if not found and not rows:
+                raise SystemExit(f"segment_drift: no series of bed {bed} under runs/results/{bed}/ "
+                                 f"and no rows of it in {a.table}")
+            faces = set()
+            heaps = bow_waves(a.bin, [s.replace(".series.h5", ".state.h5") for s in found], tmp)
+            for series, h in zip(found, heaps):
+                r = segment_row(a.bin, series, threshold, tmp)
+                if not math.isnan(h["face"]):
+                    faces.add(f"{1e3 * h['face']:.1f}")
+                k = int(os.path.basename(series)[4:7])
+                heap = (h["grains"], h["top"], h["ahead"])
+                if math.isnan(h["face"]) and k in rows:
+                    heap = rows[k][6:]  # the final state is gone but was measured before
+                rows[k] = tuple(float(r[c]) for c in ("force", "force_sd", "y", "angle", "floor", "rate")) + heap
             lines += [f"**{bed}**", "",
                       "| segment | force mean ± sd [N] | slider y [mm] | angle [mrad] | median power [W] | "
                       "events per 100 s | heap at the end [grains] | its top [mm] | bed ahead [mm] |",
                       "|---|---|---|---|---|---|---|---|---|"]
-            faces = set()
             plain.append(f"# {bed}: each segment (pipelines/segment_drift.py; {a.out})\n# columns: {TABLE_COLUMNS}")
-            heaps = bow_waves(a.bin, [s.replace(".series.h5", ".state.h5") for s in found], tmp)
-            for series, h in zip(found, heaps):
-                k = int(os.path.basename(series)[4:7])
-                r = segment_row(a.bin, series, threshold, tmp)
-                if not math.isnan(h["face"]):
-                    faces.add(f"{1e3 * h['face']:.1f}")
-                grains = "—" if math.isnan(h["grains"]) else f"{h['grains']:.0f}"
-                lines.append(f"| {k} | {r['force']:.3f} ± {r['force_sd']:.3f} | {1e3 * r['y']:.2f} | "
-                             f"{1e3 * r['angle']:.1f} | {r['floor']:.2g} | {r['rate']:.1f} | "
-                             f"{grains} | {mm(h['top'])} | {mm(h['ahead'])} |")
-                plain.append(" ".join("nan" if math.isnan(v) else f"{v:.10g}" for v in (
-                    k, r["force"], r["force_sd"], r["y"], r["angle"], r["floor"], r["rate"],
-                    h["grains"], h["top"], h["ahead"])))
+            for k in sorted(rows):
+                force, force_sd, y, angle, floor, rate, grains, top, ahead = rows[k]
+                lines.append(f"| {k} | {force:.3f} ± {force_sd:.3f} | {1e3 * y:.2f} | {1e3 * angle:.1f} | "
+                             f"{floor:.2g} | {rate:.1f} | {'—' if math.isnan(grains) else f'{grains:.0f}'} | "
+                             f"{mm(top)} | {mm(ahead)} |")
+                plain.append(" ".join("nan" if math.isnan(v) else f"{v:.10g}" for v in (k,) + rows[k]))
             plain.append("\n")
             if faces:
                 lines += ["", f"(The slider's leading face stands {' / '.join(sorted(faces))} mm above its base.)"]

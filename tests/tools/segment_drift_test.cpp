@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "run_tool.hpp"
@@ -124,6 +125,47 @@ TEST_F(SegmentDrift, ReportsEachSegmentsForceHeightTiltFloorRateAndBowWave) {
   const auto none = script_tree::run_in(path(""), "python3 pipelines/segment_drift.py --bin " + script_tree::bin() + " --beds r7");
   EXPECT_NE(none.exit_code, 0);
   EXPECT_NE(none.err.find("no series of bed r7"), std::string::npos) << none.err;
+}
+
+// A new machine has only some of the series: the rows of the others are kept from the
+// committed table as they are, not dropped; a segment measured here replaces its row.
+TEST_F(SegmentDrift, KeepsTheCommittedRowsOfSegmentsWhoseSeriesAreGone) {
+  const std::string cmd = "python3 pipelines/segment_drift.py --bin " + script_tree::bin() + " --beds r1";
+  ASSERT_EQ(script_tree::run_in(path(""), cmd).exit_code, 0);
+  const std::string table_path = path("results/base/segment-drift.txt");
+  std::string plain = script_tree::slurp(table_path);
+  // Mark segment 1's committed row (force 9.5 N): only the table can supply it once its series
+  // is gone. Segment 3's row gets the same mark, but its series stays: it must be re-measured.
+  for (const std::string k : {"1 ", "3 "}) {
+    const auto at = plain.find("\n" + k);
+    ASSERT_NE(at, std::string::npos) << plain;
+    const auto cell = at + 1 + k.size(), end = plain.find(' ', cell);
+    plain.replace(cell, end - cell, "9.5");
+  }
+  {
+    std::ofstream out(table_path);
+    out << plain;
+  }
+  fs::remove(series(1));
+  fs::remove(path("runs/results/r1/seg-002.state.h5"));  // seg 2's heap: kept from the table too
+  const auto r = script_tree::run_in(path(""), cmd);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = script_tree::slurp(path("results/base/segment-drift.md"));
+  EXPECT_NE(md.find("| 1 | 9.500 ± 0.020 | 101.00 | 2.0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 3 | 0.300 ± 0.020 | 103.00 | 6.0 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| 3 | 9.500"), std::string::npos) << md;
+  const auto at2 = md.find("| 2 | ");
+  ASSERT_NE(at2, std::string::npos) << md;
+  EXPECT_EQ(md.substr(at2, md.find('\n', at2) - at2).find("| — | — |"), std::string::npos)
+      << "segment 2's heap, measured before its state was removed, is kept:\n" << md;
+  // A table that is not one is refused, naming its file and line.
+  {
+    std::ofstream out(table_path, std::ios::app);
+    out << "4 1 2 3\n";
+  }
+  const auto bad = script_tree::run_in(path(""), cmd);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("segment-drift.txt:"), std::string::npos) << bad.err;
 }
 
 }  // namespace
