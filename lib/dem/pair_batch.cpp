@@ -437,7 +437,8 @@ void evaluate_pair_batch(const PairBatchInput& in, const PairMaterial& mat, cons
 #include <cstdlib>
 
 namespace gs::dem {
-// Builds without AVX-512 or AVX2 (ARCH=x86-64-v2, make asan): the System never calls these
+// Builds without AVX-512 or AVX2 (e.g. ARCH=x86-64-v2; make asan uses ARCH=native, so it runs
+// the wide path where the CPU has it): the System never calls these
 // (kPairBatchAvailable is false); defined so that the call sites link.
 unsigned contact_test_batch(const ContactTestInput&, std::size_t, PairQueue&) { std::abort(); }
 void evaluate_pair_batch(const PairBatchInput&, const PairMaterial&, const PairQueue&,

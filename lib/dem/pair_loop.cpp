@@ -149,6 +149,8 @@ void PairLoop::flush_batch(double* fx, double* fy, double* tq) {
       q.radsum[l] = q.radsum[0];
     }
     evaluate_pair_batch(batch_, d_.materials[mat0], q, res);
+    ++wide_batches_;
+    wide_pairs_ += static_cast<std::uint64_t>(nq);
     if (res.max_ratio > max_ratio_) max_ratio_ = res.max_ratio;
   } else {
     for (int l = 0; l < nq; ++l) {

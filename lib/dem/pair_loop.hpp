@@ -47,6 +47,10 @@ class PairLoop {
   void sum_into(double* fx, double* fy, double* tq);
   // Largest delta / min(R_i, R_j) of the pairs this loop evaluated.
   double max_overlap_ratio() const { return max_ratio_; }
+  // Calls of the eight-wide law and the pairs (live lanes) they evaluated: what a test reads
+  // to know that the wide path ran full batches, not the scalar fallback.
+  std::uint64_t wide_batches() const { return wide_batches_; }
+  std::uint64_t wide_pairs() const { return wide_pairs_; }
 
  private:
   bool contact_test(std::size_t k, std::size_t i, std::size_t j, double& delx, double& dely,
@@ -66,6 +70,7 @@ class PairLoop {
   PairQueue queue_;
   PairBatchResult result_;
   double max_ratio_ = 0;
+  std::uint64_t wide_batches_ = 0, wide_pairs_ = 0;
 };
 
 }  // namespace gs::dem

@@ -541,7 +541,9 @@ void System::compute_forces(bool update_history, bool kick) {
   // pairs and (split by candidate) the walls, a barrier, then the pair sums, walls and
   // gravity per particle, in a fixed order, and in a step the second half kick.
   double max_ratio = 0;
-#pragma omp parallel num_threads(nt) reduction(max : max_ratio) if (static_cast<long>(n) >= kParallelMin)
+  std::uint64_t wide_batches = 0, wide_pairs = 0;
+#pragma omp parallel num_threads(nt) reduction(max : max_ratio) reduction(+ : wide_batches, wide_pairs) \
+    if (static_cast<long>(n) >= kParallelMin)
   {
     const auto share = thread_share(n);
     const std::size_t pa = share.first, pb = share.second;
@@ -634,6 +636,8 @@ void System::compute_forces(bool update_history, bool kick) {
     // (the walls loop's barrier: every thread's cross pairs are done)
     loop.sum_into(fx, fy, tq);
     if (loop.max_overlap_ratio() > max_ratio) max_ratio = loop.max_overlap_ratio();
+    wide_batches += loop.wide_batches();
+    wide_pairs += loop.wide_pairs();
     // --- then walls (by element) and gravity, per particle ---
     for (std::size_t q = pa; q < pb; ++q) {
       double sfx = fx[q], sfy = fy[q], st = tq[q];
@@ -654,6 +658,8 @@ void System::compute_forces(bool update_history, bool kick) {
     if (kick && !implicit_walls) final_integrate(p_, kick_, share.first, share.second);
   }  // omp parallel
   max_overlap_ratio_ = max_ratio;
+  wide_batches_ += wide_batches;
+  wide_pairs_ += wide_pairs;
 
   // --- bodies: reactions in entry order (sorted by particle, element), then gravity and
   // the external wrench at the current pose ---

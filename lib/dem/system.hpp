@@ -154,6 +154,10 @@ class System {
   std::size_t contact_count() const;  // pairs + wall contacts in touch at the last evaluation
   std::int64_t neighbor_builds() const;
   double max_overlap_ratio() const;   // max delta/min(R) at the last force evaluation
+  // Calls of the eight-wide pair law since construction, and the pairs they evaluated (0 on
+  // the scalar path); not saved in states.
+  std::uint64_t wide_law_batches() const { return wide_batches_; }
+  std::uint64_t wide_law_pairs() const { return wide_pairs_; }
 
  private:
   // Per-pair constants (pair_batch.hpp), valid between neighbour builds and for one dt.
@@ -203,6 +207,7 @@ class System {
   std::int64_t coef_builds_ = -1;  // neighbour build and dt the coefficients were made for
   double coef_dt_ = 0;
   double max_overlap_ratio_ = 0;
+  std::uint64_t wide_batches_ = 0, wide_pairs_ = 0;
   std::size_t built_walls_ = 0;
   double time_ = 0;
   std::int64_t step_ = 0;

@@ -110,6 +110,18 @@ TEST(PairBatch, SameBitsAsTheScalarLaw) {
         SCOPED_TRACE(testing::Message() << to_string(mode) << ", " << threads << " thread(s), shake " << how.shake
                      << (how.two_materials ? ", two materials" : ", one material"));
         expect_same_bits(scalar, batched);
+        // The comparison means something only if the wide law ran, in full batches where one
+        // material fills them (a change to the queue could silently send every pair to the
+        // scalar fallback, which would pass the bit test by itself).
+        // (With two materials nearly every batch mixes them: the fallback is what that bed tests.)
+        EXPECT_EQ(scalar.wide_law_batches(), 0u);
+        if (!how.two_materials) {
+          ASSERT_GT(batched.wide_law_batches(), 0u);
+          EXPECT_GT(batched.wide_law_pairs(), 7.5 * static_cast<double>(batched.wide_law_batches()))
+              << "mostly full batches of eight";
+          EXPECT_GT(batched.wide_law_pairs(), 200u * batched.contact_count() * 9 / 10)
+              << "nearly every contact of every step through the wide law";
+        }
       }
     }
   }
