@@ -77,6 +77,7 @@ TEST_F(CodeVersionScript, FollowsCommitsOfCodeAloneAndMarksUncommittedCode) {
 
   write("docs/page.md", "text\n");
   write("results/r1/seg.h5", "data\n");
+  write("lib/README.md", "what each file holds\n");  // a library's page is docs, not code
   commit("docs and data");
   EXPECT_NE(head(), code_commit);
   EXPECT_EQ(version(), code_commit) << "a commit of docs or data changed the binaries' version";
@@ -89,6 +90,7 @@ TEST_F(CodeVersionScript, FollowsCommitsOfCodeAloneAndMarksUncommittedCode) {
   write("tools/gs-new.cpp", "int main() {}\n");  // untracked code is in the build too
   EXPECT_EQ(version(), head() + "-dirty");
   write("tests/t.cpp", "\n");                     // tests are not in the binaries
+  write("lib/NOTES.md", "\n");                    // nor is markdown beside the code
   ASSERT_EQ(sh("rm tools/gs-new.cpp").exit_code, 0);
   EXPECT_EQ(version(), head());
 }
