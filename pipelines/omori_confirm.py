@@ -32,6 +32,10 @@ from results_page import read_summary  # noqa: E402
 PARTS = "results/base/parts"
 ALPHA = 0.05
 BLOCK = 100.0  # [s] the secondary reading's shuffle block
+# Each look fixed in advance: (the last part looked at before it, its table). The second is the
+# replication on the data run after the first look's sample (docs/results-runs.md, "A second
+# look: the replication").
+LOOKS = ((2, "results/base/omori-confirmation.md"), (3, "results/base/omori-replication.md"))
 
 
 def held_back(runs, after=2, out="results/base/omori-confirmation.md"):
@@ -49,6 +53,11 @@ def held_back(runs, after=2, out="results/base/omori-confirmation.md"):
                 name, _, last = line.split()
                 covered[name] = max(covered.get(name, 0), int(last))
     return any(last > covered.get(name, 0) for name, first, last in runs)
+
+
+def held_back_by_any_look(runs):
+    """held_back for each look fixed in advance (LOOKS)."""
+    return any(held_back(runs, after, out) for after, out in LOOKS)
 
 
 def sample(after):

@@ -26,6 +26,8 @@
 #                                       (results/base/split-slips.md; pipelines/split_slips.py)
 #   make results-omori-confirm          the Omori excess's one confirmatory look, on the data run
 #                                       after part-2 once they span 2 800 s (pipelines/omori_confirm.py)
+#   make results-omori-replicate        the second look, fixed on 2026-12-25: the same test on the data
+#                                       run after part-3 once they span 2 800 s (results/base/omori-replication.md)
 # Replica 1 is loaded the paper's way, replica 2 fast (scripts/results-run.sh).
 RESULTS_SEGMENTS ?= 20
 
@@ -37,7 +39,7 @@ results-run-2: $(TOOLS)
 	scripts/results-run.sh 2 $(RESULTS_SEGMENTS) fast
 results-collect: $(TOOLS)
 	scripts/results-collect.sh
-.PHONY: results-thresholds results-threshold-grid results-bridges results-bridges-sample results-block-null-sample results-segments results-heap-split results-block-null results-split-slips results-omori-confirm results-studies
+.PHONY: results-thresholds results-threshold-grid results-bridges results-bridges-sample results-block-null-sample results-segments results-heap-split results-block-null results-split-slips results-omori-confirm results-omori-replicate results-studies
 # Every study of results/base/*.md that reads this machine's series, after a collect (the
 # Omori confirmation apart: its one look is taken by hand, make results-omori-confirm).
 results-studies: results-thresholds results-threshold-grid results-bridges results-split-slips results-segments \
@@ -93,6 +95,8 @@ results-split-slips: $(TOOLS)
 	python3 pipelines/split_slips.py --bin $(BIN) --part $(RESULTS_STUDY_PART)
 results-omori-confirm: $(TOOLS)
 	python3 pipelines/omori_confirm.py --bin $(BIN)
+results-omori-replicate: $(TOOLS)
+	python3 pipelines/omori_confirm.py --bin $(BIN) --after 3 --out results/base/omori-replication.md
 
 # The fast case (c = 1 m/s, 5 s; configs/paper-fast) from replica 1's relaxed bed.
 .PHONY: results-fast

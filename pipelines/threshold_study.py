@@ -35,7 +35,7 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import compare_replicas as cr  # noqa: E402
 from results_page import read_summary  # noqa: E402
-from omori_confirm import held_back  # noqa: E402
+from omori_confirm import held_back_by_any_look  # noqa: E402
 from compare_dt_segment import log_slope  # noqa: E402
 
 PARTS = "results/base/parts"
@@ -146,7 +146,7 @@ def main():
                   "| time inside events [%] | " + " | ".join(f"{s['active'][0]:.1f}" for _, s in cols) + " |"]
     else:
         lines.append("| time above Udot_c [%] | " + " | ".join(f"{s['active'][0]:.1f}" for _, s in cols) + " |")
-    held = held_back(parsed)  # runs of the Omori confirmation's sample: its one look is omori_confirm.py's
+    held = held_back_by_any_look(parsed)  # runs of a pending Omori look's sample: the look is omori_confirm.py's
     for key, label, fmt in ROWS:
         if held and key.startswith("omori"):
             lines.append(f"| {label} | " + " | ".join("held back (omori_confirm.py)" for _ in cols) + " |")

@@ -283,6 +283,34 @@ TEST_F(ThresholdStudy, TheOmoriConfirmationLooksOnceAtTheDataAfterPartTwo) {
   const std::string after = slurp(path("results/base/threshold-study.md"));
   EXPECT_EQ(after.find("held back"), std::string::npos) << after;
   EXPECT_TRUE(std::isfinite(row(after, "Omori rank p")[0])) << "shown once the look is taken\n" << after;
+
+  // The second look (the replication, LOOKS in omori_confirm.py) reads what was run after part-3
+  // alone. Here part-3 is the sample just looked at (bed 2's segments 1-2), and the live part
+  // bed 1's series again, standing in for its segments 3-4.
+  fs::rename(parts + "live.catalog.h5", parts + "part-3.catalog.h5");
+  fs::rename(parts + "live.segments", parts + "part-3.segments");
+  ASSERT_EQ(events("-i " + series(1, 1) + " " + series(1, 2) + " --segments 2 --threshold 3e-5 -o " + parts + "live.catalog.h5"), 0);
+  std::ofstream(parts + "live.segments") << "r1 3 4\n";
+  fs::copy_file(series(1, 1), series(1, 3));
+  fs::copy_file(series(1, 2), series(1, 4));
+  fs::copy_file(keep(1) + "/seg-001.catalog.h5", keep(1) + "/seg-003.catalog.h5");
+  fs::copy_file(keep(1) + "/seg-002.catalog.h5", keep(1) + "/seg-004.catalog.h5");
+  auto study_of = [&](const std::string& runs) {
+    const ToolResult t = script_tree::run_in(path(""), "python3 pipelines/threshold_study.py --bin " + script_tree::bin() +
+                                                         " --runs '" + runs + "' --thresholds 3e-5 --shuffles 20 --out s.md");
+    EXPECT_EQ(t.exit_code, 0) << t.err;
+    return slurp(path("s.md"));
+  };
+  EXPECT_NE(study_of("r1 3 4").find("held back"), std::string::npos) << "the replication's sample";
+  EXPECT_EQ(study_of("r2 1 2").find("held back"), std::string::npos) << "part-3, looked at already";
+  const std::string replicate = "--after 3 --out results/base/omori-replication.md";
+  r = confirm(replicate + " --min-span 201");
+  EXPECT_NE(r.err.find("200 of 201 s run after part-3 (r1 3 4): the look waits"), std::string::npos) << r.err;
+  r = confirm(replicate + " --min-span 200");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(slurp(path("results/base/omori-replication.md")).find("| runs | r1 3 4 |"), std::string::npos);
+  EXPECT_NE(confirm(replicate + " --min-span 200").err.find("the one look has been taken"), std::string::npos);
+  EXPECT_EQ(study_of("r1 3 4").find("held back"), std::string::npos) << "shown once the second look is taken";
 }
 
 }  // namespace
