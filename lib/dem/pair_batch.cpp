@@ -1,6 +1,6 @@
 #include "dem/pair_batch.hpp"
 
-#if defined(__AVX512F__) && defined(__AVX512DQ__)
+#if (defined(__AVX512F__) && defined(__AVX512DQ__)) || defined(__AVX2__)
 // GCC 12's AVX-512 headers start gathers and abs from _mm512_undefined_pd(), which its own
 // -Wuninitialized then reports (a known false positive).
 #pragma GCC diagnostic ignored "-Wuninitialized"
@@ -13,58 +13,148 @@ namespace gs::dem {
 
 namespace {
 
-// GCC vector-extension operators on __m512d are the lane-wise IEEE operations; comparisons
-// give lane masks (-1 / 0) that `m ? a : b` selects with.
+// The law is written once, over lanes of type Isa::V (eight doubles for AVX-512, four for
+// AVX2); an ISA's block below says how lanes are loaded and stored and supplies four
+// operations: splat, sqrt, abs and any (is any lane of a mask set). GCC vector-extension
+// operators on these types are the lane-wise IEEE operations; comparisons give lane masks
+// (-1 / 0) that `m ? a : b` selects with.
+
+// LaneLaw<Isa>::evaluate is the law for one batch of lanes.
+template <class Isa>
+struct LaneLaw {
+  using V = typename Isa::V;
+
+  // The inputs, lane l for queued pair l; the history is read and written back.
+  struct Lanes {
+    V delx, dely, rsq, radsum;          // the contact test's geometry
+    V ri, rj, vx, vy, wi, wj;           // radii, velocity of i relative to j, spins
+    V r_eff, m_eff, gamma_r;            // the pair's constants
+    V inv_mass_n, cap_n, roi_i, roi_j;  // stable damping only (radius over inertia of i, j)
+    V ori, orj;                         // overlap radii
+    V xt, yt, xr, yr;                   // history
+  };
+  struct Forces {
+    V fx, fy, ti, tj;  // force on i, torques on i and j
+    V ratio;           // delta / min(overlap R_i, R_j)
+  };
+
+  // std::min / detail::apply_cap semantics: a < b ? a : b.
+  static V min(V a, V b) { return a < b ? a : b; }
+
+  // detail::project_history + the integration + the spring force and its Coulomb cap
+  // (detail::history_spring), lane-wise, same operations in the same order.
+  static void spring(V& hx, V& hy, V vx, V vy, double k, V eta, V crit, V nx, V ny,
+                     const ContactStep& s, V& fx, V& fy) {
+    if (s.update_history) {
+      const V hn = hx * nx + hy * ny;
+      const auto rotate = Isa::abs(hn) * k > detail::kFrameEpsilon * crit;
+      const V mag2 = hx * hx + hy * hy;
+      const V px = hx - hn * nx;
+      const V py = hy - hn * ny;
+      const V prj2 = px * px + py * py;
+      const V scale = prj2 > Isa::splat(0.0) ? Isa::sqrt(mag2 / prj2) : Isa::splat(0.0);
+      hx = rotate ? px * scale : hx;
+      hy = rotate ? py * scale : hy;
+      hx = hx + vx * s.dt;
+      hy = hy + vy * s.dt;
+    }
+    fx = -k * hx - eta * vx;
+    fy = -k * hy - eta * vy;
+    const V f2 = fx * fx + fy * fy;
+    const auto capped = f2 > crit * crit;
+    // No lane at its cap (most batches in a resting bed): F and xi stand, and the rescale's
+    // square root and division, which every lane would compute only to discard, are skipped.
+    if (!Isa::any(capped)) return;
+    const auto has_history = hx * hx + hy * hy != Isa::splat(0.0);
+    const V scale = crit / Isa::sqrt(f2);
+    const V fxs = fx * scale, fys = fy * scale;
+    const double inv_k = 1.0 / k;
+    const V hxc = -((fxs + eta * vx) * inv_k);
+    const V hyc = -((fys + eta * vy) * inv_k);
+    const auto reset = capped & has_history;
+    hx = reset ? hxc : hx;
+    hy = reset ? hyc : hy;
+    fx = capped ? (has_history ? fxs : Isa::splat(0.0)) : fx;
+    fy = capped ? (has_history ? fys : Isa::splat(0.0)) : fy;
+  }
+
+  // System::compute_forces' pair branch: geometry, damping (contact_damping with the per-pair
+  // constants) and the law (evaluate_contact), lane-wise; p's history is updated.
+  static Forces evaluate(Lanes& p, const PairMaterial& mat, const ContactStep& cs) {
+    const V r = Isa::sqrt(p.rsq);
+    const V rinv = 1.0 / r;
+    const V nx = p.delx * rinv, ny = p.dely * rinv;
+    const V delta = p.radsum - r;
+    const V wsum = p.ri * p.wi + p.rj * p.wj;
+    const V wrel = p.wi - p.wj;
+    const V a = Isa::sqrt(delta * p.r_eff);
+    const V eta_n_exact = mat.eta_n0 * (a * p.m_eff);
+    V eta_n = eta_n_exact, eta_t = mat.x_gammat * eta_n_exact;
+    if (cs.damping_mode == DampingMode::stable) {
+      eta_n = min(eta_n_exact, p.cap_n);
+      const V inv_mass_t = p.inv_mass_n + (p.ri - 0.5 * delta) * p.roi_i + (p.rj - 0.5 * delta) * p.roi_j;
+      const V cap_t = 1.0 / (cs.stable_safety * cs.dt * inv_mass_t);
+      eta_t = inv_mass_t <= Isa::splat(0.0) ? eta_t : min(eta_t, cap_t);
+    }
+    const V vnn = p.vx * nx + p.vy * ny;
+    const V fne = mat.k_n * delta * a;
+    const V fntot = fne + (-eta_n * vnn);
+    const V fncrit = Isa::abs(fntot);
+    const V vtx = p.vx - nx * vnn;
+    const V vty = p.vy - ny * vnn;
+    const V vtrx = vtx + ny * wsum;
+    const V vtry = vty - nx * wsum;
+    V fsx, fsy;
+    spring(p.xt, p.yt, vtrx, vtry, mat.k_t, eta_t, mat.mu_t * fncrit, nx, ny, cs, fsx, fsy);
+    V frx = Isa::splat(0.0), fry = Isa::splat(0.0);
+    if (mat.has_rolling()) {
+      const V vrlx = -p.r_eff * (wrel * ny);
+      const V vrly = p.r_eff * (wrel * nx);
+      spring(p.xr, p.yr, vrlx, vrly, mat.k_r, p.gamma_r, mat.mu_r * fncrit, nx, ny, cs, frx, fry);
+    }
+    const V nxft = nx * fsy - ny * fsx;
+    const V troll = p.r_eff * (nx * fry - ny * frx);
+    Forces f;
+    f.fx = nx * fntot + fsx;
+    f.fy = ny * fntot + fsy;
+    f.ti = -((p.ri - 0.5 * delta) * nxft) + troll;
+    f.tj = -((p.rj - 0.5 * delta) * nxft) - troll;
+    f.ratio = delta / min(p.orj, p.ori);  // std::min(a, b) = b < a ? b : a
+    return f;
+  }
+};
+
+}  // namespace
+
+}  // namespace gs::dem
+
+#endif
+
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+
+namespace gs::dem {
+
+namespace {
+
 using V = __m512d;
 using I = __m512i;
 
-inline V splat(double v) { return _mm512_set1_pd(v); }
-inline V vsqrt(V a) { return _mm512_sqrt_pd(a); }
-inline V vabs(V a) { return _mm512_abs_pd(a); }
+struct Avx512 {
+  using V = __m512d;
+  static V splat(double v) { return _mm512_set1_pd(v); }
+  static V sqrt(V a) { return _mm512_sqrt_pd(a); }
+  static V abs(V a) { return _mm512_abs_pd(a); }
+  template <class M>
+  static bool any(M m) {
+    return _mm512_test_epi64_mask(reinterpret_cast<I>(m), reinterpret_cast<I>(m)) != 0;
+  }
+};
+
 inline V vload(const double* p) { return _mm512_load_pd(p); }
 inline I iload(const std::int64_t* p) { return _mm512_load_si512(p); }
 inline V gather(const double* base, I idx) { return _mm512_i64gather_pd(idx, base, 8); }
 inline V gather_bytes(const void* base, I byte_offset) {
   return _mm512_i64gather_pd(byte_offset, base, 1);
-}
-// std::min / detail::apply_cap semantics: a < b ? a : b.
-inline V vmin(V a, V b) { return a < b ? a : b; }
-
-// detail::project_history + the integration + the spring force and its Coulomb cap
-// (detail::history_spring), lane-wise, same operations in the same order.
-inline void spring(V& hx, V& hy, V vx, V vy, double k, V eta, V crit, V nx, V ny,
-                   const ContactStep& s, V& fx, V& fy) {
-  if (s.update_history) {
-    const V hn = hx * nx + hy * ny;
-    const auto rotate = vabs(hn) * k > detail::kFrameEpsilon * crit;
-    const V mag2 = hx * hx + hy * hy;
-    const V px = hx - hn * nx;
-    const V py = hy - hn * ny;
-    const V prj2 = px * px + py * py;
-    const V scale = prj2 > splat(0.0) ? vsqrt(mag2 / prj2) : splat(0.0);
-    hx = rotate ? px * scale : hx;
-    hy = rotate ? py * scale : hy;
-    hx = hx + vx * s.dt;
-    hy = hy + vy * s.dt;
-  }
-  fx = -k * hx - eta * vx;
-  fy = -k * hy - eta * vy;
-  const V f2 = fx * fx + fy * fy;
-  const auto capped = f2 > crit * crit;
-  // No lane at its cap (most batches in a resting bed): F and xi stand, and the rescale's
-  // square root and division, which every lane would compute only to discard, are skipped.
-  if (_mm512_test_epi64_mask(reinterpret_cast<I>(capped), reinterpret_cast<I>(capped)) == 0) return;
-  const auto has_history = hx * hx + hy * hy != splat(0.0);
-  const V scale = crit / vsqrt(f2);
-  const V fxs = fx * scale, fys = fy * scale;
-  const double inv_k = 1.0 / k;
-  const V hxc = -((fxs + eta * vx) * inv_k);
-  const V hyc = -((fys + eta * vy) * inv_k);
-  const auto reset = capped & has_history;
-  hx = reset ? hxc : hx;
-  hy = reset ? hyc : hy;
-  fx = capped ? (has_history ? fxs : splat(0.0)) : fx;
-  fy = capped ? (has_history ? fys : splat(0.0)) : fy;
 }
 
 // A ContactHistory is four doubles {xt, yt, xr, yr}: the eight pairs' histories are loaded as
@@ -106,7 +196,7 @@ unsigned contact_test_batch(const ContactTestInput& in, std::size_t k0, PairQueu
   const I vi = _mm512_cvtepi32_epi64(i32), vj = _mm512_cvtepi32_epi64(j32);
   const V d = gather(in.x, vi) - gather(in.x, vj);
   const double half = 0.5 * in.box_length;  // NeighborList::dx, as selects
-  const V wrapped = d < splat(-half) ? d + in.box_length : (d > splat(half) ? d - in.box_length : d);
+  const V wrapped = d < Avx512::splat(-half) ? d + in.box_length : (d > Avx512::splat(half) ? d - in.box_length : d);
   const V delx = in.periodic ? wrapped : d;
   const V dely = gather(in.y, vi) - gather(in.y, vj);
   const V rsq = delx * delx + dely * dely;
@@ -132,106 +222,64 @@ unsigned contact_test_batch(const ContactTestInput& in, std::size_t k0, PairQueu
 
 void evaluate_pair_batch(const PairBatchInput& in, const PairMaterial& mat, const PairQueue& q,
                          PairBatchResult& out) {
-  const ContactStep& cs = in.step;
   const I vk = iload(q.k), vi = iload(q.i), vj = iload(q.j);
   const I k_coef = vk * 48;  // byte offsets (sizeof PairConstants)
   static_assert(sizeof(PairConstants) == 48, "layout");
-
-  // Geometry (System::compute_forces' pair branch).
-  const V delx = vload(q.delx), dely = vload(q.dely), rsq = vload(q.rsq), radsum = vload(q.radsum);
-  const V r = vsqrt(rsq);
-  const V rinv = 1.0 / r;
-  const V nx = delx * rinv, ny = dely * rinv;
-  const V delta = radsum - r;
-  const V ri = gather(in.radius, vi), rj = gather(in.radius, vj);
-  const V r_eff = gather_bytes(in.constants, k_coef);
-  const V m_eff = gather_bytes(reinterpret_cast<const char*>(in.constants) + 8, k_coef);
-  // Kinematics.
-  const V vx = gather(in.vx, vi) - gather(in.vx, vj);
-  const V vy = gather(in.vy, vi) - gather(in.vy, vj);
-  const V wi = gather(in.omega, vi), wj = gather(in.omega, vj);
-  const V wsum = ri * wi + rj * wj;
-  const V wrel = wi - wj;
-  // Damping (contact_damping with the per-pair constants).
-  const V a = vsqrt(delta * r_eff);
-  const V eta_n_exact = mat.eta_n0 * (a * m_eff);
-  V eta_n = eta_n_exact, eta_t = mat.x_gammat * eta_n_exact;
-  if (cs.damping_mode == DampingMode::stable) {
-    const char* cb = reinterpret_cast<const char*>(in.constants);
-    const V inv_mass_n = gather_bytes(cb + 16, k_coef);
-    const V cap_n = gather_bytes(cb + 24, k_coef);
-    eta_n = vmin(eta_n_exact, cap_n);
-    const V inv_mass_t = inv_mass_n + (ri - 0.5 * delta) * gather(in.radius_over_inertia, vi) +
-                         (rj - 0.5 * delta) * gather(in.radius_over_inertia, vj);
-    const V cap_t = 1.0 / (cs.stable_safety * cs.dt * inv_mass_t);
-    eta_t = inv_mass_t <= splat(0.0) ? eta_t : vmin(eta_t, cap_t);
+  const char* cb = reinterpret_cast<const char*>(in.constants);
+  LaneLaw<Avx512>::Lanes p{};
+  p.delx = vload(q.delx), p.dely = vload(q.dely), p.rsq = vload(q.rsq), p.radsum = vload(q.radsum);
+  p.ri = gather(in.radius, vi), p.rj = gather(in.radius, vj);
+  p.vx = gather(in.vx, vi) - gather(in.vx, vj);
+  p.vy = gather(in.vy, vi) - gather(in.vy, vj);
+  p.wi = gather(in.omega, vi), p.wj = gather(in.omega, vj);
+  p.r_eff = gather_bytes(cb, k_coef);
+  p.m_eff = gather_bytes(cb + 8, k_coef);
+  p.gamma_r = gather_bytes(cb + 32, k_coef);
+  if (in.step.damping_mode == DampingMode::stable) {
+    p.inv_mass_n = gather_bytes(cb + 16, k_coef);
+    p.cap_n = gather_bytes(cb + 24, k_coef);
+    p.roi_i = gather(in.radius_over_inertia, vi), p.roi_j = gather(in.radius_over_inertia, vj);
   }
-  const V gamma_r = gather_bytes(reinterpret_cast<const char*>(in.constants) + 32, k_coef);
+  p.ori = gather(in.overlap_radius, vi), p.orj = gather(in.overlap_radius, vj);
+  load_history(in.history, q.k, p.xt, p.yt, p.xr, p.yr);
 
-  // The law (evaluate_contact).
-  V xt, yt, xr, yr;
-  load_history(in.history, q.k, xt, yt, xr, yr);
-  const V vnn = vx * nx + vy * ny;
-  const V fne = mat.k_n * delta * a;
-  const V fntot = fne + (-eta_n * vnn);
-  const V fncrit = vabs(fntot);
-  const V vtx = vx - nx * vnn;
-  const V vty = vy - ny * vnn;
-  const V vtrx = vtx + ny * wsum;
-  const V vtry = vty - nx * wsum;
-  V fsx, fsy;
-  spring(xt, yt, vtrx, vtry, mat.k_t, eta_t, mat.mu_t * fncrit, nx, ny, cs, fsx, fsy);
-  V frx = splat(0.0), fry = splat(0.0);
-  if (mat.has_rolling()) {
-    const V vrlx = -r_eff * (wrel * ny);
-    const V vrly = r_eff * (wrel * nx);
-    spring(xr, yr, vrlx, vrly, mat.k_r, gamma_r, mat.mu_r * fncrit, nx, ny, cs, frx, fry);
-  }
-  const V fx = nx * fntot + fsx;
-  const V fy = ny * fntot + fsy;
-  const V nxft = nx * fsy - ny * fsx;
-  const V tsi = -((ri - 0.5 * delta) * nxft);
-  const V tsj = -((rj - 0.5 * delta) * nxft);
-  const V troll = r_eff * (nx * fry - ny * frx);
+  const LaneLaw<Avx512>::Forces f = LaneLaw<Avx512>::evaluate(p, mat, in.step);
 
   const int lanes = q.count < kPairBatch ? q.count : kPairBatch;
-  const __mmask8 live = static_cast<__mmask8>((1u << lanes) - 1u);
-  store_history(in.history, q.k, lanes, xt, yt, xr, yr);
-  _mm512_store_pd(out.fx, fx);
-  _mm512_store_pd(out.fy, fy);
-  _mm512_store_pd(out.ti, tsi + troll);
-  _mm512_store_pd(out.tj, tsj - troll);
-  const V ori = gather(in.overlap_radius, vi), orj = gather(in.overlap_radius, vj);
-  const V ratio = delta / vmin(orj, ori);  // std::min(a, b) = b < a ? b : a
-  out.max_ratio = _mm512_mask_reduce_max_pd(live, ratio);
+  store_history(in.history, q.k, lanes, p.xt, p.yt, p.xr, p.yr);
+  _mm512_store_pd(out.fx, f.fx);
+  _mm512_store_pd(out.fy, f.fy);
+  _mm512_store_pd(out.ti, f.ti);
+  _mm512_store_pd(out.tj, f.tj);
+  out.max_ratio = _mm512_mask_reduce_max_pd(static_cast<__mmask8>((1u << lanes) - 1u), f.ratio);
 }
 
 }  // namespace gs::dem
 
 #elif defined(__AVX2__)
-// AVX2 (e.g. AMD Zen 3, no AVX-512): the block above, four lanes at a time. The batch is still
-// eight pairs (the queue and the pair loop do not change); each half is evaluated with the
-// AVX-512 block's operations in its order, so the bits are again the scalar law's
-// (tests/dem/pair_batch_test.cpp). AVX2 has no gathers worth using, no compress-stores and no
-// scatters, so lanes are loaded from the queue's indices and written back one by one.
-#include <immintrin.h>
-
-#include <cstddef>
+// AVX2 (e.g. AMD Zen 3, no AVX-512): the same law four lanes at a time. The batch is still
+// eight pairs (the queue and the pair loop do not change), evaluated as two halves; AVX2 has
+// no gathers worth using, no compress-stores and no scatters, so lanes are loaded from the
+// queue's indices and written back one by one.
 
 namespace gs::dem {
 
 namespace {
 
-// GCC vector-extension operators on __m256d are the lane-wise IEEE operations; comparisons
-// give lane masks (-1 / 0) that `m ? a : b` selects with.
 using V = __m256d;
 constexpr int kLanes = 4;
 
-inline V splat(double v) { return _mm256_set1_pd(v); }
-inline V vsqrt(V a) { return _mm256_sqrt_pd(a); }
-inline V vabs(V a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a); }  // fabs: sign bit cleared
-// std::min / detail::apply_cap semantics: a < b ? a : b.
-inline V vmin(V a, V b) { return a < b ? a : b; }
+struct Avx2 {
+  using V = __m256d;
+  static V splat(double v) { return _mm256_set1_pd(v); }
+  static V sqrt(V a) { return _mm256_sqrt_pd(a); }
+  static V abs(V a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a); }  // fabs: sign bit cleared
+  template <class M>
+  static bool any(M m) {
+    return !_mm256_testz_si256(reinterpret_cast<__m256i>(m), reinterpret_cast<__m256i>(m));
+  }
+};
+
 // Lane l: base[idx[l]].
 template <class Index>
 inline V gather(const double* base, const Index* idx) {
@@ -258,119 +306,42 @@ inline void load_history(const ContactHistory* h, const std::int64_t* k, V& xt, 
   transpose(row(0), row(1), row(2), row(3), xt, yt, xr, yr);
 }
 
-// As the AVX-512 block's spring(): detail::project_history + the integration + the spring
-// force and its Coulomb cap, lane-wise, same operations in the same order.
-inline void spring(V& hx, V& hy, V vx, V vy, double k, V eta, V crit, V nx, V ny,
-                   const ContactStep& s, V& fx, V& fy) {
-  if (s.update_history) {
-    const V hn = hx * nx + hy * ny;
-    const auto rotate = vabs(hn) * k > detail::kFrameEpsilon * crit;
-    const V mag2 = hx * hx + hy * hy;
-    const V px = hx - hn * nx;
-    const V py = hy - hn * ny;
-    const V prj2 = px * px + py * py;
-    const V scale = prj2 > splat(0.0) ? vsqrt(mag2 / prj2) : splat(0.0);
-    hx = rotate ? px * scale : hx;
-    hy = rotate ? py * scale : hy;
-    hx = hx + vx * s.dt;
-    hy = hy + vy * s.dt;
-  }
-  fx = -k * hx - eta * vx;
-  fy = -k * hy - eta * vy;
-  const V f2 = fx * fx + fy * fy;
-  const auto capped = f2 > crit * crit;
-  // No lane at its cap (most batches in a resting bed): F and xi stand, and the rescale's
-  // square root and division, which every lane would compute only to discard, are skipped.
-  if (_mm256_testz_si256(reinterpret_cast<__m256i>(capped), reinterpret_cast<__m256i>(capped))) return;
-  const auto has_history = hx * hx + hy * hy != splat(0.0);
-  const V scale = crit / vsqrt(f2);
-  const V fxs = fx * scale, fys = fy * scale;
-  const double inv_k = 1.0 / k;
-  const V hxc = -((fxs + eta * vx) * inv_k);
-  const V hyc = -((fys + eta * vy) * inv_k);
-  const auto reset = capped & has_history;
-  hx = reset ? hxc : hx;
-  hy = reset ? hyc : hy;
-  fx = capped ? (has_history ? fxs : splat(0.0)) : fx;
-  fy = capped ? (has_history ? fys : splat(0.0)) : fy;
-}
-
 // Queue lanes h .. h+3, of which the first `live` are real: results into out's lanes h .. h+3,
 // the live lanes' history written back; returns their largest delta / min(overlap R).
 double evaluate_half(const PairBatchInput& in, const PairMaterial& mat, const PairQueue& q,
                      int h, int live, PairBatchResult& out) {
-  const ContactStep& cs = in.step;
   const std::int64_t* vk = q.k + h;
   const std::int64_t* vi = q.i + h;
   const std::int64_t* vj = q.j + h;
-
-  // Geometry (System::compute_forces' pair branch).
-  const V delx = _mm256_load_pd(q.delx + h), dely = _mm256_load_pd(q.dely + h);
-  const V rsq = _mm256_load_pd(q.rsq + h), radsum = _mm256_load_pd(q.radsum + h);
-  const V r = vsqrt(rsq);
-  const V rinv = 1.0 / r;
-  const V nx = delx * rinv, ny = dely * rinv;
-  const V delta = radsum - r;
-  const V ri = gather(in.radius, vi), rj = gather(in.radius, vj);
-  const V r_eff = gather(in.constants, vk, &PairConstants::r_eff);
-  const V m_eff = gather(in.constants, vk, &PairConstants::m_eff);
-  // Kinematics.
-  const V vx = gather(in.vx, vi) - gather(in.vx, vj);
-  const V vy = gather(in.vy, vi) - gather(in.vy, vj);
-  const V wi = gather(in.omega, vi), wj = gather(in.omega, vj);
-  const V wsum = ri * wi + rj * wj;
-  const V wrel = wi - wj;
-  // Damping (contact_damping with the per-pair constants).
-  const V a = vsqrt(delta * r_eff);
-  const V eta_n_exact = mat.eta_n0 * (a * m_eff);
-  V eta_n = eta_n_exact, eta_t = mat.x_gammat * eta_n_exact;
-  if (cs.damping_mode == DampingMode::stable) {
-    const V inv_mass_n = gather(in.constants, vk, &PairConstants::inv_mass_n);
-    const V cap_n = gather(in.constants, vk, &PairConstants::cap_n);
-    eta_n = vmin(eta_n_exact, cap_n);
-    const V inv_mass_t = inv_mass_n + (ri - 0.5 * delta) * gather(in.radius_over_inertia, vi) +
-                         (rj - 0.5 * delta) * gather(in.radius_over_inertia, vj);
-    const V cap_t = 1.0 / (cs.stable_safety * cs.dt * inv_mass_t);
-    eta_t = inv_mass_t <= splat(0.0) ? eta_t : vmin(eta_t, cap_t);
+  LaneLaw<Avx2>::Lanes p{};
+  p.delx = _mm256_load_pd(q.delx + h), p.dely = _mm256_load_pd(q.dely + h);
+  p.rsq = _mm256_load_pd(q.rsq + h), p.radsum = _mm256_load_pd(q.radsum + h);
+  p.ri = gather(in.radius, vi), p.rj = gather(in.radius, vj);
+  p.vx = gather(in.vx, vi) - gather(in.vx, vj);
+  p.vy = gather(in.vy, vi) - gather(in.vy, vj);
+  p.wi = gather(in.omega, vi), p.wj = gather(in.omega, vj);
+  p.r_eff = gather(in.constants, vk, &PairConstants::r_eff);
+  p.m_eff = gather(in.constants, vk, &PairConstants::m_eff);
+  p.gamma_r = gather(in.constants, vk, &PairConstants::gamma_r);
+  if (in.step.damping_mode == DampingMode::stable) {
+    p.inv_mass_n = gather(in.constants, vk, &PairConstants::inv_mass_n);
+    p.cap_n = gather(in.constants, vk, &PairConstants::cap_n);
+    p.roi_i = gather(in.radius_over_inertia, vi), p.roi_j = gather(in.radius_over_inertia, vj);
   }
-  const V gamma_r = gather(in.constants, vk, &PairConstants::gamma_r);
+  p.ori = gather(in.overlap_radius, vi), p.orj = gather(in.overlap_radius, vj);
+  load_history(in.history, vk, p.xt, p.yt, p.xr, p.yr);
 
-  // The law (evaluate_contact).
-  V xt, yt, xr, yr;
-  load_history(in.history, vk, xt, yt, xr, yr);
-  const V vnn = vx * nx + vy * ny;
-  const V fne = mat.k_n * delta * a;
-  const V fntot = fne + (-eta_n * vnn);
-  const V fncrit = vabs(fntot);
-  const V vtx = vx - nx * vnn;
-  const V vty = vy - ny * vnn;
-  const V vtrx = vtx + ny * wsum;
-  const V vtry = vty - nx * wsum;
-  V fsx, fsy;
-  spring(xt, yt, vtrx, vtry, mat.k_t, eta_t, mat.mu_t * fncrit, nx, ny, cs, fsx, fsy);
-  V frx = splat(0.0), fry = splat(0.0);
-  if (mat.has_rolling()) {
-    const V vrlx = -r_eff * (wrel * ny);
-    const V vrly = r_eff * (wrel * nx);
-    spring(xr, yr, vrlx, vrly, mat.k_r, gamma_r, mat.mu_r * fncrit, nx, ny, cs, frx, fry);
-  }
-  const V fx = nx * fntot + fsx;
-  const V fy = ny * fntot + fsy;
-  const V nxft = nx * fsy - ny * fsx;
-  const V tsi = -((ri - 0.5 * delta) * nxft);
-  const V tsj = -((rj - 0.5 * delta) * nxft);
-  const V troll = r_eff * (nx * fry - ny * frx);
+  const LaneLaw<Avx2>::Forces f = LaneLaw<Avx2>::evaluate(p, mat, in.step);
 
-  _mm256_store_pd(out.fx + h, fx);
-  _mm256_store_pd(out.fy + h, fy);
-  _mm256_store_pd(out.ti + h, tsi + troll);
-  _mm256_store_pd(out.tj + h, tsj - troll);
+  _mm256_store_pd(out.fx + h, f.fx);
+  _mm256_store_pd(out.fy + h, f.fy);
+  _mm256_store_pd(out.ti + h, f.ti);
+  _mm256_store_pd(out.tj + h, f.tj);
   V row[kLanes];
-  transpose(xt, yt, xr, yr, row[0], row[1], row[2], row[3]);
+  transpose(p.xt, p.yt, p.xr, p.yr, row[0], row[1], row[2], row[3]);
   for (int l = 0; l < live; ++l) _mm256_storeu_pd(&in.history[vk[l]].xt, row[l]);
-  const V ori = gather(in.overlap_radius, vi), orj = gather(in.overlap_radius, vj);
   alignas(32) double ratio[kLanes];
-  _mm256_store_pd(ratio, delta / vmin(orj, ori));  // std::min(a, b) = b < a ? b : a
+  _mm256_store_pd(ratio, f.ratio);
   double max_ratio = 0;
   for (int l = 0; l < live; ++l)
     if (ratio[l] > max_ratio) max_ratio = ratio[l];
@@ -387,7 +358,7 @@ unsigned contact_test_batch(const ContactTestInput& in, std::size_t k0, PairQueu
   const double half = 0.5 * in.box_length;  // NeighborList::dx, as selects
   for (int h = 0; h < kPairBatch; h += kLanes) {
     const V d = gather(in.x, pi + h) - gather(in.x, pj + h);
-    const V wrapped = d < splat(-half) ? d + in.box_length : (d > splat(half) ? d - in.box_length : d);
+    const V wrapped = d < Avx2::splat(-half) ? d + in.box_length : (d > Avx2::splat(half) ? d - in.box_length : d);
     const V delx = in.periodic ? wrapped : d;
     const V dely = gather(in.y, pi + h) - gather(in.y, pj + h);
     const V rsq = delx * delx + dely * dely;
