@@ -32,6 +32,14 @@ class Error : public std::runtime_error {
 struct UsageError : Error {
   explicit UsageError(const std::string& w) : Error(Exit::usage, w) {}
 };
+// One rule of a config, as a line of a list: with `const UsageCheck require{"slider"};`,
+// `require(r > 0, "radius must be > 0")` throws UsageError("slider: radius must be > 0").
+struct UsageCheck {
+  const char* subject;
+  void operator()(bool ok, const std::string& what) const {
+    if (!ok) throw UsageError(std::string(subject) + ": " + what);
+  }
+};
 struct InputError : Error {
   explicit InputError(const std::string& w) : Error(Exit::bad_input, w) {}
 };

@@ -23,9 +23,7 @@ SizeKind size_kind_from_string(const std::string& s) {
 }
 
 namespace {
-void require(bool ok, const std::string& what) {
-  if (!ok) throw UsageError("size distribution: " + what);
-}
+const UsageCheck require{"size distribution"};
 bool finite_positive(double v) { return std::isfinite(v) && v > 0; }
 
 std::size_t poly_species_count(const SizeDistribution& d) {

@@ -11,9 +11,7 @@ namespace gs::scene {
 
 namespace {
 bool finite_positive(double v) { return std::isfinite(v) && v > 0; }
-void require(bool ok, const std::string& what) {
-  if (!ok) throw UsageError("slider: " + what);
-}
+const UsageCheck require{"slider"};
 
 dem::WallElement element(dem::WallKind kind, int material, int body) {
   dem::WallElement e;

@@ -14,9 +14,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw UsageError("synth: " + what);
-}
+const UsageCheck require{"synth"};
 
 void check(const SizeLaw& s) {
   require(std::isfinite(s.beta) && s.beta > 1, "size beta must be > 1");

@@ -10,9 +10,7 @@
 namespace gs::seismic {
 namespace {
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw UsageError("synth_slip_series: " + what);
-}
+const UsageCheck require{"synth_slip_series"};
 
 }  // namespace
 
