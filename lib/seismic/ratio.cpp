@@ -41,14 +41,11 @@ void densities(const std::vector<std::size_t>& c, double n, std::size_t bins,
 
 enum class Lag_ { tau, tau_w };
 
-RatioDistribution analyse(const Selection& actual, const std::vector<Selection>& shuffled,
-                          Lag_ which, const RatioOptions& o, const char* name) {
-  auto lag = [which](const Selection& s) -> const std::vector<double>& {
-    return which == Lag_::tau ? s.tau : s.tau_w;
-  };
+// The actual catalog's distribution (RatioStream adds the members).
+RatioDistribution analyse(const Selection& actual, Lag_ which, const RatioOptions& o, const char* name) {
   const std::size_t bins = o.bins;
   RatioDistribution d;
-  const std::vector<double> r = successive_ratios(lag(actual), &d.n_skipped);
+  const std::vector<double> r = successive_ratios(which == Lag_::tau ? actual.tau : actual.tau_w, &d.n_skipped);
   if (r.size() < std::max<std::size_t>(1, o.min_ratios))
     throw InputError(std::string("ratio_test: ") + std::to_string(r.size()) + " ratios " + name +
                      " for S_c = " + format_number(actual.s_c) + ", need at least " +
@@ -61,40 +58,6 @@ RatioDistribution analyse(const Selection& actual, const std::vector<Selection>&
   densities(d.count, static_cast<double>(d.n), bins, d.density, d.error);
   const std::vector<double> r_open = open_interval(r);
   if (!r_open.empty()) d.ks_uniform = ks_uniform(r_open);
-
-  if (shuffled.empty()) return d;
-  std::vector<double> pooled;
-  std::vector<double> sum(bins, 0.0), sum2(bins, 0.0);
-  for (const Selection& s : shuffled) {
-    std::size_t skipped = 0;
-    const std::vector<double> rs = successive_ratios(lag(s), &skipped);
-    if (rs.empty()) continue;
-    ++d.members;
-    const std::vector<std::size_t> c = histogram01(rs, bins);
-    std::vector<double> dens, err;
-    densities(c, static_cast<double>(rs.size()), bins, dens, err);
-    for (std::size_t k = 0; k < bins; ++k) {
-      sum[k] += dens[k];
-      sum2[k] += dens[k] * dens[k];
-    }
-    pooled.insert(pooled.end(), rs.begin(), rs.end());
-  }
-  if (d.members == 0) return d;
-  const double m = static_cast<double>(d.members);
-  d.shuffled_mean.resize(bins);
-  d.shuffled_sd.resize(bins);
-  for (std::size_t k = 0; k < bins; ++k) {
-    d.shuffled_mean[k] = sum[k] / m;
-    d.shuffled_sd[k] =
-        d.members > 1 ? std::sqrt(std::max(0.0, (sum2[k] - sum[k] * sum[k] / m) / (m - 1))) : kNaN;
-  }
-  d.pooled_count = histogram01(pooled, bins);
-  densities(d.pooled_count, static_cast<double>(pooled.size()), bins, d.pooled_density,
-            d.pooled_error);
-  const std::vector<double> pooled_open = open_interval(pooled);
-  if (!pooled_open.empty()) d.ks_uniform_shuffled = ks_uniform(pooled_open);
-  d.ks_shuffled = ks_two_sample(r, pooled);
-  d.chi2_shuffled = chi2_two_sample(d.count, d.pooled_count);
   return d;
 }
 
@@ -116,22 +79,27 @@ std::vector<double> successive_ratios(const std::vector<double>& lag, std::size_
   return r;
 }
 
+// The members in memory, streamed: one implementation of the pooled arithmetic.
 RatioTest ratio_test(const Catalog& catalog, double s_c, const std::vector<Catalog>& shuffled,
                      const RatioOptions& o) {
-  if (o.bins == 0) throw InputError("ratio_test: bins must be >= 1");
-  const Selection actual = select_events(catalog, s_c);
-  std::vector<Selection> sh;
-  sh.reserve(shuffled.size());
-  for (const Catalog& c : shuffled) sh.push_back(select_events(c, s_c));
-  RatioTest t;
-  t.s_c = s_c;
-  t.r = analyse(actual, sh, Lag_::tau, o, "of inter-occurrence times");
-  t.r_w = analyse(actual, sh, Lag_::tau_w, o, "of rest times");
-  return t;
+  RatioStream stream(catalog, s_c, o);
+  std::vector<Selection> members;
+  members.reserve(shuffled.size());
+  for (const Catalog& c : shuffled) {
+    try {
+      members.push_back(select_events(c, s_c));
+    } catch (const InputError& e) {
+      stream.member_error(e.what());
+    }
+  }
+  for (const Selection& m : members) stream.add(m);
+  stream.start2();
+  for (const Selection& m : members) stream.add2(m);
+  return stream.finish();
 }
 
 // ---------------------------------------------------------------------------------------
-// Streamed: the same arithmetic as analyse(), with the pooled sample never held.
+// Streamed: the pooled sample is never held.
 
 struct RatioStream::Lag {
   bool rest = false;  // tau_w rather than tau
@@ -148,7 +116,7 @@ struct RatioStream::Lag {
 
   void start(const Selection& actual, const RatioOptions& o, const char* name) {
     try {
-      d = analyse(actual, {}, rest ? Lag_::tau_w : Lag_::tau, o, name);
+      d = analyse(actual, rest ? Lag_::tau_w : Lag_::tau, o, name);
     } catch (const InputError& e) {
       error = e.what();
       return;

@@ -63,15 +63,16 @@ struct RatioTest {
 // spans a seam). n_skipped counts pairs with a negative member or a zero sum.
 std::vector<double> successive_ratios(const std::vector<double>& lag, std::size_t* n_skipped);
 
+// The ratio test of `catalog` against members held in memory (a RatioStream fed them).
 RatioTest ratio_test(const Catalog& catalog, double s_c, const std::vector<Catalog>& shuffled,
                      const RatioOptions& options = {});
 
-// ratio_test against an ensemble streamed member by member (the members' selections with
+// The ratio test against an ensemble streamed member by member (the members' selections with
 // S > S_c, in member order), in two passes: add() in pass 1 (member densities, pooled
 // histogram, two-sample KS counts, the KS-vs-uniform histogram), add2() in pass 2 (the
-// values the exact KS-vs-uniform needs), between them start2(). finish() gives what
-// ratio_test gives for the same members, bit for bit, and throws what it would throw
-// (the actual catalog's errors are deferred to finish). Memory O(catalog), not O(members).
+// values the exact KS-vs-uniform needs), between them start2(). finish() throws the actual
+// catalog's errors first (deferred to it), then the first member's. Memory O(catalog), not
+// O(members).
 class RatioStream {
  public:
   RatioStream(const Catalog& catalog, double s_c, const RatioOptions& options = {});
