@@ -216,6 +216,18 @@ void finish(std::ofstream& out, const std::string& partial, const std::string& p
   io::durable_rename(partial, path);
 }
 
+// One line a disk: id type x y 0 radius vx vy 0 omega frozen, ids and types counted from
+// `base` (0 for extended XYZ, 1 for LAMMPS).
+void write_atoms(std::ostream& out, const dem::Particles& p, const std::vector<int>& cls, int base) {
+  char buf[512];
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%lld %d %.17g %.17g 0 %.17g %.17g %.17g 0 %.17g %d\n",
+                  static_cast<long long>(p.id[i]) + base, cls[i] + base, p.x[i], p.y[i], p.radius[i],
+                  p.vx[i], p.vy[i], p.omega[i], static_cast<int>(p.frozen[i]));
+    out << buf;
+  }
+}
+
 }  // namespace
 
 std::vector<io::TableBlock> state_tables(const Scene& s) {
@@ -267,12 +279,7 @@ void write_xyz(const std::string& path, const Scene& s) {
                 "Time=%.17g pbc=\"%c F F\"\n",
                 box.length, box.y_hi - box.y_lo, box.x0, box.y_lo, sys.time(), box.periodic_x ? 'T' : 'F');
   out << buf;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%lld %d %.17g %.17g 0 %.17g %.17g %.17g 0 %.17g %d\n",
-                  static_cast<long long>(p.id[i]), cls[i], p.x[i], p.y[i], p.radius[i], p.vx[i],
-                  p.vy[i], p.omega[i], static_cast<int>(p.frozen[i]));
-    out << buf;
-  }
+  write_atoms(out, p, cls, 0);
   finish(out, partial, path);
 }
 
@@ -288,12 +295,7 @@ void write_lammps_dump(const std::string& path, const Scene& s) {
   std::snprintf(buf, sizeof buf, "ITEM: BOX BOUNDS %s ff pp\n%.17g %.17g\n%.17g %.17g\n-0.5 0.5\n",
                 box.periodic_x ? "pp" : "ff", box.x0, box.x0 + box.length, box.y_lo, box.y_hi);
   out << buf << "ITEM: ATOMS id type x y z radius vx vy vz omegaz frozen\n";
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%lld %d %.17g %.17g 0 %.17g %.17g %.17g 0 %.17g %d\n",
-                  static_cast<long long>(p.id[i]) + 1, cls[i] + 1, p.x[i], p.y[i], p.radius[i],
-                  p.vx[i], p.vy[i], p.omega[i], static_cast<int>(p.frozen[i]));
-    out << buf;
-  }
+  write_atoms(out, p, cls, 1);
   finish(out, partial, path);
 }
 
