@@ -38,7 +38,7 @@ BLOCK = 100.0  # [s] the secondary reading's shuffle block
 LOOKS = ((2, "results/base/omori-confirmation.md"), (3, "results/base/omori-replication.md"))
 
 
-def held_back(runs, after=2, out="results/base/omori-confirmation.md"):
+def held_back(runs, after, out):
     """True while the look waits (part-`after` frozen, its table not written) and one of
     `runs`, (bed, first, last) segment ranges, reaches past what parts 1..`after` cover: data
     of the sample, whose Omori rank p other studies (threshold_study.py) must not print yet."""
