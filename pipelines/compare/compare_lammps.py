@@ -14,8 +14,9 @@ The scaled scene of issue 13 (N = 800, L = 0.15444 m: the paper's bed depth; sli
   stable    our recipe: a bed packed with the paper's table (gamma_r = 1e4), relaxed and sheared
             in its `stable` mode
 each pulled slow (0.1 mm/s) and fast (1 m/s), from the relaxed state. Observables per run
-(rows of the table): median v/c between slips (Udot < Udot_c), max F/Mg, median power,
-events above Udot_c (gs-events), events with S > S_c, largest S, largest v/c; fast: mean F,
+(rows of the table): median v/c between slips (Udot < Udot_c), max and mean F/Mg, median,
+10th and 90th percentile of the power, events above Udot_c (gs-events), events with S > S_c,
+their median and largest S, largest v/c; fast: mean F,
 CV of v/c, how deep the slider ploughs (initial minus lowest centre height). Written as a
 Markdown table (mean ± standard deviation over seeds) to OUT.md and as JSON to OUT.json.
 
@@ -98,8 +99,10 @@ def observables(series, speed, mass, fast, skip_s=0.0):
             rows, t_from = kept, kept[0][0]
     t, F, y, v, P = zip(*rows)
     quiet = [vi / speed for vi, p in zip(v, P) if p < UDOT_C]
+    deciles = statistics.quantiles(P, n=10)  # the power's spread, not only its median
     o = {"creep_v_over_c": statistics.median(quiet) if quiet else float("nan"),
-         "max_F_over_Mg": max(F) / (mass * G), "median_power_W": statistics.median(P),
+         "max_F_over_Mg": max(F) / (mass * G), "mean_F_over_Mg": statistics.fmean(F) / (mass * G),
+         "median_power_W": statistics.median(P), "power_p10_W": deciles[0], "power_p90_W": deciles[-1],
          "largest_v_over_c": max(v) / speed}
     cat = series + ".catalog.h5"
     run([os.path.join(BIN, "gs-events"), "-i", series, "-o", cat, "--threshold", repr(UDOT_C), "-q"])
@@ -108,6 +111,7 @@ def observables(series, speed, mass, fast, skip_s=0.0):
     o["events"] = len(sizes)
     o["events_S_gt_Sc"] = sum(s > S_C for s in sizes)
     o["largest_S_J"] = max(sizes) if sizes else 0.0
+    o["median_S_J"] = statistics.median(sizes) if sizes else float("nan")
     if fast:
         half = len(v) // 2
         vs = [vi / speed for vi in v[half:]]
@@ -182,8 +186,10 @@ def one(work, seed, kind, mode, pull, dur, skip_s, report_only=False):
 
 
 ROWS = [("creep_v_over_c", "median v/c between slips"), ("max_F_over_Mg", "max F / Mg"),
-        ("median_power_W", "median power [W]"), ("events", "events above Udot_c = 1e-6 W"),
-        ("events_S_gt_Sc", "events with S > 1e-6 J"), ("largest_S_J", "largest S [J]"),
+        ("mean_F_over_Mg", "mean F / Mg"), ("median_power_W", "median power [W]"),
+        ("power_p10_W", "power, 10th percentile [W]"), ("power_p90_W", "power, 90th percentile [W]"),
+        ("events", "events above Udot_c = 1e-6 W"), ("events_S_gt_Sc", "events with S > 1e-6 J"),
+        ("median_S_J", "median S of those above Udot_c [J]"), ("largest_S_J", "largest S [J]"),
         ("largest_v_over_c", "largest v/c"), ("mean_F_N", "fast: mean F [N] (2nd half)"),
         ("v_cv", "fast: CV of v/c (2nd half)"), ("depth_m", "fast: slider depth [m]")]
 
