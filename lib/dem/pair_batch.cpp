@@ -153,8 +153,9 @@ struct Avx512 {
 inline V vload(const double* p) { return _mm512_load_pd(p); }
 inline I iload(const std::int64_t* p) { return _mm512_load_si512(p); }
 inline V gather(const double* base, I idx) { return _mm512_i64gather_pd(idx, base, 8); }
-inline V gather_bytes(const void* base, I byte_offset) {
-  return _mm512_i64gather_pd(byte_offset, base, 1);
+// One field of the pairs' PairConstants; k_bytes = pair index * sizeof(PairConstants).
+inline V gather_constant(const PairConstants* c, I k_bytes, std::size_t field_offset) {
+  return _mm512_i64gather_pd(k_bytes, reinterpret_cast<const char*>(c) + field_offset, 1);
 }
 
 // A ContactHistory is four doubles {xt, yt, xr, yr}: the eight pairs' histories are loaded as
@@ -223,21 +224,20 @@ unsigned contact_test_batch(const ContactTestInput& in, std::size_t k0, PairQueu
 void evaluate_pair_batch(const PairBatchInput& in, const PairMaterial& mat, const PairQueue& q,
                          PairBatchResult& out) {
   const I vk = iload(q.k), vi = iload(q.i), vj = iload(q.j);
-  const I k_coef = vk * 48;  // byte offsets (sizeof PairConstants)
-  static_assert(sizeof(PairConstants) == 48, "layout");
-  const char* cb = reinterpret_cast<const char*>(in.constants);
+  const I k_bytes = vk * static_cast<std::int64_t>(sizeof(PairConstants));
+  const PairConstants* pc = in.constants;
   LaneLaw<Avx512>::Lanes p{};
   p.delx = vload(q.delx), p.dely = vload(q.dely), p.rsq = vload(q.rsq), p.radsum = vload(q.radsum);
   p.ri = gather(in.radius, vi), p.rj = gather(in.radius, vj);
   p.vx = gather(in.vx, vi) - gather(in.vx, vj);
   p.vy = gather(in.vy, vi) - gather(in.vy, vj);
   p.wi = gather(in.omega, vi), p.wj = gather(in.omega, vj);
-  p.r_eff = gather_bytes(cb, k_coef);
-  p.m_eff = gather_bytes(cb + 8, k_coef);
-  p.gamma_r = gather_bytes(cb + 32, k_coef);
+  p.r_eff = gather_constant(pc, k_bytes, offsetof(PairConstants, r_eff));
+  p.m_eff = gather_constant(pc, k_bytes, offsetof(PairConstants, m_eff));
+  p.gamma_r = gather_constant(pc, k_bytes, offsetof(PairConstants, gamma_r));
   if (in.step.damping_mode == DampingMode::stable) {
-    p.inv_mass_n = gather_bytes(cb + 16, k_coef);
-    p.cap_n = gather_bytes(cb + 24, k_coef);
+    p.inv_mass_n = gather_constant(pc, k_bytes, offsetof(PairConstants, inv_mass_n));
+    p.cap_n = gather_constant(pc, k_bytes, offsetof(PairConstants, cap_n));
     p.roi_i = gather(in.radius_over_inertia, vi), p.roi_j = gather(in.radius_over_inertia, vj);
   }
   p.ori = gather(in.overlap_radius, vi), p.orj = gather(in.overlap_radius, vj);

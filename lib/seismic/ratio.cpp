@@ -39,17 +39,16 @@ void densities(const std::vector<std::size_t>& c, double n, std::size_t bins,
   }
 }
 
-enum class Lag_ { tau, tau_w };
-
-// The actual catalog's distribution (RatioStream adds the members).
-RatioDistribution analyse(const Selection& actual, Lag_ which, const RatioOptions& o, const char* name) {
+// The actual catalog's distribution of its ratios r (RatioStream adds the members).
+RatioDistribution analyse(const std::vector<double>& r, std::size_t n_skipped, double s_c,
+                          const RatioOptions& o, const char* name) {
   const std::size_t bins = o.bins;
-  RatioDistribution d;
-  const std::vector<double> r = successive_ratios(which == Lag_::tau ? actual.tau : actual.tau_w, &d.n_skipped);
   if (r.size() < std::max<std::size_t>(1, o.min_ratios))
     throw InputError(std::string("ratio_test: ") + std::to_string(r.size()) + " ratios " + name +
-                     " for S_c = " + format_number(actual.s_c) + ", need at least " +
+                     " for S_c = " + format_number(s_c) + ", need at least " +
                      std::to_string(o.min_ratios));
+  RatioDistribution d;
+  d.n_skipped = n_skipped;
   d.n = r.size();
   for (std::size_t k = 0; k <= bins; ++k)
     d.edges.push_back(static_cast<double>(k) / static_cast<double>(bins));
@@ -115,13 +114,14 @@ struct RatioStream::Lag {
   const std::vector<double>& lag(const Selection& s) const { return rest ? s.tau_w : s.tau; }
 
   void start(const Selection& actual, const RatioOptions& o, const char* name) {
+    std::size_t skipped = 0;
+    r = successive_ratios(lag(actual), &skipped);
     try {
-      d = analyse(actual, rest ? Lag_::tau_w : Lag_::tau, o, name);
+      d = analyse(r, skipped, actual.s_c, o, name);
     } catch (const InputError& e) {
       error = e.what();
       return;
     }
-    r = successive_ratios(lag(actual), nullptr);
     sum.assign(o.bins, 0.0);
     sum2.assign(o.bins, 0.0);
     pooled_count.assign(o.bins, 0);
