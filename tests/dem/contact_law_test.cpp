@@ -32,6 +32,16 @@ ContactKinematics kin(double vx, double vy, double wsum, double wrel, double mef
   return k;
 }
 
+// Stiff Hertz normal (k_n = 1e6) and a soft tangential spring (k_t = 10), no damping: the
+// tangential tests' material, which differ only in their Coulomb coefficient.
+PairMaterial tangential(double mu_t) {
+  PairMaterial p;
+  p.k_n = 1e6;
+  p.k_t = 10;
+  p.mu_t = mu_t;
+  return p;
+}
+
 ContactStep step(double dt, bool update = true) {
   ContactStep s;
   s.dt = dt;
@@ -100,10 +110,7 @@ TEST(ContactLaw, CapsHoldForRandomStates) {
 // Below the cap the contact sticks: the tangential spring force is -k_t xi with xi the
 // integral of the relative tangential velocity, and no sliding is flagged.
 TEST(ContactLaw, ContactBelowCapSticks) {
-  PairMaterial p;
-  p.k_n = 1e6;
-  p.k_t = 10;
-  p.mu_t = 10;
+  const PairMaterial p = tangential(/*mu_t=*/10);
   const ContactGeometry g = geom(0, 1, 2e-4, 2.5e-3, 2.5e-3);
   ContactHistory h;
   const double vt = 1e-3, dt = 1e-5;
@@ -120,10 +127,7 @@ TEST(ContactLaw, ContactBelowCapSticks) {
 // When the cap is active the history is reset so that |F_t| = mu |F_n| exactly and the
 // force opposes the sliding direction.
 TEST(ContactLaw, SlidingContactIsAtTheCap) {
-  PairMaterial p;
-  p.k_n = 1e6;
-  p.k_t = 10;
-  p.mu_t = 0.1;
+  const PairMaterial p = tangential(/*mu_t=*/0.1);
   const ContactGeometry g = geom(0, 1, 2e-4, 2.5e-3, 2.5e-3);
   ContactHistory h;
   ContactForce f;
@@ -139,10 +143,7 @@ TEST(ContactLaw, SlidingContactIsAtTheCap) {
 // Tangential velocity includes the spin term: disks rolling on each other without
 // slip (v_t = R_i w_i + R_j w_j e_z x n) give no tangential displacement.
 TEST(ContactLaw, RigidRotationHasNoTangentialSlip) {
-  PairMaterial p;
-  p.k_n = 1e6;
-  p.k_t = 10;
-  p.mu_t = 10;
+  const PairMaterial p = tangential(/*mu_t=*/10);
   const ContactGeometry g = geom(1, 0, 1e-4, 2e-3, 3e-3);
   // e_z x n = (0, 1): v_t = W (0, 1).
   const double W = 0.02;
@@ -155,10 +156,7 @@ TEST(ContactLaw, RigidRotationHasNoTangentialSlip) {
 // Sign conventions and lever arms, worked by hand: n = +x, history xi = (0, 1e-4) gives
 // F_t = (0, -k_t 1e-4); (n x F_t)_z = -k_t 1e-4; torques -(R - delta/2)(n x F_t)_z.
 TEST(ContactLaw, TorqueSignsAndLeverArms) {
-  PairMaterial p;
-  p.k_n = 1e6;
-  p.k_t = 10;
-  p.mu_t = 10;
+  const PairMaterial p = tangential(/*mu_t=*/10);
   const double ri = 2e-3, rj = 3e-3, d = 1e-4;
   const ContactGeometry g = geom(1, 0, d, ri, rj);
   const ContactForce f =
@@ -197,10 +195,7 @@ TEST(ContactLaw, RollingTorqueOpposesRelativeSpinAndIsCapped) {
 
 // The history is rotated onto the current tangent, keeping its length.
 TEST(ContactLaw, HistoryIsProjectedAndRescaled) {
-  PairMaterial p;
-  p.k_n = 1e6;
-  p.k_t = 10;
-  p.mu_t = 10;
+  const PairMaterial p = tangential(/*mu_t=*/10);
   const ContactGeometry g = geom(1, 1, 1e-4, 2.5e-3, 2.5e-3);
   const ContactForce f = evaluate_contact(g, kin(0, 0, 0, 0, 1e-3), p, {0, 1e-4, 0, 0}, step(1e-5));
   EXPECT_NEAR(f.history.xt * g.nx + f.history.yt * g.ny, 0.0, 1e-4 * 1e-14);
