@@ -17,6 +17,22 @@ inline PairMaterial elastic_material(double k_n = 1e6) {
 // The paper's substrate material with selected terms switched off.
 inline PairMaterial substrate() { return PairMaterial::paper_substrate(); }
 
+// A LAMMPS fixture's pair_style granular coefficients, by the key names both fixture formats
+// (tests/lammps/fixtures, tests/lammps/rigid/fixtures) write; Keys has num(name).
+template <class Keys>
+PairMaterial material_from_fixture(const Keys& f) {
+  PairMaterial m;
+  m.k_n = f.num("k_n");
+  m.eta_n0 = f.num("eta_n0");
+  m.k_t = f.num("k_t");
+  m.x_gammat = f.num("x_gammat");
+  m.mu_t = f.num("mu_t");
+  m.k_r = f.num("k_r");
+  m.gamma_r = f.num("gamma_r");
+  m.mu_r = f.num("mu_r");
+  return m;
+}
+
 // omega_n = sqrt(k_n a / m_eff) of a contact at overlap delta (paper's definition).
 inline double omega_n(double k_n, double r_eff, double m_eff, double delta) {
   return std::sqrt(k_n * std::sqrt(r_eff * delta) / m_eff);

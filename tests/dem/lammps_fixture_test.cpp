@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "dem/system.hpp"
+#include "helpers.hpp"
 
 namespace {
 
@@ -201,15 +202,7 @@ TEST_P(LammpsFixture, TrajectoryMatches) {
   cfg.law.damping_mode = gs::dem::DampingMode::exact;
   cfg.threads = 1;
 
-  gs::dem::PairMaterial mat;
-  mat.k_n = f.num("k_n");
-  mat.eta_n0 = f.num("eta_n0");
-  mat.k_t = f.num("k_t");
-  mat.x_gammat = f.num("x_gammat");
-  mat.mu_t = f.num("mu_t");
-  mat.k_r = f.num("k_r");
-  mat.gamma_r = f.num("gamma_r");
-  mat.mu_r = f.num("mu_r");
+  const gs::dem::PairMaterial mat = gs::dem::test::material_from_fixture(f);
 
   gs::dem::System sys(gbox, cfg);
   const int m = sys.add_material(mat);

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "dem/system.hpp"
+#include "helpers.hpp"
 
 namespace {
 
@@ -96,15 +97,7 @@ gs::dem::System build(const Fixture& f, Mistake mistake = Mistake::none) {
   cfg.law.damping_mode = gs::dem::DampingMode::exact;
   cfg.max_overlap_fraction = 1.0;
   gs::dem::System sys(gs::dem::Box{xlo, xhi - xlo, ylo, yhi, true}, cfg);
-  gs::dem::PairMaterial m;
-  m.k_n = f.num("k_n");
-  m.eta_n0 = f.num("eta_n0");
-  m.k_t = f.num("k_t");
-  m.x_gammat = f.num("x_gammat");
-  m.mu_t = f.num("mu_t");
-  m.k_r = f.num("k_r");
-  m.gamma_r = f.num("gamma_r");
-  m.mu_r = f.num("mu_r");
+  const gs::dem::PairMaterial m = gs::dem::test::material_from_fixture(f);
   const int mat = sys.add_material(m);
   sys.set_pair_material(0, 0, mat);
   sys.set_pair_material(0, 1, mat);
