@@ -32,8 +32,8 @@ std::vector<double> only_row(const std::string& path) {
 }
 
 TEST_F(BowWaveCli, ReportsTheLibrarysMeasureOfTheState) {
-  ASSERT_EQ(run_tool("gs-pack", "-q --grains 40 --length 0.06 --fill-fraction 0.8 --seed 3 -o " + path("p.h5"), path("")).exit_code, 0);
-  ASSERT_EQ(run_tool("gs-relax", "-q --slider-length 0.03 --threads 1 -i " + path("p.h5") + " -o " + path("r.h5"), path("")).exit_code, 0);
+  const ToolResult bed = make_small_bed(path("r.h5"), path(""));
+  ASSERT_EQ(bed.exit_code, 0) << bed.err;
   const auto r = run_tool("gs-bow-wave", "-q -i " + path("r.h5") + " -o " + path("w.txt") + " --window 0.01", path(""));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto row = only_row(path("w.txt"));
@@ -65,11 +65,9 @@ TEST_F(BowWaveCli, ReportsTheLibrarysMeasureOfTheState) {
 
 // Several states: one row each, in the order given.
 TEST_F(BowWaveCli, OneRowPerStateInTheOrderGiven) {
-  for (const char* seed : {"3", "4"}) {
-    ASSERT_EQ(run_tool("gs-pack", std::string("-q --grains 40 --length 0.06 --fill-fraction 0.8 --seed ") + seed + " -o " +
-                                      path(std::string("p") + seed + ".h5"), path("")).exit_code, 0);
-    ASSERT_EQ(run_tool("gs-relax", std::string("-q --slider-length 0.03 --threads 1 -i ") + path(std::string("p") + seed + ".h5") +
-                                       " -o " + path(std::string("r") + seed + ".h5"), path("")).exit_code, 0);
+  for (int seed : {3, 4}) {
+    const ToolResult bed = make_small_bed(path("r" + std::to_string(seed) + ".h5"), path(""), seed);
+    ASSERT_EQ(bed.exit_code, 0) << bed.err;
   }
   const auto r = run_tool("gs-bow-wave", "-q -i " + path("r4.h5") + " " + path("r3.h5") + " -o " + path("w.txt"), path(""));
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -114,8 +114,8 @@ TEST_F(ExportCli, StatePositionsRoundTripIntoXyzDumpAndTable) {
 // contacts add up to (sum of grain masses + slider mass) g, and every grain-grain contact
 // joins two disks that overlap.
 TEST_F(ExportCli, ContactForcesOfARelaxedBedCarryItsWeight) {
-  ASSERT_EQ(run_tool("gs-pack", "-q --grains 40 --length 0.06 --fill-fraction 0.8 --seed 3 -o " + path("p.h5"), path("")).exit_code, 0);
-  ASSERT_EQ(run_tool("gs-relax", "-q --slider-length 0.03 --threads 1 -i " + path("p.h5") + " -o " + path("r.h5"), path("")).exit_code, 0);
+  const ToolResult bed = make_small_bed(path("r.h5"), path(""));
+  ASSERT_EQ(bed.exit_code, 0) << bed.err;
   const auto r = run_tool("gs-export", "state -q -i " + path("r.h5") + " -o " + path("t.txt"), path(""));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto scene = gs::scene::load_state(path("r.h5"), 1);

@@ -19,10 +19,8 @@ class KillTest : public ScratchDir {
  protected:
   void SetUp() override {
     ScratchDir::SetUp();
-    const std::string c = "configs/ci/";  // tests run from the repository root (make test)
-    ASSERT_EQ(run_tool("gs-pack", "-q --config " + c + "pack.toml -o " + path("bed.h5"), path("")).exit_code, 0);
-    ASSERT_EQ(run_tool("gs-relax", "-q --config " + c + "relax.toml -i " + path("bed.h5") + " -o " + path("relaxed.h5"),
-                       path("")).exit_code, 0);
+    const ToolResult bed = make_ci_bed(path(""));
+    ASSERT_EQ(bed.exit_code, 0) << bed.err;
     shear_ = "-q --speed 1e-3 --duration 0.5 --sample-every 5 --checkpoint-every-steps 200 --flush-every 0 --threads 1";
   }
   ToolResult shear(const std::string& out, const std::string& fault, bool resume) {

@@ -29,10 +29,8 @@ class ResumeCli : public ScratchDir {
  protected:
   void SetUp() override {
     ScratchDir::SetUp();
-    const std::string c = "configs/ci/";  // tests run from the repository root (make test)
-    ASSERT_EQ(run_tool("gs-pack", "-q --config " + c + "pack.toml -o " + path("bed.h5"), path("")).exit_code, 0);
-    ASSERT_EQ(run_tool("gs-relax", "-q --config " + c + "relax.toml -i " + path("bed.h5") + " -o " + path("relaxed.h5"),
-                       path("")).exit_code, 0);
+    const ToolResult bed = make_ci_bed(path(""));
+    ASSERT_EQ(bed.exit_code, 0) << bed.err;
   }
   ToolResult shear(const std::string& how, const std::string& run, const std::string& fault = "",
                    const std::string& extra = " --threads 1") {
