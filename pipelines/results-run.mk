@@ -1,7 +1,8 @@
 # The base case's long replicas behind docs/results.md (issue 15; docs/results-runs.md).
 # Not part of make paper or make test: days of CPU, run and continued a session at a time.
-#   make results-run                    both replicas side by side to RESULTS_SEGMENTS segments
-#   make results-run RESULTS_SEGMENTS=30  continue further (each segment is 100 s simulated)
+#   make results-run                    both replicas side by side, RESULTS_MORE (10) segments past
+#                                       each one's last committed segment (100 s simulated each)
+#   make results-run RESULTS_SEGMENTS=30  to segment 30 (a replica already there does nothing)
 #   make results-fast                   the fast case (1 m/s) from replica 1's bed
 #   make results-collect                join the finished segments into results/base/catalog.h5 & co.
 #   make results-thresholds             part-3's series (RESULTS_STUDY_PART: the Omori look's
@@ -29,14 +30,19 @@
 #   make results-omori-replicate        the second look, fixed on 2026-12-25: the same test on the data
 #                                       run after part-3 once they span 2 800 s (results/base/omori-replication.md)
 # Replica 1 is loaded the paper's way, replica 2 fast (scripts/results-run.sh).
-RESULTS_SEGMENTS ?= 20
+# Without RESULTS_SEGMENTS each replica goes RESULTS_MORE segments past its last committed one
+# (results/base/rN/seg-NNN.catalog.h5): a plain `make results-run` always continues the runs,
+# by about 3.5 hours of one core each at the default.
+RESULTS_MORE ?= 10
+results_last_segment = $(lastword $(sort 000 $(patsubst results/base/r$(1)/seg-%.catalog.h5,%,$(wildcard results/base/r$(1)/seg-*.catalog.h5))))
+results_segments = $(or $(RESULTS_SEGMENTS),$(shell expr $(call results_last_segment,$(1)) + $(RESULTS_MORE)))
 
 .PHONY: results-run results-run-1 results-run-2 results-collect results-fast
 results-run: results-run-1 results-run-2
 results-run-1: $(TOOLS)
-	scripts/results-run.sh 1 $(RESULTS_SEGMENTS) standard
+	scripts/results-run.sh 1 $(call results_segments,1) standard
 results-run-2: $(TOOLS)
-	scripts/results-run.sh 2 $(RESULTS_SEGMENTS) fast
+	scripts/results-run.sh 2 $(call results_segments,2) fast
 results-collect: $(TOOLS)
 	scripts/results-collect.sh
 .PHONY: results-thresholds results-threshold-grid results-bridges results-bridges-sample results-block-null-sample results-segments results-heap-split results-block-null results-split-slips results-omori-confirm results-omori-replicate results-studies
