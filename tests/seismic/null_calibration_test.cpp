@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "seismic/ratio.hpp"
 #include "seismic/shuffle.hpp"
 #include "seismic/stats_ensemble.hpp"
 #include "seismic/synth.hpp"
@@ -147,6 +148,38 @@ TEST(NullCalibration, PaperShuffleCriesWolfOnIidCatalogsWithDurations) {
   EXPECT_EQ(all.below, all.tests);  // every catalog "triggered"
 }
 
+// The ratio test's KS p of P(R) and P(R_w) against the pooled shuffles. The shuffles are
+// permutations of the actual catalog's own events and rests, so the two samples share their
+// values and the KS p, which assumes independent samples, is conservative: on independent
+// catalogs (with or without the paper's size-duration split) it falls below 0.05 far less
+// often than 5 %. Measured on 200 catalogs of 2000 events, 20 shuffles each (2026-12-25): 0 of
+// 200 below 0.05 for either ratio and either model; the p-values' 10th percentile is 0.46. So a
+// small p is strong evidence of a difference, and a large one says little. Here: never more
+// false positives than the 5 % it claims; and an ETAS catalog is flagged (below).
+TEST(NullCalibration, RatioTestKsIsConservativeOnIidCatalogs) {
+  const double q = 0.05;
+  int hi = kCatalogs;
+  while (hi > 0 && 1 - binomial_cdf(hi - 1, kCatalogs, q) < 1e-3) --hi;
+  for (NullModel model : {NullModel::whole_event, NullModel::paper}) {
+    int r_below = 0, rw_below = 0;
+    std::vector<double> p;
+    for (int i = 0; i < kCatalogs; ++i) {
+      const Catalog c = iid_catalog(3000 + i);
+      const RatioTest t = ratio_test(c, 0.0, shuffle_ensemble(c, 300 + i, 20, model));
+      r_below += t.r.ks_shuffled.p < 0.05;
+      rw_below += t.r_w.ks_shuffled.p < 0.05;
+      p.push_back(t.r.ks_shuffled.p);
+      p.push_back(t.r_w.ks_shuffled.p);
+    }
+    std::sort(p.begin(), p.end());
+    SCOPED_TRACE(model == NullModel::paper ? "paper's shuffle" : "whole events");
+    RecordProperty(model == NullModel::paper ? "paper: median KS p" : "whole events: median KS p",
+                   std::to_string(p[p.size() / 2]));
+    EXPECT_LE(r_below, hi) << r_below << " of " << kCatalogs << " for P(R)";
+    EXPECT_LE(rw_below, hi) << rw_below << " of " << kCatalogs << " for P(R_w)";
+  }
+}
+
 TEST(NullCalibration, SmallClassesSayTooFew) {
   // The largest-size classes of 2000 events hold a handful of mainshocks: no p-value there.
   const Catalog c = iid_catalog(1000);
@@ -193,6 +226,10 @@ TEST(NullCalibration, EtasIsStillFlaggedAgainstWholeEvents) {
   // are mostly far shorter than the blocks).
   const OmoriComparison blocks = omori_vs_shuffled(c, 1e-6, shuffle_ensemble(c, 5, K, NullModel::whole_event, 100.0));
   EXPECT_LT(blocks.p_rank_all, 1e-3);
+  const RatioTest rt = ratio_test(c, 0.0, shuffle_ensemble(c, 5, 20, NullModel::whole_event));
+  // The conservative ratio test (above) still sees it.
+  EXPECT_LT(rt.r.ks_shuffled.p, 1e-3);
+  EXPECT_LT(rt.r_w.ks_shuffled.p, 1e-3);
 }
 
 }  // namespace
