@@ -47,6 +47,13 @@ double binomial_cdf(int k, int n, double q) {
   return sum;
 }
 
+// The largest count of n tests at false-positive rate q that is not in the upper 1e-3 tail.
+int binomial_upper_bound(int n, double q) {
+  int hi = n;
+  while (hi > 0 && 1 - binomial_cdf(hi - 1, n, q) < 1e-3) --hi;
+  return hi;
+}
+
 struct Rate {
   int tests = 0, below = 0, too_few = 0;
   void add(const EnsembleComparison& c) {
@@ -91,9 +98,9 @@ TEST(NullCalibration, WholeEventTestsHaveTheirNominalFalsePositiveRate) {
     ASSERT_GE(r.tests, kCatalogs);  // every catalog gives at least one test
     // Two-sided binomial bounds at 1e-3 each side (tests within a catalog share events, so
     // this is a little generous; the paper shuffle below is far outside it).
-    int lo = 0, hi = r.tests;
+    int lo = 0;
     while (binomial_cdf(lo, r.tests, q) < 1e-3) ++lo;
-    while (hi > 0 && 1 - binomial_cdf(hi - 1, r.tests, q) < 1e-3) --hi;
+    const int hi = binomial_upper_bound(r.tests, q);
     EXPECT_GE(r.below, lo) << r.below << " of " << r.tests;
     EXPECT_LE(r.below, hi) << r.below << " of " << r.tests;
   }
@@ -134,8 +141,7 @@ TEST(NullCalibration, ADriftingRateLooksLikeTriggeringUnlessTheShufflesKeepIt) {
   RecordProperty("100 s blocks", std::to_string(blocks.below) + " of " + std::to_string(blocks.tests));
   ASSERT_EQ(whole.tests, kCatalogs);
   ASSERT_EQ(blocks.tests, kCatalogs);
-  int hi = blocks.tests;
-  while (hi > 0 && 1 - binomial_cdf(hi - 1, blocks.tests, q) < 1e-3) --hi;
+  const int hi = binomial_upper_bound(blocks.tests, q);
   EXPECT_GT(whole.below, hi) << whole.below << " of " << whole.tests << " against whole replicas";
   EXPECT_LE(blocks.below, hi) << blocks.below << " of " << blocks.tests << " against 100 s blocks";
 }
@@ -157,9 +163,7 @@ TEST(NullCalibration, PaperShuffleCriesWolfOnIidCatalogsWithDurations) {
 // small p is strong evidence of a difference, and a large one says little. Here: never more
 // false positives than the 5 % it claims; and an ETAS catalog is flagged (below).
 TEST(NullCalibration, RatioTestKsIsConservativeOnIidCatalogs) {
-  const double q = 0.05;
-  int hi = kCatalogs;
-  while (hi > 0 && 1 - binomial_cdf(hi - 1, kCatalogs, q) < 1e-3) --hi;
+  const int hi = binomial_upper_bound(kCatalogs, 0.05);
   for (NullModel model : {NullModel::whole_event, NullModel::paper}) {
     int r_below = 0, rw_below = 0;
     std::vector<double> p;
