@@ -20,6 +20,28 @@ std::vector<std::size_t> histogram01(const std::vector<double>& r, std::size_t b
   return c;
 }
 
+// The rank statistic's grid (ratio.hpp): counts of r on kRankGrid equal bins of [0, 1].
+void add_to_grid(const std::vector<double>& r, std::vector<std::size_t>& grid) {
+  for (double v : r) {
+    auto k = static_cast<std::size_t>(v * static_cast<double>(kRankGrid));
+    grid[std::min(k, kRankGrid - 1)] += 1;
+  }
+}
+
+// sup_k |F_r(k) − pool_cdf[k]| over the grid's upper bin edges.
+double grid_distance(const std::vector<double>& r, const std::vector<double>& pool_cdf) {
+  std::vector<std::size_t> c(kRankGrid, 0);
+  add_to_grid(r, c);
+  const double n = static_cast<double>(r.size());
+  std::size_t below = 0;
+  double d = 0;
+  for (std::size_t k = 0; k < kRankGrid; ++k) {
+    below += c[k];
+    d = std::max(d, std::abs(static_cast<double>(below) / n - pool_cdf[k]));
+  }
+  return d;
+}
+
 std::vector<double> open_interval(const std::vector<double>& r) {
   std::vector<double> o;
   o.reserve(r.size());
@@ -110,6 +132,10 @@ struct RatioStream::Lag {
   std::size_t pooled_n = 0;
   std::unique_ptr<KsTwoSampleAccumulator> ks2;
   KsUniformAccumulator ksu;
+  std::vector<std::size_t> grid;  // all K+1 curves' ratios on the rank grid, pass 1
+  std::vector<double> pool_cdf;   // its CDF at the upper bin edges, from start2()
+  std::size_t grid_n = 0, rank_members = 0, rank_at_least = 0;
+  double rank_d = kNaN;           // the actual's distance to the pool
 
   const std::vector<double>& lag(const Selection& s) const { return rest ? s.tau_w : s.tau; }
 
@@ -126,6 +152,9 @@ struct RatioStream::Lag {
     sum2.assign(o.bins, 0.0);
     pooled_count.assign(o.bins, 0);
     ks2 = std::make_unique<KsTwoSampleAccumulator>(r);
+    grid.assign(kRankGrid, 0);
+    add_to_grid(r, grid);
+    grid_n = r.size();
   }
   void add(const Selection& s, std::size_t bins) {
     if (!error.empty()) return;
@@ -144,10 +173,27 @@ struct RatioStream::Lag {
     pooled_n += rs.size();
     ks2->add(rs);
     ksu.count(open_interval(rs));
+    add_to_grid(rs, grid);
+    grid_n += rs.size();
+  }
+  void start2() {
+    if (!error.empty() || d.members == 0) return;
+    ksu.start_collecting();
+    pool_cdf.resize(kRankGrid);
+    std::size_t below = 0;
+    for (std::size_t k = 0; k < kRankGrid; ++k) {
+      below += grid[k];
+      pool_cdf[k] = static_cast<double>(below) / static_cast<double>(grid_n);
+    }
+    rank_d = grid_distance(r, pool_cdf);
   }
   void add2(const Selection& s) {
     if (!error.empty() || d.members == 0) return;
-    ksu.collect(open_interval(successive_ratios(lag(s), nullptr)));
+    const std::vector<double> rs = successive_ratios(lag(s), nullptr);
+    if (rs.empty()) return;  // as in add(): not a member of the test
+    ksu.collect(open_interval(rs));
+    ++rank_members;
+    if (grid_distance(rs, pool_cdf) >= rank_d) ++rank_at_least;
   }
   RatioDistribution finish(std::size_t bins) const {
     if (!error.empty()) throw InputError(error);
@@ -167,6 +213,10 @@ struct RatioStream::Lag {
     if (ksu.size() > 0) out.ks_uniform_shuffled = ksu.finish();
     out.ks_shuffled = ks2->finish();
     out.chi2_shuffled = chi2_two_sample(out.count, out.pooled_count);
+    if (rank_members > 0) {
+      out.ks_rank_d = rank_d;
+      out.ks_rank_p = static_cast<double>(1 + rank_at_least) / static_cast<double>(1 + rank_members);
+    }
     return out;
   }
 };
@@ -198,8 +248,8 @@ void RatioStream::add(const Selection& m) {
 
 void RatioStream::start2() {
   if (!error_.empty()) return;
-  tau_->ksu.start_collecting();
-  tau_w_->ksu.start_collecting();
+  tau_->start2();
+  tau_w_->start2();
 }
 
 void RatioStream::add2(const Selection& m) {

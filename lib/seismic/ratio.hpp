@@ -19,7 +19,16 @@
 // Significance: ks_uniform (actual vs U(0,1)), ks_uniform_shuffled (pooled shuffled vs U),
 // ks_shuffled (two-sample, actual vs pooled shuffled) and chi2_shuffled (two-histogram
 // chi-square, actual vs pooled shuffled) — see stats_significance.hpp for the caveat that the
-// R_i are not independent. Without an ensemble the shuffled fields stay empty/NaN.
+// R_i are not independent: on independent catalogs the KS p is conservative
+// (docs/null-models.md). ks_rank_p is calibrated instead: the Monte Carlo rank p-value of the
+// KS distance of each of the K+1 curves (actual and members) to the pool of all K+1 curves'
+// ratios, p = (1 + #{members at least as far as the actual}) / (K + 1) (ks_rank_d is the
+// actual's distance). The distances are taken with the ratios on kRankGrid equal bins of
+// [0, 1] (the exact KS of ratios rounded down to the grid, R = 1 in the last bin), so that the
+// pool is a histogram, not held. Whenever the actual catalog is exchangeable with its members
+// (one more draw of the null model), P(p ≤ j/(K+1)) ≤ j/(K+1) whatever the ratios'
+// dependence; its resolution is 1/(K+1). Without an ensemble the shuffled fields stay
+// empty/NaN.
 //
 // Fewer than `min_ratios` (default 10) ratios in the actual catalog throw gs::InputError.
 #pragma once
@@ -40,6 +49,8 @@ struct RatioOptions {
   std::size_t min_ratios = 10;
 };
 
+inline constexpr std::size_t kRankGrid = std::size_t{1} << 14;
+
 struct RatioDistribution {
   std::vector<double> edges, center;
   std::vector<std::size_t> count;
@@ -51,6 +62,7 @@ struct RatioDistribution {
   std::vector<double> pooled_density, pooled_error;
   KsTest ks_uniform, ks_uniform_shuffled, ks_shuffled;
   Chi2Test chi2_shuffled;
+  double ks_rank_d = kNaN, ks_rank_p = kNaN;
 };
 
 struct RatioTest {
@@ -69,8 +81,9 @@ RatioTest ratio_test(const Catalog& catalog, double s_c, const std::vector<Catal
 
 // The ratio test against an ensemble streamed member by member (the members' selections with
 // S > S_c, in member order), in two passes: add() in pass 1 (member densities, pooled
-// histogram, two-sample KS counts, the KS-vs-uniform histogram), add2() in pass 2 (the
-// values the exact KS-vs-uniform needs), between them start2(). finish() throws the actual
+// histograms, two-sample KS counts, the KS-vs-uniform histogram), add2() in pass 2 (the
+// values the exact KS-vs-uniform needs, each member's distance to the pool of all), between
+// them start2(). finish() throws the actual
 // catalog's errors first (deferred to it), then the first member's. Memory O(catalog), not
 // O(members).
 class RatioStream {

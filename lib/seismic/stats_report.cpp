@@ -783,6 +783,8 @@ void write_ratio(io::File& f, const std::string& g, const RatioDistribution& d) 
   f.set_attr(g, "ks_shuffled_p", d.ks_shuffled.p, "1");
   f.set_attr(g, "chi2_shuffled", d.chi2_shuffled.chi2, "1");
   f.set_attr(g, "chi2_shuffled_p", d.chi2_shuffled.p, "1");
+  f.set_attr(g, "ks_rank_d", d.ks_rank_d, "1");
+  f.set_attr(g, "ks_rank_p", d.ks_rank_p, "1");
 }
 
 void write_aftershocks(io::File& f, const std::string& g, const AftershockReport& a) {
@@ -1032,7 +1034,8 @@ std::vector<std::pair<std::string, std::vector<io::TableBlock>>> stats_tables(co
       return v.empty() ? std::vector<double>(d.center.size(), kNaN) : v;
     };
     return io::TableBlock{title + ": KS vs uniform p = " + format_number(d.ks_uniform.p) +
-                              ", KS vs shuffled p = " + format_number(d.ks_shuffled.p),
+                              ", KS vs shuffled p = " + format_number(d.ks_shuffled.p) +
+                              ", rank p = " + format_number(d.ks_rank_p),
                           {{"R", "1", d.center},
                            {"density", "1", d.density},
                            {"error", "1", d.error},
@@ -1119,8 +1122,10 @@ std::vector<SummaryRow> summary_rows(const StatsReport& r) {
   if (r.ratio) {
     line("ratio_R_ks_uniform_p", r.ratio->r.ks_uniform.p, nan, nan, nan);
     line("ratio_R_ks_shuffled_p", r.ratio->r.ks_shuffled.p, nan, nan, nan);
+    line("ratio_R_ks_rank_p", r.ratio->r.ks_rank_p, nan, nan, nan);
     line("ratio_Rw_ks_uniform_p", r.ratio->r_w.ks_uniform.p, nan, nan, nan);
     line("ratio_Rw_ks_shuffled_p", r.ratio->r_w.ks_shuffled.p, nan, nan, nan);
+    line("ratio_Rw_ks_rank_p", r.ratio->r_w.ks_rank_p, nan, nan, nan);
   }
   if (r.correlation) {
     const auto& c = *r.correlation;

@@ -54,6 +54,13 @@ int binomial_upper_bound(int n, double q) {
   return hi;
 }
 
+// The smallest count of n tests at rate q that is not in the lower 1e-3 tail.
+int binomial_lower_bound(int n, double q) {
+  int lo = 0;
+  while (lo < n && binomial_cdf(lo, n, q) < 1e-3) ++lo;
+  return lo;
+}
+
 struct Rate {
   int tests = 0, below = 0, too_few = 0;
   void add(const EnsembleComparison& c) {
@@ -98,8 +105,7 @@ TEST(NullCalibration, WholeEventTestsHaveTheirNominalFalsePositiveRate) {
     ASSERT_GE(r.tests, kCatalogs);  // every catalog gives at least one test
     // Two-sided binomial bounds at 1e-3 each side (tests within a catalog share events, so
     // this is a little generous; the paper shuffle below is far outside it).
-    int lo = 0;
-    while (binomial_cdf(lo, r.tests, q) < 1e-3) ++lo;
+    const int lo = binomial_lower_bound(r.tests, q);
     const int hi = binomial_upper_bound(r.tests, q);
     EXPECT_GE(r.below, lo) << r.below << " of " << r.tests;
     EXPECT_LE(r.below, hi) << r.below << " of " << r.tests;
@@ -154,33 +160,46 @@ TEST(NullCalibration, PaperShuffleCriesWolfOnIidCatalogsWithDurations) {
   EXPECT_EQ(all.below, all.tests);  // every catalog "triggered"
 }
 
-// The ratio test's KS p of P(R) and P(R_w) against the pooled shuffles. The shuffles are
-// permutations of the actual catalog's own events and rests, so the two samples share their
-// values and the KS p, which assumes independent samples, is conservative: on independent
-// catalogs (with or without the paper's size-duration split) it falls below 0.05 far less
-// often than 5 %. Measured on 200 catalogs of 2000 events, 20 shuffles each (2026-12-25): 0 of
-// 200 below 0.05 for either ratio and either model; the p-values' 10th percentile is 0.46. So a
-// small p is strong evidence of a difference, and a large one says little. Here: never more
-// false positives than the 5 % it claims; and an ETAS catalog is flagged (below).
-TEST(NullCalibration, RatioTestKsIsConservativeOnIidCatalogs) {
-  const int hi = binomial_upper_bound(kCatalogs, 0.05);
+// The ratio test's two p-values for P(R) and P(R_w) against the shuffles.
+// - The KS p against the pooled shuffles is conservative: the shuffles are permutations of the
+//   actual catalog's own events and rests, so the two samples share their values, where the KS
+//   law assumes independent samples. On independent catalogs it falls below 0.05 far less often
+//   than 5 %: never more false positives than it claims.
+// - The rank p of the KS distance to the pool of all curves is calibrated: the actual catalog
+//   is one more draw of either null model here (whose shuffles permute what an independent
+//   catalog holds in random order anyway), so P(p_rank < 0.05) = 5/101 and P(p_rank <= 0.5)
+//   = 50/101, within binomial bounds; the conservative KS p fails the second.
+// Measured on 400 catalogs of 2000 events, 100 shuffles each (2026-12-25): KS p below 0.05 in
+// 0 of 400 for either ratio and either model (10th percentile 0.46 with 20 shuffles); rank p
+// below 0.05 in 18 and 19 (whole events, R and R_w), 17 and 19 (paper's shuffle) of 400, where
+// 19.8 are expected; at most 0.5 in 189-199, where 198 are expected.
+TEST(NullCalibration, RatioTestKsIsConservativeAndItsRankPCalibrated) {
+  const double q05 = 5.0 / (kMembers + 1), q50 = 50.0 / (kMembers + 1);
+  int rank_half[2] = {0, 0}, tests = 0;
   for (NullModel model : {NullModel::whole_event, NullModel::paper}) {
-    int r_below = 0, rw_below = 0;
-    std::vector<double> p;
+    SCOPED_TRACE(model == NullModel::paper ? "paper's shuffle" : "whole events");
+    int ks_below[2] = {0, 0}, rank_below[2] = {0, 0};
     for (int i = 0; i < kCatalogs; ++i) {
       const Catalog c = iid_catalog(3000 + i);
-      const RatioTest t = ratio_test(c, 0.0, shuffle_ensemble(c, 300 + i, 20, model));
-      r_below += t.r.ks_shuffled.p < 0.05;
-      rw_below += t.r_w.ks_shuffled.p < 0.05;
-      p.push_back(t.r.ks_shuffled.p);
-      p.push_back(t.r_w.ks_shuffled.p);
+      const RatioTest t = ratio_test(c, 0.0, shuffle_ensemble(c, 300 + i, kMembers, model));
+      const RatioDistribution* d[2] = {&t.r, &t.r_w};
+      for (int j = 0; j < 2; ++j) {
+        ks_below[j] += d[j]->ks_shuffled.p < 0.05;
+        rank_below[j] += d[j]->ks_rank_p < 0.05;
+        rank_half[j] += d[j]->ks_rank_p <= 0.5;
+      }
+      ++tests;
     }
-    std::sort(p.begin(), p.end());
-    SCOPED_TRACE(model == NullModel::paper ? "paper's shuffle" : "whole events");
-    RecordProperty(model == NullModel::paper ? "paper: median KS p" : "whole events: median KS p",
-                   std::to_string(p[p.size() / 2]));
-    EXPECT_LE(r_below, hi) << r_below << " of " << kCatalogs << " for P(R)";
-    EXPECT_LE(rw_below, hi) << rw_below << " of " << kCatalogs << " for P(R_w)";
+    for (int j = 0; j < 2; ++j) {
+      const char* ratio = j == 0 ? "P(R)" : "P(R_w)";
+      EXPECT_LE(ks_below[j], binomial_upper_bound(kCatalogs, 0.05)) << ks_below[j] << " KS for " << ratio;
+      EXPECT_LE(rank_below[j], binomial_upper_bound(kCatalogs, q05)) << rank_below[j] << " rank for " << ratio;
+    }
+  }
+  for (int j = 0; j < 2; ++j) {
+    const char* ratio = j == 0 ? "P(R)" : "P(R_w)";
+    EXPECT_LE(rank_half[j], binomial_upper_bound(tests, q50)) << rank_half[j] << " of " << tests << " for " << ratio;
+    EXPECT_GE(rank_half[j], binomial_lower_bound(tests, q50)) << rank_half[j] << " of " << tests << " for " << ratio;
   }
 }
 
@@ -216,7 +235,8 @@ TEST(NullCalibration, EtasIsStillFlaggedAgainstWholeEvents) {
   p.p = 1.3;
   const Catalog c = synth_etas(p, 62).catalog;
   const std::size_t K = 1000;  // p_rank resolves 1/1001 < 1e-3
-  const OmoriComparison oc = omori_vs_shuffled(c, 1e-6, shuffle_ensemble(c, 5, K, NullModel::whole_event));
+  const std::vector<Catalog> members = shuffle_ensemble(c, 5, K, NullModel::whole_event);
+  const OmoriComparison oc = omori_vs_shuffled(c, 1e-6, members);
   double p_rank = 1, p_chi2 = 1;
   for (const EnsembleComparison& e : oc.shuffled)
     if (!e.too_few && e.dof > 0) {
@@ -230,10 +250,12 @@ TEST(NullCalibration, EtasIsStillFlaggedAgainstWholeEvents) {
   // are mostly far shorter than the blocks).
   const OmoriComparison blocks = omori_vs_shuffled(c, 1e-6, shuffle_ensemble(c, 5, K, NullModel::whole_event, 100.0));
   EXPECT_LT(blocks.p_rank_all, 1e-3);
-  const RatioTest rt = ratio_test(c, 0.0, shuffle_ensemble(c, 5, 20, NullModel::whole_event));
-  // The conservative ratio test (above) still sees it.
+  const RatioTest rt = ratio_test(c, 0.0, members);
+  // The conservative ratio test (above) still sees it, and so does its rank p.
   EXPECT_LT(rt.r.ks_shuffled.p, 1e-3);
   EXPECT_LT(rt.r_w.ks_shuffled.p, 1e-3);
+  EXPECT_LT(rt.r.ks_rank_p, 1e-3);
+  EXPECT_LT(rt.r_w.ks_rank_p, 1e-3);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The ratio test and the significance measures behind it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -55,6 +56,7 @@ TEST(RatioTest, FlatForPoissonEvents) {
         EXPECT_NEAR(d->density[k], 1.0, 4 * d->error[k]) << "bin " << k;
       EXPECT_EQ(d->members, 0u);
       EXPECT_TRUE(d->shuffled_mean.empty());
+      EXPECT_TRUE(std::isnan(d->ks_rank_p));
     }
   }
 }
@@ -75,6 +77,41 @@ TEST(RatioTest, StronglyNonFlatForClusteredEvents) {
   EXPECT_NEAR(t.r.density[t.r.density.size() / 2], 0.6, 0.1);
   EXPECT_EQ(t.r.members, 8u);
   EXPECT_LT(t.r.chi2_shuffled.p, 1e-6);
+  EXPECT_DOUBLE_EQ(t.r.ks_rank_p, 1.0 / 9);  // farther from the pool than every member
+}
+
+// ks_rank_p recomputed the long way: every curve's ratios rounded down to the grid, the exact
+// two-sample KS distance of each to all K+1 curves' together, the actual's rank among them.
+TEST(RatioTest, RankPIsTheActualsRankAmongAllCurvesDistances) {
+  const Catalog c = testing::poisson_catalog(12, 3000, 1.0, 1.5, 1.0, 2);
+  const std::vector<Catalog> members = shuffle_ensemble(c, 3, 30);
+  const RatioTest t = ratio_test(c, 0.0, members);
+  auto rounded = [](const Catalog& k, bool rest) {
+    const Selection s = select_events(k, 0.0);
+    std::vector<double> r = successive_ratios(rest ? s.tau_w : s.tau, nullptr);
+    const double g = static_cast<double>(kRankGrid);
+    for (double& v : r) v = std::min(std::floor(v * g), g - 1) / g;
+    return r;
+  };
+  for (bool rest : {false, true}) {
+    std::vector<std::vector<double>> curves{rounded(c, rest)};
+    for (const Catalog& m : members) curves.push_back(rounded(m, rest));
+    std::vector<double> pool;
+    for (const auto& r : curves) pool.insert(pool.end(), r.begin(), r.end());
+    const double d0 = ks_two_sample(curves[0], pool).d;
+    int surely = 0, maybe = 0;  // members at least as far, beyond and within round-off
+    for (std::size_t j = 1; j < curves.size(); ++j) {
+      const double d = ks_two_sample(curves[j], pool).d;
+      surely += d > d0 + 1e-12;
+      maybe += d >= d0 - 1e-12;
+    }
+    const RatioDistribution& got = rest ? t.r_w : t.r;
+    SCOPED_TRACE(rest ? "R_w" : "R");
+    EXPECT_NEAR(got.ks_rank_d, d0, 1e-12);
+    EXPECT_GE(got.ks_rank_p, (1.0 + surely) / 31);
+    EXPECT_LE(got.ks_rank_p, (1.0 + maybe) / 31);
+    EXPECT_GT(got.ks_rank_p, 1.0 / 31);  // a Poisson catalog is not the most extreme of 31
+  }
 }
 
 // A renewal process with a broad (Pareto) law: far from uniform, yet no correlation — the
