@@ -97,7 +97,8 @@ check_page() {  # PAGE: one line per number compared: "= what" when equal, "! wh
     done
   done
   # the tests table: p-values as %.2g, the rest as value ± error
-  for q in ratio_R_ks_uniform_p ratio_R_ks_shuffled_p ratio_Rw_ks_shuffled_p productivity_vs_shuffled_rank_p \
+  for q in ratio_R_ks_uniform_p ratio_R_ks_shuffled_p ratio_Rw_ks_shuffled_p ratio_R_ks_rank_p \
+           ratio_Rw_ks_rank_p productivity_vs_shuffled_rank_p \
            omori_vs_shuffled_rank_p_all_classes c0_shuffled alpha_shuffled; do
     for m in paper whole-event; do
       [ $m = paper ] && col=3 || col=4

@@ -135,9 +135,11 @@ def exponents_table(blocks):
 # "shuffled" in each summary) and what each row says.
 TESTS = [
     ("ratio_R_ks_uniform_p", "P(R): KS p against uniform (Poisson)"),
-    ("ratio_R_ks_shuffled_p", "P(R): KS p against the shuffles"),
+    ("ratio_R_ks_shuffled_p", "P(R): KS p against the shuffles (conservative)"),
+    ("ratio_R_ks_rank_p", "P(R): rank p of the KS distance (calibrated)"),
     ("ratio_Rw_ks_uniform_p", "P(R_w): KS p against uniform (Poisson)"),
-    ("ratio_Rw_ks_shuffled_p", "P(R_w): KS p against the shuffles"),
+    ("ratio_Rw_ks_shuffled_p", "P(R_w): KS p against the shuffles (conservative)"),
+    ("ratio_Rw_ks_rank_p", "P(R_w): rank p of the KS distance (calibrated)"),
     ("c0", "c(0) of the catalog"),
     ("c0_shuffled", "c(0) of the shuffles"),
     ("alpha", "α of the catalog"),
