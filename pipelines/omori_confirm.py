@@ -60,10 +60,10 @@ def held_back_by_any_look(runs):
     return any(held_back(runs, after, out) for after, out in LOOKS)
 
 
-def sample(after):
+def sample(after, who="omori_confirm"):
     """The catalogs run after part-`after`: later frozen parts, then the live part."""
     if not os.path.exists(f"{PARTS}/part-{after}.catalog.h5"):
-        raise SystemExit(f"omori_confirm: {PARTS}/part-{after}.catalog.h5 is missing: the looked-at data end there "
+        raise SystemExit(f"{who}: {PARTS}/part-{after}.catalog.h5 is missing: the looked-at data end there "
                          "(scripts/results-collect.sh --freeze makes it)")
     cats = []
     k = after + 1
@@ -75,6 +75,41 @@ def sample(after):
     return cats
 
 
+def joined_sample(after, min_span, out, tmp, who):
+    """The one look's sample, joined into tmp/catalog.h5: (parts, runs, its attributes, span);
+    refuses (SystemExit, one line) once `out` exists, and while the sample spans less than
+    `min_span` seconds."""
+    if os.path.exists(out):
+        raise SystemExit(f"{who}: {out} exists: the one look has been taken")
+    parts = sample(after, who)
+    if not parts:
+        raise SystemExit(f"{who}: nothing run after part-{after} yet: 0 of {min_span:.0f} s")
+    runs = [ln for p in parts for ln in open(p + ".segments").read().splitlines() if ln.strip()]
+    cat = os.path.join(tmp, "catalog.h5")
+    cr.run(f"{cr.BIN}/gs-join", "-i", *(p + ".catalog.h5" for p in parts), "-o", cat, "-q")
+    got = cr.attrs(cat)
+    span = float(got["span"])
+    # To the second: a segment's span falls short of its nominal 100 s by round-off
+    # (part-2's 28 segments span 2 799.9997 s), and the size fixed in advance is whole segments.
+    if round(span) < min_span:
+        raise SystemExit(f"{who}: {span:.0f} of {min_span:.0f} s run after part-{after} "
+                         f"({'; '.join(runs)}): the look waits")
+    return parts, runs, got, span
+
+
+def summary_against(tmp, model, block=0.0):
+    """gs-stats' summary of tmp/catalog.h5 against 1 000 shuffles of `model` (seed 2; within
+    `block`-second blocks if block > 0), the results page's analysis configs, gs-stats seed 1."""
+    tag = f"{model}-{block:g}"
+    cat, sh, st, tables = (os.path.join(tmp, n) for n in ("catalog.h5", tag + ".h5", tag + ".stats.h5", tag))
+    blocks = ["--block", f"{block:g}"] if block > 0 else []
+    cr.run(f"{cr.BIN}/gs-shuffle", "--config", "configs/analysis/shuffle.toml", "--count", "1000",
+           "--model", model, "--seed", "2", *blocks, "-i", cat, "-o", sh, "-q")
+    cr.run(f"{cr.BIN}/gs-stats", "--config", "configs/analysis/stats.toml", "--seed", "1", "-i", cat,
+           "--shuffles", sh, "-o", st, "--tables", tables, "-q")
+    return read_summary(os.path.join(tables, "summary.txt"))[0]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
                          epilog="Exit codes: 0 ok; 1 a refusal or a failed tool (one line saying why); 2 bad arguments.")
@@ -84,34 +119,10 @@ def main():
     ap.add_argument("--out", default="results/base/omori-confirmation.md")
     a = ap.parse_args()
     cr.BIN = a.bin
-    if os.path.exists(a.out):
-        raise SystemExit(f"omori_confirm: {a.out} exists: the one look has been taken")
-    parts = sample(a.after)
-    if not parts:
-        raise SystemExit(f"omori_confirm: nothing run after part-{a.after} yet: 0 of {a.min_span:.0f} s")
-    runs = [ln for p in parts for ln in open(p + ".segments").read().splitlines() if ln.strip()]
     with tempfile.TemporaryDirectory() as tmp:
-        cat, sh, st, tables = (os.path.join(tmp, n) for n in ("catalog.h5", "shuffles.h5", "stats.h5", "tables"))
-        cr.run(f"{a.bin}/gs-join", "-i", *(p + ".catalog.h5" for p in parts), "-o", cat, "-q")
-        got = cr.attrs(cat)
-        span = float(got["span"])
-        # To the second: a segment's span falls short of its nominal 100 s by round-off
-        # (part-2's 28 segments span 2 799.9997 s), and the size fixed in advance is 28 segments.
-        if round(span) < a.min_span:
-            raise SystemExit(f"omori_confirm: {span:.0f} of {a.min_span:.0f} s run after part-{a.after} "
-                             f"({'; '.join(runs)}): the look waits")
-        cr.run(f"{a.bin}/gs-shuffle", "--config", "configs/analysis/shuffle.toml", "--count", "1000",
-               "--model", "whole-event", "--seed", "2", "-i", cat, "-o", sh, "-q")
-        cr.run(f"{a.bin}/gs-stats", "--config", "configs/analysis/stats.toml", "--seed", "1", "-i", cat,
-               "--shuffles", sh, "-o", st, "--tables", tables, "-q")
-        s, _ = read_summary(os.path.join(tables, "summary.txt"))
-        # The secondary reading: shuffles that keep the rate above 100 s.
-        bsh, bst, btables = (os.path.join(tmp, n) for n in ("block-shuffles.h5", "block-stats.h5", "block-tables"))
-        cr.run(f"{a.bin}/gs-shuffle", "--config", "configs/analysis/shuffle.toml", "--count", "1000",
-               "--model", "whole-event", "--seed", "2", "--block", f"{BLOCK:g}", "-i", cat, "-o", bsh, "-q")
-        cr.run(f"{a.bin}/gs-stats", "--config", "configs/analysis/stats.toml", "--seed", "1", "-i", cat,
-               "--shuffles", bsh, "-o", bst, "--tables", btables, "-q")
-        b, _ = read_summary(os.path.join(btables, "summary.txt"))
+        parts, runs, got, span = joined_sample(a.after, a.min_span, a.out, tmp, "omori_confirm")
+        s = summary_against(tmp, "whole-event")
+        b = summary_against(tmp, "whole-event", BLOCK)  # the secondary reading: the rate above 100 s kept
     p_all = s["omori_vs_shuffled_rank_p_all_classes"][0]
     verdict = "confirmed" if p_all <= ALPHA else "not confirmed"
     classes = sorted(k for k in s if k.startswith("omori_vs_shuffled_rank_p_class"))

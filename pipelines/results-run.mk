@@ -29,6 +29,8 @@
 #                                       after part-2 once they span 2 800 s (pipelines/omori_confirm.py)
 #   make results-omori-replicate        the second look, fixed on 2026-12-25: the same test on the data
 #                                       run after part-3 once they span 2 800 s (results/base/omori-replication.md)
+#   make results-ratio-confirm          the ratio test's one confirmatory look, fixed on 2026-12-25: the
+#                                       data run after part-6 once they span 5 600 s (pipelines/ratio_confirm.py)
 # Replica 1 is loaded the paper's way, replica 2 fast (scripts/results-run.sh).
 # Without RESULTS_SEGMENTS each replica goes RESULTS_MORE segments past its last committed one
 # (results/base/rN/seg-NNN.catalog.h5): a plain `make results-run` always continues the runs,
@@ -45,7 +47,7 @@ results-run-2: $(TOOLS)
 	scripts/results-run.sh 2 $(call results_segments,2) fast
 results-collect: $(TOOLS)
 	scripts/results-collect.sh
-.PHONY: results-thresholds results-threshold-grid results-bridges results-bridges-sample results-block-null-sample results-segments results-heap-split results-block-null results-split-slips results-omori-confirm results-omori-replicate results-studies
+.PHONY: results-thresholds results-threshold-grid results-bridges results-bridges-sample results-block-null-sample results-segments results-heap-split results-block-null results-split-slips results-omori-confirm results-omori-replicate results-ratio-confirm results-studies
 # Every study of results/base/*.md that reads this machine's series, after a collect (the
 # Omori confirmation apart: its one look is taken by hand, make results-omori-confirm).
 results-studies: results-thresholds results-threshold-grid results-bridges results-split-slips results-segments \
@@ -103,6 +105,8 @@ results-omori-confirm: $(TOOLS)
 	python3 pipelines/omori_confirm.py --bin $(BIN)
 results-omori-replicate: $(TOOLS)
 	python3 pipelines/omori_confirm.py --bin $(BIN) --after 3 --out results/base/omori-replication.md
+results-ratio-confirm: $(TOOLS)
+	python3 pipelines/ratio_confirm.py --bin $(BIN)
 
 # The fast case (c = 1 m/s, 5 s; configs/paper-fast) from replica 1's relaxed bed.
 .PHONY: results-fast

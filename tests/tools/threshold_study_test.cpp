@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "run_tool.hpp"
@@ -82,7 +83,8 @@ class ThresholdStudy : public ScratchDir {
     for (const char* d : {"pipelines", "results/base/parts", "runs/results/r1", "runs/results/r2"})
       fs::create_directories(path(d));
     script_tree::copy_in(path(""), {"pipelines/threshold_study.py", "pipelines/compare_replicas.py", "pipelines/results_page.py",
-                                    "pipelines/omori_confirm.py", "pipelines/compare_dt_segment.py",
+                                    "pipelines/omori_confirm.py", "pipelines/ratio_confirm.py",
+                                    "pipelines/compare_dt_segment.py",
                                     "configs/analysis/shuffle.toml", "configs/analysis/stats.toml"});
     write_beds(0.0);
     std::ofstream(path("results/base/parts/live.segments")) << "r1 1 2\nr2 1 2\n";
@@ -268,7 +270,7 @@ TEST_F(ThresholdStudy, TheOmoriConfirmationLooksOnceAtTheDataAfterPartTwo) {
   int bed2 = 0;
   for (const Pulse& p : pulses(2)) bed2 += p.height > 3e-5;
   EXPECT_NE(look.find("| events | " + std::to_string(bed2) + " |"), std::string::npos) << "bed 2's events alone\n" << look;
-  EXPECT_NE(look.find("| runs | r2 1 2 |"), std::string::npos) << look;
+  EXPECT_NE(look.find("| runs | r3 1 1 |"), std::string::npos) << look;
   EXPECT_NE(look.find("**Omori rates, all classes: rank p** (tested at 0.05) | **"), std::string::npos) << look;
   // Beside it, untested, the block shuffles' reading (the live part's 200 s are two 100 s blocks).
   const auto secondary = row(look, "not tested: all classes against shuffles within 100 s blocks (a drifting rate kept)");
@@ -311,6 +313,76 @@ TEST_F(ThresholdStudy, TheOmoriConfirmationLooksOnceAtTheDataAfterPartTwo) {
   EXPECT_NE(slurp(path("results/base/omori-replication.md")).find("| runs | r1 3 4 |"), std::string::npos);
   EXPECT_NE(confirm(replicate + " --min-span 200").err.find("the one look has been taken"), std::string::npos);
   EXPECT_EQ(study_of("r1 3 4").find("held back"), std::string::npos) << "shown once the second look is taken";
+}
+
+// pipelines/ratio_confirm.py: the same protocol for the ratio test, after part-6. Bed 1's
+// segments frozen as part-6, the live part a bed of pulses at random gaps (the pulse trains
+// above are so regular that every rank p is the smallest, 1/1001): the tested number is
+// gs-stats' P(R) rank p of the live catalog alone against 1 000 whole-event shuffles of seed
+// 2, computed here directly, and P(R_w)'s (a different number) is the first untested row.
+TEST_F(ThresholdStudy, TheRatioConfirmationLooksOnceAtTheDataAfterPartSix) {
+  const std::string parts = path("results/base/parts/");
+  auto confirm = [&](const std::string& flags) {
+    return script_tree::run_in(path(""), "python3 pipelines/ratio_confirm.py --bin " + script_tree::bin() + " " + flags);
+  };
+  auto r = confirm("");
+  EXPECT_NE(r.err.find("part-6.catalog.h5 is missing: the looked-at data end there"), std::string::npos) << r.err;
+  ASSERT_EQ(events("-i " + series(1, 1) + " " + series(1, 2) + " --segments 2 --threshold 3e-5 -o " + parts + "part-6.catalog.h5"), 0);
+  std::ofstream(parts + "part-6.segments") << "r1 1 2\n";
+  r = confirm("");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("nothing run after part-6 yet: 0 of 5600 s"), std::string::npos) << r.err;
+  const std::string live = parts + "live.catalog.h5", random_bed = path("runs/results/r3/seg-001.series.h5");
+  fs::create_directories(path("runs/results/r3"));
+  std::vector<double> power(2 * kSegment, 0.0);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.01, 1.0);
+  for (int c = 20 + kHalfWidth; c + kHalfWidth < 2 * kSegment; c += 2 * kHalfWidth + static_cast<int>(20 * -std::log(u(rng)))) {
+    const double h = 1e-5 / u(rng);
+    for (int d = -kHalfWidth + 1; d < kHalfWidth; ++d) power[c + d] = h * (1.0 - std::abs(d) / double(kHalfWidth));
+  }
+  synthetic::SeriesAttrs attrs;
+  attrs.sample_interval = kDt;
+  synthetic::write_series(random_bed, 2 * kSegment, [&](int i, std::vector<double>& row) {
+    row[synthetic::kT] = kDt * i;
+    row[synthetic::kPower] = power[i];
+  }, attrs);
+  ASSERT_EQ(events("-i " + random_bed + " --threshold 3e-5 -o " + live), 0);
+  std::ofstream(parts + "live.segments") << "r3 1 1\n";
+  r = confirm("");
+  EXPECT_NE(r.err.find("200 of 5600 s run after part-6 (r3 1 1): the look waits"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("results/base/ratio-confirmation.md")));
+
+  r = confirm("--min-span 200");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string look = slurp(path("results/base/ratio-confirmation.md"));
+  EXPECT_NE(look.find("| runs | r3 1 1 |"), std::string::npos) << look;
+  ASSERT_EQ(run_tool("gs-shuffle", "--config configs/analysis/shuffle.toml --count 1000 --model whole-event --seed 2 -q -i " +
+                                       live + " -o " + path("sh.h5"), path("")).exit_code, 0);
+  ASSERT_EQ(run_tool("gs-stats", "--config configs/analysis/stats.toml --seed 1 -q -i " + live + " --shuffles " + path("sh.h5") +
+                                     " -o " + path("st.h5") + " --tables " + path("tables"), path("")).exit_code, 0);
+  double want = NAN, want_w = NAN;
+  std::istringstream summary(slurp(path("tables/summary.txt")));
+  for (std::string name; summary >> name;) {
+    if (name == "ratio_R_ks_rank_p") summary >> want;
+    if (name == "ratio_Rw_ks_rank_p") summary >> want_w;
+    summary.ignore(1 << 20, '\n');
+  }
+  ASSERT_TRUE(want > 0 && want <= 1) << slurp(path("tables/summary.txt"));
+  ASSERT_NE(want, want_w) << "the two ratios must tell apart which one is tested";
+  char verdict[64];
+  std::snprintf(verdict, sizeof verdict, "**%.3g: %s**", want, want <= 0.05 ? "confirmed" : "not confirmed");
+  EXPECT_NE(look.find(verdict), std::string::npos) << verdict << "\n" << look;
+  const auto rest = row(look, "not tested: P(R_w), rank p against whole events");
+  ASSERT_EQ(rest.size(), 1u) << look;
+  EXPECT_NEAR(rest[0], want_w, 1e-3 * want_w) << look;  // the table prints 3 digits
+  for (const char* untested : {"not tested: P(R), rank p against the paper's shuffle",
+                               "not tested: P(R), rank p against whole events within 100 s blocks (a drifting rate kept)"}) {
+    const auto v = row(look, untested);
+    ASSERT_EQ(v.size(), 1u) << untested << "\n" << look;
+    EXPECT_TRUE(v[0] > 0 && v[0] <= 1) << untested;
+  }
+  EXPECT_NE(confirm("--min-span 200").err.find("the one look has been taken"), std::string::npos);
 }
 
 }  // namespace
