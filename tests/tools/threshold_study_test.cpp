@@ -270,7 +270,7 @@ TEST_F(ThresholdStudy, TheOmoriConfirmationLooksOnceAtTheDataAfterPartTwo) {
   int bed2 = 0;
   for (const Pulse& p : pulses(2)) bed2 += p.height > 3e-5;
   EXPECT_NE(look.find("| events | " + std::to_string(bed2) + " |"), std::string::npos) << "bed 2's events alone\n" << look;
-  EXPECT_NE(look.find("| runs | r3 1 1 |"), std::string::npos) << look;
+  EXPECT_NE(look.find("| runs | r2 1 2 |"), std::string::npos) << look;
   EXPECT_NE(look.find("**Omori rates, all classes: rank p** (tested at 0.05) | **"), std::string::npos) << look;
   // Beside it, untested, the block shuffles' reading (the live part's 200 s are two 100 s blocks).
   const auto secondary = row(look, "not tested: all classes against shuffles within 100 s blocks (a drifting rate kept)");
