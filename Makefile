@@ -150,7 +150,9 @@ test-$(1): $(BUILD)/tests/test_$(1) $(if $(filter tools,$(1)),$(TOOLS))
 endef
 $(foreach m,$(TEST_MODULES),$(eval $(call TEST_RULE,$(m))))
 
-# `make test` runs every module's suite even when one fails, then, in release builds, the ci
+# `make test` runs every module's suite even when one fails (a suite's failures are its tests
+# that ran and did not pass: --gtest_brief prints no failure count; a suite that exits non-zero
+# with none, a crash, counts one), then, in release builds, the ci
 # case end to end from nothing: make test-pipeline with its own empty RUNS, so every stage to
 # every figure runs, pipelines/check-ci.sh checks the produced files and
 # pipelines/check-incremental.sh the incremental rebuilds (20-40 s on 2 cores); it fails if
@@ -164,10 +166,12 @@ test: $(TEST_BINS) $(TOOLS)
 	@fail=0; total_pass=0; total_fail=0; \
 	for t in $(TEST_BINS); do \
 	  echo "== $$t"; \
-	  if GRANSEIS_BIN=$(if $(filter release,$(MODE)),$(BIN),$(BUILD)/bin) $$t --gtest_brief=1 > $$t.log 2>&1; then :; else fail=1; fi; \
+	  if GRANSEIS_BIN=$(if $(filter release,$(MODE)),$(BIN),$(BUILD)/bin) $$t --gtest_brief=1 > $$t.log 2>&1; then rc=0; else rc=1; fail=1; fi; \
 	  tail -n 40 $$t.log | grep -E '^\[  (FAILED|PASSED)|FAILED TEST|^\[==========\]' || true; \
 	  p=$$(grep -oE '^\[  PASSED  \] [0-9]+' $$t.log | grep -oE '[0-9]+$$' || echo 0); \
-	  f=$$(grep -oE '^\[  FAILED  \] [0-9]+ test' $$t.log | grep -oE '^\[  FAILED  \] [0-9]+' | grep -oE '[0-9]+$$' || echo 0); \
+	  ran=$$(grep -oE '^\[==========\] [0-9]+ tests? from [0-9]+ test suites? ran' $$t.log | grep -oE '^\[==========\] [0-9]+' | grep -oE '[0-9]+$$' || echo 0); \
+	  f=$$((ran - p)); \
+	  if [ $$f -eq 0 ] && [ $$rc -ne 0 ]; then f=1; fi; \
 	  total_pass=$$((total_pass + p)); total_fail=$$((total_fail + f)); \
 	  if [ -n "$$(grep -E 'FAILED|ERROR|Sanitizer' $$t.log | head -1)" ]; then grep -E '^\[  FAILED  \]|ERROR|Sanitizer|Failure' $$t.log | head -40; fi; \
 	done; \
