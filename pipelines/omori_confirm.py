@@ -41,7 +41,7 @@ LOOKS = ((2, "results/base/omori-confirmation.md"), (3, "results/base/omori-repl
 def held_back(runs, after, out):
     """True while the look waits (part-`after` frozen, its table not written) and one of
     `runs`, (bed, first, last) segment ranges, reaches past what parts 1..`after` cover: data
-    of the sample, whose Omori rank p other studies (threshold_study.py) must not print yet."""
+    of the sample, whose tested statistic other studies (threshold_study.py) must not print yet."""
     if not os.path.exists(f"{PARTS}/part-{after}.catalog.h5") or os.path.exists(out):
         return False
     covered = {}

@@ -30,15 +30,19 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import compare_replicas as cr  # noqa: E402
 from omori_confirm import ALPHA, BLOCK, joined_sample, summary_against  # noqa: E402
 
+# The look fixed in advance: (the last part looked at before it, its table); the threshold
+# studies hold back the ratio rows of runs past that part until the table exists.
+LOOK = (6, "results/base/ratio-confirmation.md")
+
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter,
                                  epilog="Exit codes: 0 ok; 1 a refusal or a failed tool (one line saying why); "
                                         "2 bad arguments.")
-    ap.add_argument("--after", type=int, default=6, help="the last part already looked at")
+    ap.add_argument("--after", type=int, default=LOOK[0], help="the last part already looked at")
     ap.add_argument("--min-span", type=float, default=5600.0, help="the sample's size at the one look [s]")
     ap.add_argument("--bin", default="bin")
-    ap.add_argument("--out", default="results/base/ratio-confirmation.md")
+    ap.add_argument("--out", default=LOOK[1])
     a = ap.parse_args()
     cr.BIN = a.bin
     with tempfile.TemporaryDirectory() as tmp:

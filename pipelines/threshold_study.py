@@ -12,13 +12,14 @@ gs-events, shuffles each catalog whole (gs-shuffle --model whole-event, seed 1) 
 gs-stats on it (seed 1). One row per threshold: the events, the time above Udot_c, beta,
 gamma (gs-stats' fit, and the least-squares slope 1/gamma of log T on log S over all events),
 the P(tau) and P(tau_w) exponents at S_c = 1e-6 J, c(0), and the whole-event rank p
-of productivity and of the Omori rates (all classes). "catalog" in --thresholds is the
+of productivity, of the Omori rates (all classes) and of the ratio test (P(R), P(R_w)). "catalog" in --thresholds is the
 part's own Udot_c (results/base/parts/PART.catalog.h5's @threshold). The series must exist (this machine's
 runs); the table records which it read. A threshold with too few events for gs-stats' fits
 keeps its count and time above, and says "too few events" in the other rows. On the part's runs, the column at its Udot_c must
 count what results/base/parts/PART.catalog.h5 holds, or the study refuses. While the Omori
 confirmation waits (pipelines/omori_confirm.py), runs that reach into its sample print "held
-back" in the Omori row. --bridges adds, for each Udot_c, columns cut with gs-events
+back" in the Omori row; likewise the ratio rows while the ratio test's look waits
+(pipelines/ratio_confirm.py). --bridges adds, for each Udot_c, columns cut with gs-events
 --bridge-power (events joined across rests whose power stays above it; 0: the paper's cut);
 their "time above" row is then the time inside events. --shuffle-blocks adds, for each of them, columns
 whose shuffles permute only within B-second blocks of each run (gs-shuffle --block B; 0: whole
@@ -35,7 +36,8 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import compare_replicas as cr  # noqa: E402
 from results_page import read_summary  # noqa: E402
-from omori_confirm import held_back_by_any_look  # noqa: E402
+from omori_confirm import held_back, held_back_by_any_look  # noqa: E402
+from ratio_confirm import LOOK as RATIO_LOOK  # noqa: E402
 from compare_dt_segment import log_slope  # noqa: E402
 
 PARTS = "results/base/parts"
@@ -48,7 +50,9 @@ ROWS = [("events", "events", "{:.0f}"),
         ("tau_w_exponent_sc1e-06", "P(τ_w) exp.", "{:.2f} ± {:.2f}"),
         ("c0", "c(0)", "{:.2f} ± {:.2f}"),
         ("productivity_vs_shuffled_rank_p", "productivity rank p", "{:.2g}"),
-        ("omori_vs_shuffled_rank_p_all_classes", "Omori rank p", "{:.2g}")]
+        ("omori_vs_shuffled_rank_p_all_classes", "Omori rank p", "{:.2g}"),
+        ("ratio_R_ks_rank_p", "P(R) rank p", "{:.2g}"),
+        ("ratio_Rw_ks_rank_p", "P(R_w) rank p", "{:.2g}")]
 
 
 def main():
@@ -146,10 +150,13 @@ def main():
                   "| time inside events [%] | " + " | ".join(f"{s['active'][0]:.1f}" for _, s in cols) + " |"]
     else:
         lines.append("| time above Udot_c [%] | " + " | ".join(f"{s['active'][0]:.1f}" for _, s in cols) + " |")
-    held = held_back_by_any_look(parsed)  # runs of a pending Omori look's sample: the look is omori_confirm.py's
+    # Runs of a pending look's sample: the look is omori_confirm.py's, or ratio_confirm.py's.
+    held = {"omori": held_back_by_any_look(parsed) and "omori_confirm.py",
+            "ratio": held_back(parsed, *RATIO_LOOK) and "ratio_confirm.py"}
     for key, label, fmt in ROWS:
-        if held and key.startswith("omori"):
-            lines.append(f"| {label} | " + " | ".join("held back (omori_confirm.py)" for _ in cols) + " |")
+        by = held.get(key.split("_")[0])
+        if by:
+            lines.append(f"| {label} | " + " | ".join(f"held back ({by})" for _ in cols) + " |")
             continue
         cells = [fmt.format(*s[key]) if key in s else "too few events" if s.get("too_few") else "–" for _, s in cols]
         lines.append(f"| {label} | " + " | ".join(cells) + " |")

@@ -320,6 +320,7 @@ TEST_F(ThresholdStudy, TheOmoriConfirmationLooksOnceAtTheDataAfterPartTwo) {
 // above are so regular that every rank p is the smallest, 1/1001): the tested number is
 // gs-stats' P(R) rank p of the live catalog alone against 1 000 whole-event shuffles of seed
 // 2, computed here directly, and P(R_w)'s (a different number) is the first untested row.
+// Until the look, the threshold studies hold back the ratio rows of runs past part-6.
 TEST_F(ThresholdStudy, TheRatioConfirmationLooksOnceAtTheDataAfterPartSix) {
   const std::string parts = path("results/base/parts/");
   auto confirm = [&](const std::string& flags) {
@@ -329,6 +330,12 @@ TEST_F(ThresholdStudy, TheRatioConfirmationLooksOnceAtTheDataAfterPartSix) {
   EXPECT_NE(r.err.find("part-6.catalog.h5 is missing: the looked-at data end there"), std::string::npos) << r.err;
   ASSERT_EQ(events("-i " + series(1, 1) + " " + series(1, 2) + " --segments 2 --threshold 3e-5 -o " + parts + "part-6.catalog.h5"), 0);
   std::ofstream(parts + "part-6.segments") << "r1 1 2\n";
+  auto study_of = [&](const std::string& runs) {
+    const ToolResult t = script_tree::run_in(path(""), "python3 pipelines/threshold_study.py --bin " + script_tree::bin() +
+                                                         " --runs '" + runs + "' --thresholds 3e-5 --shuffles 20 --out s.md");
+    EXPECT_EQ(t.exit_code, 0) << t.err;
+    return slurp(path("s.md"));
+  };
   r = confirm("");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("nothing run after part-6 yet: 0 of 5600 s"), std::string::npos) << r.err;
@@ -349,6 +356,14 @@ TEST_F(ThresholdStudy, TheRatioConfirmationLooksOnceAtTheDataAfterPartSix) {
   }, attrs);
   ASSERT_EQ(events("-i " + random_bed + " --threshold 3e-5 -o " + live), 0);
   std::ofstream(parts + "live.segments") << "r3 1 1\n";
+  // While the look waits, the studies hold back the ratio rows of runs past part-6 alone.
+  const std::string pending = study_of("r2 1 2");
+  EXPECT_NE(pending.find("| P(R) rank p | held back (ratio_confirm.py) |"), std::string::npos) << pending;
+  EXPECT_NE(pending.find("| P(R_w) rank p | held back (ratio_confirm.py) |"), std::string::npos) << pending;
+  EXPECT_TRUE(std::isfinite(row(pending, "Omori rank p")[0])) << pending;
+  const std::string looked_at = study_of("r1 1 2");
+  EXPECT_EQ(looked_at.find("held back"), std::string::npos) << "part-6's own runs\n" << looked_at;
+  EXPECT_TRUE(std::isfinite(row(looked_at, "P(R) rank p")[0])) << looked_at;
   r = confirm("");
   EXPECT_NE(r.err.find("200 of 5600 s run after part-6 (r3 1 1): the look waits"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(path("results/base/ratio-confirmation.md")));
@@ -383,6 +398,7 @@ TEST_F(ThresholdStudy, TheRatioConfirmationLooksOnceAtTheDataAfterPartSix) {
     EXPECT_TRUE(v[0] > 0 && v[0] <= 1) << untested;
   }
   EXPECT_NE(confirm("--min-span 200").err.find("the one look has been taken"), std::string::npos);
+  EXPECT_EQ(study_of("r2 1 2").find("held back"), std::string::npos) << "shown once the look is taken";
 }
 
 }  // namespace
