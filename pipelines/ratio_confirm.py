@@ -6,18 +6,20 @@ The ratio test's calibrated rank p (lib/seismic/ratio.hpp, docs/null-models.md) 
 on 2026-12-25 on the published catalog of 11 800 s (parts 1-6): P(R) differs from its
 shuffles there (rank p 0.006 against whole events, 0.001 against the paper's shuffle), so its
 5 % level no longer holds on those data. This test reads only what was run after part-6: the
-later parts and the live part, joined (gs-join), against 1 000 whole-event shuffles (seed 2),
-the results page's analysis (configs/analysis/{shuffle,stats}.toml, gs-stats seed 1). The one
-number tested, at 5 %: P(R)'s rank p. It runs once, when that sample first spans MIN_SPAN
-seconds (default 5 600 s, half the catalog it was found in); before, it refuses and says how
-far it is; after, it refuses again, because its table exists.
+later parts and the live part, joined (gs-join), against 1 000 whole-event shuffles (seed 2)
+within 100 s blocks (gs-shuffle --block 100), the results page's analysis (configs/analysis/
+{shuffle,stats}.toml, gs-stats seed 1). The one number tested, at 5 %: P(R)'s rank p. The
+blocks because a drifting rate alone, with no correlation, makes the rank p against whole-run
+shuffles fall below 0.05 in 31-44 % of independent catalogs drifting as the bed does, and in
+its nominal 5 % against 100 s blocks (null_calibration_test.cpp). It runs once, when that
+sample first spans MIN_SPAN seconds (default 5 600 s, half the catalog it was found in);
+before, it refuses and says how far it is; after, it refuses again, because its table exists.
 
   pipelines/ratio_confirm.py [--after 6] [--min-span 5600] [--bin bin]
                              [--out results/base/ratio-confirmation.md]
 
-Beside the tested number, not tested: P(R_w)'s rank p; P(R)'s against the paper's shuffle; and
-P(R)'s against whole-event shuffles within 100 s blocks (which keep a drifting rate, docs/null-
-models.md "A rate that drifts": on the catalog of the first look they weakened it to 0.036).
+Beside the tested number, not tested: P(R_w)'s rank p (100 s blocks); P(R)'s against whole-run
+whole-event shuffles and against the paper's shuffle; P(R)'s conservative KS p.
 Standard library only; the tools do the work.
 """
 
@@ -47,23 +49,25 @@ def main():
     cr.BIN = a.bin
     with tempfile.TemporaryDirectory() as tmp:
         parts, runs, got, span = joined_sample(a.after, a.min_span, a.out, tmp, "ratio_confirm")
+        blocks = summary_against(tmp, "whole-event", BLOCK)
         whole = summary_against(tmp, "whole-event")
         paper = summary_against(tmp, "paper")
-        blocks = summary_against(tmp, "whole-event", BLOCK)
-    p = whole["ratio_R_ks_rank_p"][0]
+    p = blocks["ratio_R_ks_rank_p"][0]
     verdict = "confirmed" if p <= ALPHA else "not confirmed"
     lines = [f"The ratio test's one confirmatory look (`pipelines/ratio_confirm.py`): the catalogs run after "
              f"part-{a.after} ({', '.join(os.path.basename(x) for x in parts)}), against 1 000 shuffles of each "
-             f"null model (seed 2), gs-stats seed 1, at the catalog's Udot_c = {float(got['threshold']):.4g} W.", "",
+             f"null model (seed 2; the tested ones within 100 s blocks), gs-stats seed 1, at the catalog's Udot_c = {float(got['threshold']):.4g} W.", "",
              "| | |", "|---|---|",
              f"| runs | {'; '.join(runs)} |",
              f"| span | {span:.0f} s |",
              f"| events | {got['count']} |",
-             f"| **P(R): rank p against whole events** (tested at {ALPHA:g}) | **{p:.3g}: {verdict}** |",
-             f"| not tested: P(R_w), rank p against whole events | {whole['ratio_Rw_ks_rank_p'][0]:.3g} |",
+             f"| **P(R): rank p against whole events within {BLOCK:g} s blocks** (tested at {ALPHA:g}) | "
+             f"**{p:.3g}: {verdict}** |",
+             f"| not tested: P(R_w), rank p against whole events within {BLOCK:g} s blocks | "
+             f"{blocks['ratio_Rw_ks_rank_p'][0]:.3g} |",
+             f"| not tested: P(R), rank p against whole events, whole runs (a drifting rate counts) | "
+             f"{whole['ratio_R_ks_rank_p'][0]:.3g} |",
              f"| not tested: P(R), rank p against the paper's shuffle | {paper['ratio_R_ks_rank_p'][0]:.3g} |",
-             f"| not tested: P(R), rank p against whole events within {BLOCK:g} s blocks (a drifting rate kept) | "
-             f"{blocks['ratio_R_ks_rank_p'][0]:.3g} |",
              f"| not tested: P(R), KS p against whole events (conservative) | {whole['ratio_R_ks_shuffled_p'][0]:.3g} |"]
     cr.write_table(a.out, lines)
 

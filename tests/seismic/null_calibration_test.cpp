@@ -152,6 +152,31 @@ TEST(NullCalibration, ADriftingRateLooksLikeTriggeringUnlessTheShufflesKeepIt) {
   EXPECT_LE(blocks.below, hi) << blocks.below << " of " << blocks.tests << " against 100 s blocks";
 }
 
+// The same for the ratio test's calibrated rank p: a drifting rate makes successive
+// inter-event times alike (both from one block's rate) more often than in a whole-replica
+// shuffle. Measured on 100 catalogs of 2000 events, 100 shuffles each (2026-12-25): with the
+// drift of the test above (sigma 1 per 100 s) P(R) and P(R_w) below 0.05 in 100 and 100 of 100
+// against whole replicas, 4 and 2 against 100 s blocks; with sigma 0.35 (about the full bed's
+// drift from segment to segment) 31 and 44 of 100, and 4 and 3.
+TEST(NullCalibration, RatioTestSeesADriftingRateUnlessTheShufflesKeepIt) {
+  const int hi = binomial_upper_bound(kCatalogs, 5.0 / (kMembers + 1));
+  int whole[2] = {0, 0}, blocks[2] = {0, 0};
+  for (int i = 0; i < kCatalogs; ++i) {
+    const Catalog c = drifting_catalog(4000 + i);
+    const RatioTest w = ratio_test(c, 0.0, shuffle_ensemble(c, 400 + i, kMembers, NullModel::whole_event));
+    const RatioTest b = ratio_test(c, 0.0, shuffle_ensemble(c, 400 + i, kMembers, NullModel::whole_event, 100.0));
+    whole[0] += w.r.ks_rank_p < 0.05;
+    whole[1] += w.r_w.ks_rank_p < 0.05;
+    blocks[0] += b.r.ks_rank_p < 0.05;
+    blocks[1] += b.r_w.ks_rank_p < 0.05;
+  }
+  for (int j = 0; j < 2; ++j) {
+    SCOPED_TRACE(j == 0 ? "P(R)" : "P(R_w)");
+    EXPECT_GT(whole[j], hi) << whole[j] << " of " << kCatalogs << " against whole replicas";
+    EXPECT_LE(blocks[j], hi) << blocks[j] << " of " << kCatalogs << " against 100 s blocks";
+  }
+}
+
 TEST(NullCalibration, PaperShuffleCriesWolfOnIidCatalogsWithDurations) {
   Rate all;
   const Rate r = false_positives(NullModel::paper, true, &all);

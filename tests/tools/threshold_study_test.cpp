@@ -319,7 +319,8 @@ TEST_F(ThresholdStudy, TheOmoriConfirmationLooksOnceAtTheDataAfterPartTwo) {
 // segments frozen as part-6, the live part a bed of pulses at random gaps (the pulse trains
 // above are so regular that every rank p is the smallest, 1/1001): the tested number is
 // gs-stats' P(R) rank p of the live catalog alone against 1 000 whole-event shuffles of seed
-// 2, computed here directly, and P(R_w)'s (a different number) is the first untested row.
+// 2 within 100 s blocks, computed here directly, and P(R_w)'s (a different number) is the
+// first untested row.
 // Until the look, the threshold studies hold back the ratio rows of runs past part-6.
 TEST_F(ThresholdStudy, TheRatioConfirmationLooksOnceAtTheDataAfterPartSix) {
   const std::string parts = path("results/base/parts/");
@@ -372,7 +373,7 @@ TEST_F(ThresholdStudy, TheRatioConfirmationLooksOnceAtTheDataAfterPartSix) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string look = slurp(path("results/base/ratio-confirmation.md"));
   EXPECT_NE(look.find("| runs | r3 1 1 |"), std::string::npos) << look;
-  ASSERT_EQ(run_tool("gs-shuffle", "--config configs/analysis/shuffle.toml --count 1000 --model whole-event --seed 2 -q -i " +
+  ASSERT_EQ(run_tool("gs-shuffle", "--config configs/analysis/shuffle.toml --count 1000 --model whole-event --seed 2 --block 100 -q -i " +
                                        live + " -o " + path("sh.h5"), path("")).exit_code, 0);
   ASSERT_EQ(run_tool("gs-stats", "--config configs/analysis/stats.toml --seed 1 -q -i " + live + " --shuffles " + path("sh.h5") +
                                      " -o " + path("st.h5") + " --tables " + path("tables"), path("")).exit_code, 0);
@@ -388,11 +389,11 @@ TEST_F(ThresholdStudy, TheRatioConfirmationLooksOnceAtTheDataAfterPartSix) {
   char verdict[64];
   std::snprintf(verdict, sizeof verdict, "**%.3g: %s**", want, want <= 0.05 ? "confirmed" : "not confirmed");
   EXPECT_NE(look.find(verdict), std::string::npos) << verdict << "\n" << look;
-  const auto rest = row(look, "not tested: P(R_w), rank p against whole events");
+  const auto rest = row(look, "not tested: P(R_w), rank p against whole events within 100 s blocks");
   ASSERT_EQ(rest.size(), 1u) << look;
   EXPECT_NEAR(rest[0], want_w, 1e-3 * want_w) << look;  // the table prints 3 digits
   for (const char* untested : {"not tested: P(R), rank p against the paper's shuffle",
-                               "not tested: P(R), rank p against whole events within 100 s blocks (a drifting rate kept)"}) {
+                               "not tested: P(R), rank p against whole events, whole runs (a drifting rate counts)"}) {
     const auto v = row(look, untested);
     ASSERT_EQ(v.size(), 1u) << untested << "\n" << look;
     EXPECT_TRUE(v[0] > 0 && v[0] <= 1) << untested;
